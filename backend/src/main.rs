@@ -1,0 +1,2 @@
+//! The `reconcile` command-line tool.
+fn main() {}

@@ -1,0 +1,2 @@
+//! Criterion benchmarks of the explanation pipeline (in progress).
+fn main() {}

@@ -1,0 +1,1 @@
+//! naming (in progress).

@@ -1,0 +1,96 @@
+//! The semantic-matching interface (the paper's "oracle"): reading a query, and choosing which
+//! of the robot's symbols a phrase of the person's means.
+//!
+//! The explanation pipeline ([`crate::explain`]) asks only these questions, so an embedded matcher
+//! ([`crate::lexical`]) and a language model (in the backend) are interchangeable. An oracle is
+//! untrusted: the pipeline checks every index it returns against the candidates it offered.
+
+use thiserror::Error;
+
+/// An object phrase read from a query, with the words that introduced it.
+#[derive(Debug, Clone, PartialEq, Eq, Default)]
+pub struct ObjectPhrase {
+    /// The phrase as the person wrote it, adjectives included, articles dropped: `"greenish cup"`.
+    pub text: String,
+    /// The preposition right before the phrase, lower case, if any: `"into"`, `"from"`, `"with"`.
+    pub role: Option<String>,
+}
+
+/// What the oracle read from a query.
+#[derive(Debug, Clone, PartialEq, Eq, Default)]
+pub struct QueryParts {
+    /// The action phrase as written (`"pick up"`, `"pour"`), `None` when the query names no action.
+    pub action: Option<String>,
+    /// The object phrases in the order they appear; empty when the query names no object.
+    pub objects: Vec<ObjectPhrase>,
+}
+
+/// Which of the robot's models a choice is made in; oracles may weigh evidence differently.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum MatchKind {
+    /// Step 1: classes of the object database.
+    ObjectClass,
+    /// Steps 2 and 4: action schemas (the robot's skills).
+    Action,
+    /// Step 3: instances of the world model.
+    Instance,
+}
+
+/// One symbol the phrase may mean, with the English the robot has for it.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Candidate {
+    /// The robot's symbol: `mug_green`, `pour_from`, `mug_green$2`.
+    pub symbol: String,
+    /// English for the symbol, most specific first: a dictionary translation, a description,
+    /// the PDDL type. The symbol itself is always matched too.
+    pub descriptions: Vec<String>,
+}
+
+impl Candidate {
+    pub fn new(symbol: impl Into<String>) -> Self {
+        Candidate { symbol: symbol.into(), descriptions: Vec::new() }
+    }
+
+    pub fn described(mut self, description: impl Into<String>) -> Self {
+        self.descriptions.push(description.into());
+        self
+    }
+}
+
+/// The oracle's answer to "which of these does the phrase mean?".
+#[derive(Debug, Clone, PartialEq)]
+pub enum Choice {
+    /// One candidate (its index in the slice offered) fits best, with a confidence in `0..=1`.
+    One { index: usize, confidence: f32 },
+    /// Several candidates fit equally well; the person must say which is meant.
+    Several(Vec<usize>),
+    /// None of the candidates is what the phrase means.
+    NoMatch,
+}
+
+/// Why an oracle could not answer. The pipeline answers from the embedded oracle instead and
+/// reports `degraded: true` with this reason.
+#[derive(Debug, Clone, PartialEq, Eq, Error)]
+pub enum OracleError {
+    #[error("the language model could not be reached: {0}")]
+    Unavailable(String),
+    #[error("the language model's answer did not validate: {0}")]
+    InvalidAnswer(String),
+}
+
+/// A semantic matcher. Implementations may keep state (counters, caches), hence `&mut self`.
+pub trait Oracle {
+    /// The name reported in the `oracle` field of an explanation: `lexical`, `llm`, ...
+    fn name(&self) -> &str;
+
+    /// Reads the action and object phrases from a query.
+    fn read_query(&mut self, query: &str) -> Result<QueryParts, OracleError>;
+
+    /// Chooses which candidates `phrase` means. `candidates` is never empty.
+    fn choose(
+        &mut self,
+        kind: MatchKind,
+        phrase: &str,
+        candidates: &[Candidate],
+    ) -> Result<Choice, OracleError>;
+}

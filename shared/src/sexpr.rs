@@ -1,0 +1,1 @@
+//! sexpr (in progress).

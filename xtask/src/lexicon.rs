@@ -1,0 +1,1 @@
+//! Generating the embedded lexicon from WordNet (in progress).

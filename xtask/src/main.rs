@@ -1,0 +1,3 @@
+//! Developer and CI entry point (in progress).
+mod lexicon;
+fn main() {}
