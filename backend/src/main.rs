@@ -1,2 +1,13 @@
-//! The `reconcile` command-line tool.
-fn main() {}
+//! The `reconcile` command-line tool: `explain` and `actions` (CONTRACT section 3).
+//!
+//! This is an imperative shell: it reads files and the environment, calls the pure core, and
+//! prints. Exit code 0 on an answer, 2 on bad input with the reason on stderr.
+
+mod cli;
+mod files;
+
+use std::process::ExitCode;
+
+fn main() -> ExitCode {
+    cli::main()
+}

@@ -1,1 +1,636 @@
-//! explain (in progress).
+//! The explanation pipeline of the paper (section IV, Fig. 3): four searches in the robot's
+//! models, in the flowchart's order, ending in one of five divergences.
+//!
+//! 1. object database: is the object's class known?            no -> `D_GO`
+//! 2. action graph, available actions: can it be done now?      yes -> `FD`
+//! 3. world model: is an instance of the class observed?        no -> `D_SO`
+//! 4. action graph, blocked actions: is it blocked?             yes -> `D_SA`, no -> `D_GA`
+//!
+//! Language is matched to symbols by an [`Oracle`]; every index it returns is checked. When the
+//! oracle fails, the pipeline runs again on the embedded lexical oracle and says so
+//! (`degraded`). Beyond the paper: a reference that fits several classes or instances equally
+//! well gets a clarifying question, and a blocked action comes with what would enable it.
+
+use crate::graph::{Assessment, GroundAction, ObjectId};
+use crate::lexical::LexicalOracle;
+use crate::naming::{Namer, capitalise, join_and};
+use crate::oracle::{Candidate, Choice, MatchKind, ObjectPhrase, Oracle, OracleError};
+use crate::plan::{changes_nothing, enabling_actions};
+use crate::scene::Scene;
+use crate::wire::{Divergence, Explanation, TraceStep};
+use thiserror::Error;
+
+/// The longest query the pipeline reads, in characters.
+pub const MAX_QUERY_CHARS: usize = 2000;
+
+/// How the pipeline runs.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct ExplainOptions {
+    /// Offer the scene's dictionary of uncommon symbols to the oracle and use it for names
+    /// (`false` is experiment B2's ablation).
+    pub use_dictionary: bool,
+    /// The longest enabling sequence searched for a blocked action.
+    pub max_enabling_steps: usize,
+}
+
+impl Default for ExplainOptions {
+    fn default() -> Self {
+        ExplainOptions { use_dictionary: true, max_enabling_steps: 3 }
+    }
+}
+
+/// A query the pipeline refuses to read.
+#[derive(Debug, Clone, PartialEq, Eq, Error)]
+pub enum QueryError {
+    #[error("the query is empty")]
+    Empty,
+    #[error("the query is {length} characters long; at most {MAX_QUERY_CHARS} are accepted")]
+    TooLong { length: usize },
+}
+
+/// Checks a query's size before any work is done on it.
+pub fn check_query(query: &str) -> Result<(), QueryError> {
+    if query.trim().is_empty() {
+        return Err(QueryError::Empty);
+    }
+    let length = query.chars().count();
+    if length > MAX_QUERY_CHARS {
+        return Err(QueryError::TooLong { length });
+    }
+    Ok(())
+}
+
+/// Explains why the robot does not offer what the query asks about. When `oracle` fails, the
+/// embedded lexical oracle answers and the result is marked `degraded`.
+pub fn explain(scene: &Scene, query: &str, oracle: &mut dyn Oracle, options: ExplainOptions) -> Result<Explanation, QueryError> {
+    check_query(query)?;
+    match Pipeline::new(scene, oracle, options).run(query) {
+        Ok(explanation) => Ok(explanation),
+        Err(failure) => {
+            let mut lexical = LexicalOracle::new();
+            let mut explanation = match Pipeline::new(scene, &mut lexical, options).run(query) {
+                Ok(e) => e,
+                Err(second) => unanswerable(&second),
+            };
+            explanation.degraded = true;
+            explanation.degraded_reason = Some(failure.to_string());
+            Ok(explanation)
+        }
+    }
+}
+
+fn unanswerable(error: &OracleError) -> Explanation {
+    Explanation {
+        divergence: None,
+        query_action: None,
+        query_object: None,
+        action: None,
+        object_class: None,
+        object_instance: None,
+        blocked_action: None,
+        unmet_preconditions: Vec::new(),
+        explanation: format!("I could not read the question: {error}"),
+        oracle: "lexical".into(),
+        degraded: true,
+        degraded_reason: None,
+        available_action: None,
+        enabling_actions: Vec::new(),
+        candidates: Vec::new(),
+        trace: Vec::new(),
+    }
+}
+
+/// What step 1 found for one object phrase.
+#[derive(Debug, Clone)]
+enum Class {
+    Known(String),
+    Unknown,
+    /// Several classes fit equally well and none (or several) of them has an instance.
+    Ambiguous { classes: Vec<String>, observed: bool },
+}
+
+struct Object {
+    phrase: ObjectPhrase,
+    class: Class,
+}
+
+struct Pipeline<'a> {
+    scene: &'a Scene,
+    oracle: &'a mut dyn Oracle,
+    options: ExplainOptions,
+    namer: Namer<'a>,
+    trace: Vec<TraceStep>,
+}
+
+/// Phrases longer than this are cut before they reach an oracle.
+const MAX_PHRASE_CHARS: usize = 120;
+
+impl<'a> Pipeline<'a> {
+    fn new(scene: &'a Scene, oracle: &'a mut dyn Oracle, options: ExplainOptions) -> Self {
+        Pipeline { scene, oracle, options, namer: Namer::new(scene, options.use_dictionary), trace: Vec::new() }
+    }
+
+    fn note(&mut self, step: u8, model: &str, finding: String) {
+        self.trace.push(TraceStep { step, model: model.to_owned(), finding });
+    }
+
+    fn blank(&self, query_action: Option<String>, query_object: Option<String>) -> Explanation {
+        Explanation {
+            divergence: None,
+            query_action,
+            query_object,
+            action: None,
+            object_class: None,
+            object_instance: None,
+            blocked_action: None,
+            unmet_preconditions: Vec::new(),
+            explanation: String::new(),
+            oracle: self.oracle.name().to_owned(),
+            degraded: false,
+            degraded_reason: None,
+            available_action: None,
+            enabling_actions: Vec::new(),
+            candidates: Vec::new(),
+            trace: Vec::new(),
+        }
+    }
+
+    fn choose(&mut self, kind: MatchKind, phrase: &str, candidates: &[Candidate]) -> Result<Vec<usize>, OracleError> {
+        if candidates.is_empty() {
+            return Ok(Vec::new());
+        }
+        let phrase: String = phrase.chars().take(MAX_PHRASE_CHARS).collect();
+        let valid = |i: usize| {
+            if i < candidates.len() {
+                Ok(i)
+            } else {
+                Err(OracleError::InvalidAnswer(format!("chose candidate {i} of {}", candidates.len())))
+            }
+        };
+        Ok(match self.oracle.choose(kind, &phrase, candidates)? {
+            Choice::One { index, .. } => vec![valid(index)?],
+            Choice::Several(indices) => {
+                let mut checked = indices.into_iter().map(valid).collect::<Result<Vec<_>, _>>()?;
+                checked.sort_unstable();
+                checked.dedup();
+                checked
+            }
+            Choice::NoMatch => Vec::new(),
+        })
+    }
+
+    fn class_candidates(&self) -> Vec<Candidate> {
+        self.scene
+            .classes
+            .iter()
+            .map(|c| {
+                let mut candidate = Candidate::new(&c.class);
+                if self.options.use_dictionary {
+                    if let Some(plain) = self.scene.dictionary.get(&c.class) {
+                        candidate = candidate.described(plain);
+                    }
+                }
+                if let Some(d) = &c.description {
+                    candidate = candidate.described(d);
+                }
+                if c.ty != c.class {
+                    candidate = candidate.described(c.ty.replace(['_', '-'], " "));
+                }
+                candidate
+            })
+            .collect()
+    }
+
+    fn action_candidates(&self) -> Vec<Candidate> {
+        self.scene
+            .domain
+            .actions
+            .iter()
+            .map(|a| {
+                let mut candidate = Candidate::new(&a.name);
+                if self.options.use_dictionary {
+                    if let Some(plain) = self.scene.dictionary.get(&a.name) {
+                        candidate = candidate.described(plain);
+                    }
+                }
+                candidate
+            })
+            .collect()
+    }
+
+    fn has_instances(&self, class: &str) -> bool {
+        self.scene.instances_of(class).next().is_some()
+    }
+
+    fn instances(&self, class: &str) -> Vec<ObjectId> {
+        self.scene.instances_of(class).filter_map(|i| self.scene.grounder.object(&i.id)).collect()
+    }
+
+    /// Step 1 for one phrase.
+    fn match_class(&mut self, phrase: &ObjectPhrase, candidates: &[Candidate]) -> Result<Class, OracleError> {
+        let chosen = self.choose(MatchKind::ObjectClass, &phrase.text, candidates)?;
+        let classes: Vec<String> = chosen.iter().map(|&i| candidates[i].symbol.clone()).collect();
+        Ok(match classes.as_slice() {
+            [] => Class::Unknown,
+            [one] => Class::Known(one.clone()),
+            _ => {
+                // A person saying "the mug" where one kind of mug is in sight means that one.
+                let observed: Vec<String> = classes.iter().filter(|c| self.has_instances(c)).cloned().collect();
+                match observed.as_slice() {
+                    [one] => Class::Known(one.clone()),
+                    [] => Class::Ambiguous { classes, observed: false },
+                    _ => Class::Ambiguous { classes: observed, observed: true },
+                }
+            }
+        })
+    }
+
+    fn run(mut self, query: &str) -> Result<Explanation, OracleError> {
+        let parts = self.oracle.read_query(query)?;
+        let action_phrase = parts.action.map(|a| a.chars().take(MAX_PHRASE_CHARS).collect::<String>());
+        // The object the question is about: the first one not introduced as a source or tool.
+        let mut phrases = parts.objects;
+        phrases.iter_mut().for_each(|p| p.text = p.text.chars().take(MAX_PHRASE_CHARS).collect());
+        phrases.retain(|p| !p.text.trim().is_empty());
+        if let Some(primary) =
+            phrases.iter().position(|p| !matches!(p.role.as_deref(), Some("from" | "with" | "using" | "by")))
+        {
+            let p = phrases.remove(primary);
+            phrases.insert(0, p);
+        }
+        let query_object = phrases.first().map(|p| p.text.clone());
+        self.note(
+            0,
+            "query",
+            format!(
+                "action {}, object{} {}",
+                action_phrase.as_deref().map_or("none".into(), |a| format!("\"{a}\"")),
+                if phrases.len() > 1 { "s" } else { "" },
+                if phrases.is_empty() {
+                    "none".to_owned()
+                } else {
+                    phrases.iter().map(|p| format!("\"{}\"", p.text)).collect::<Vec<_>>().join(", ")
+                }
+            ),
+        );
+        let mut out = self.blank(action_phrase.clone(), query_object);
+
+        // Step 1: the object database.
+        let class_candidates = self.class_candidates();
+        let mut objects = Vec::new();
+        for phrase in phrases {
+            let class = self.match_class(&phrase, &class_candidates)?;
+            let finding = match &class {
+                Class::Known(c) => format!("\"{}\" is the known class {c}", phrase.text),
+                Class::Unknown => format!("\"{}\" matches no class", phrase.text),
+                Class::Ambiguous { classes, .. } => format!("\"{}\" may be any of {}", phrase.text, classes.join(", ")),
+            };
+            self.note(1, "object_database", finding);
+            objects.push(Object { phrase, class });
+        }
+        if let Some(unknown) = objects.iter().find(|o| matches!(o.class, Class::Unknown)) {
+            let doing = match &action_phrase {
+                Some(a) => format!(", so I cannot {a} it"),
+                None => String::new(),
+            };
+            out.divergence = Some(Divergence::GeneralObject);
+            out.explanation = format!(
+                "I don't know what {} is: it is not among the objects I have learned{doing}.",
+                with_indefinite_article(&unknown.phrase.text)
+            );
+            return Ok(self.finish(out));
+        }
+        if let Some(question) = objects.iter().find_map(|o| match &o.class {
+            Class::Ambiguous { classes, observed: true } => Some((o.phrase.text.clone(), classes.clone())),
+            _ => None,
+        }) {
+            let (phrase, classes) = question;
+            let names: Vec<String> = classes.iter().map(|c| format!("the {}", self.namer.class(c))).collect();
+            out.explanation = format!("Which {phrase} do you mean: {}?", join_or(&names));
+            out.candidates = classes;
+            self.note(1, "object_database", "several classes fit equally well: asking".into());
+            return Ok(self.finish(out));
+        }
+
+        // Which skill the action phrase means.
+        let Some(action_phrase) = action_phrase else {
+            return Ok(self.ask_for_action(out, &objects));
+        };
+        let action_candidates = self.action_candidates();
+        let schemas: Vec<usize> = self
+            .choose(MatchKind::Action, &action_phrase, &action_candidates)?
+            .into_iter()
+            .filter_map(|i| self.scene.grounder.schema(&action_candidates[i].symbol))
+            .collect();
+        let schema_names: Vec<String> = schemas.iter().map(|&s| self.scene.grounder.schema_name(s).to_owned()).collect();
+        self.note(
+            2,
+            "action_graph",
+            if schemas.is_empty() {
+                format!("\"{action_phrase}\" matches none of my skills")
+            } else {
+                format!("\"{action_phrase}\" is my skill {}", schema_names.join(" or "))
+            },
+        );
+        if let [only] = schema_names.as_slice() {
+            out.action = Some(only.clone());
+        }
+
+        let primary = objects.first();
+        let primary_class = primary.and_then(|o| match &o.class {
+            Class::Known(c) => Some(c.clone()),
+            _ => None,
+        });
+        out.object_class = primary_class.clone();
+        let primary_instances: Option<Vec<ObjectId>> = primary_class.as_ref().map(|c| self.instances(c));
+        let secondary: Vec<Vec<ObjectId>> = objects
+            .iter()
+            .skip(1)
+            .filter_map(|o| match &o.class {
+                Class::Known(c) => Some(self.instances(c)),
+                _ => None,
+            })
+            .filter(|i| !i.is_empty())
+            .collect();
+        let searches: Vec<(usize, Vec<Option<ObjectId>>)> = schemas
+            .iter()
+            .flat_map(|&schema| {
+                self.fixings(schema, primary.is_some(), primary_instances.as_deref().unwrap_or(&[]), &secondary)
+                    .into_iter()
+                    .map(move |fixed| (schema, fixed))
+            })
+            .collect();
+
+        // Step 2: the available actions.
+        let grounder = &self.scene.grounder;
+        let state = &self.scene.state;
+        for (schema, fixed) in &searches {
+            let schema = *schema;
+            {
+                if let Some(found) = grounder.best(state, schema, fixed, 0) {
+                    let rendered = grounder.render_action(&found.action);
+                    self.note(2, "action_graph.available", format!("{rendered} is available"));
+                    out.divergence = Some(Divergence::False);
+                    out.action = Some(grounder.schema_name(schema).to_owned());
+                    out.object_instance = self.primary_instance(&found.action, primary_instances.as_deref());
+                    out.available_action = Some(rendered);
+                    out.explanation = format!(
+                        "Actually, I can {} right now: it is among the actions I can offer you.",
+                        self.say_action(&found.action)
+                    );
+                    return Ok(self.finish(out));
+                }
+            }
+        }
+        self.note(2, "action_graph.available", "no matching action is available".into());
+
+        // Step 3: the world model.
+        if let Some(object) = objects.iter().find(|o| match &o.class {
+            Class::Known(c) => !self.has_instances(c),
+            Class::Ambiguous { observed: false, .. } => true,
+            _ => false,
+        }) {
+            out.divergence = Some(Divergence::SpecificObject);
+            match &object.class {
+                Class::Known(c) => {
+                    out.object_class = Some(c.clone());
+                    let name = self.namer.class(c);
+                    self.note(3, "world_model", format!("no instance of {c}"));
+                    out.explanation = format!(
+                        "I know what {} is, but I don't see one: there is no {name} in my world model. If there is one, tell me and I will look again.",
+                        with_indefinite_article(&name)
+                    );
+                }
+                Class::Ambiguous { classes, .. } => {
+                    out.object_class = None;
+                    let names: Vec<String> = classes.iter().map(|c| self.namer.class(c)).collect();
+                    self.note(3, "world_model", format!("no instance of {}", classes.join(" or ")));
+                    out.explanation = format!(
+                        "I know {}, but I don't see any of them: none is in my world model.",
+                        join_and(&names.iter().map(|n| with_indefinite_article(n)).collect::<Vec<_>>())
+                    );
+                }
+                Class::Unknown => {}
+            }
+            return Ok(self.finish(out));
+        }
+        if let (Some(class), Some(instances)) = (&primary_class, &primary_instances) {
+            self.note(3, "world_model", format!("{} instance(s) of {class}", instances.len()));
+        }
+
+        // Step 4: the blocked actions.
+        let mut blocked: Vec<Assessment> = Vec::new();
+        for (schema, fixed) in &searches {
+            if let Some(found) = grounder.best(state, *schema, fixed, usize::MAX) {
+                blocked.push(found);
+            }
+        }
+        let Some(best) = blocked.iter().min_by_key(|a| a.unmet.len()).cloned() else {
+            return Ok(self.not_trained(out, &schemas, &action_phrase, primary_instances.as_deref()));
+        };
+
+        // Several instances of the class, blocked for different reasons: ask which one.
+        if let Some(instances) = primary_instances.as_deref().filter(|i| i.len() > 1) {
+            let mut reasons: Vec<(ObjectId, Vec<String>)> = Vec::new();
+            for &instance in instances {
+                let mine = blocked.iter().filter(|a| a.action.args.contains(&instance)).min_by_key(|a| a.unmet.len());
+                if let Some(a) = mine {
+                    let predicates = grounder
+                        .unmet_conditions(a)
+                        .into_iter()
+                        .map(|u| u.literal.map_or(u.text, |(atom, positive)| format!("{}{}", if positive { "" } else { "not " }, atom.predicate)))
+                        .collect();
+                    reasons.push((instance, predicates));
+                }
+            }
+            if reasons.len() > 1 && reasons.iter().any(|(_, r)| *r != reasons[0].1) {
+                let class = primary_class.clone().unwrap_or_default();
+                out.candidates = reasons.iter().map(|(o, _)| grounder.object_name(*o).to_owned()).collect();
+                out.explanation = format!(
+                    "I see {} {}, and they are blocked for different reasons: which one do you mean?",
+                    reasons.len(),
+                    plural(&self.namer.class(&class))
+                );
+                self.note(4, "action_graph.blocked", "several instances are blocked differently: asking".into());
+                return Ok(self.finish(out));
+            }
+        }
+
+        let rendered = grounder.render_action(&best.action);
+        let unmet = grounder.unmet_conditions(&best);
+        self.note(4, "action_graph.blocked", format!("{rendered} is blocked by {}", unmet.iter().map(|u| u.text.as_str()).collect::<Vec<_>>().join(" ")));
+        out.divergence = Some(Divergence::SpecificAction);
+        out.action = Some(grounder.schema_name(best.action.schema).to_owned());
+        out.object_instance = self.primary_instance(&best.action, primary_instances.as_deref());
+        out.blocked_action = Some(rendered);
+        out.unmet_preconditions = unmet.iter().map(|u| u.text.clone()).collect();
+        let reasons: Vec<String> = unmet
+            .iter()
+            .map(|u| match &u.literal {
+                // The robot believes the opposite of what the action needs.
+                Some((atom, needed)) => self.namer.literal(atom, !needed),
+                None => format!("the condition {} does not hold", u.text),
+            })
+            .collect();
+        let mut explanation = format!("I can't {} because I believe {}.", self.say_action(&best.action), join_and(&reasons));
+        if changes_nothing(grounder, state, &best.action) {
+            explanation.push_str(" So there is nothing to do: it is already done as far as I know.");
+            self.note(4, "action_graph.blocked", "the action would change nothing".into());
+        } else if let Some(plan) = enabling_actions(grounder, state, &best.action, self.options.max_enabling_steps) {
+            if !plan.is_empty() {
+                let steps: Vec<String> = plan.iter().map(|a| self.say_action(a)).collect();
+                explanation.push_str(&match steps.as_slice() {
+                    [one] => format!(" I could {one} first."),
+                    _ => format!(" I could first {}, and then do it.", steps.join(", then ")),
+                });
+                out.enabling_actions = plan.iter().map(|a| grounder.render_action(a)).collect();
+                self.note(4, "action_graph.blocked", format!("enabled by {}", out.enabling_actions.join(" ")));
+            }
+        }
+        out.explanation = explanation;
+        Ok(self.finish(out))
+    }
+
+    /// Parameter bindings to search for one schema: each primary instance in each position it
+    /// fits, with the other phrases' instances in other positions where they fit.
+    fn fixings(&self, schema: usize, has_object: bool, primary: &[ObjectId], secondary: &[Vec<ObjectId>]) -> Vec<Vec<Option<ObjectId>>> {
+        let grounder = &self.scene.grounder;
+        let arity = self.scene.domain.action(grounder.schema_name(schema)).map_or(0, |a| a.parameters.len());
+        if !has_object {
+            return vec![vec![None; arity]];
+        }
+        let mut out = Vec::new();
+        for &instance in primary {
+            for position in grounder.parameters_accepting(schema, instance) {
+                let mut base = vec![None; arity];
+                base[position] = Some(instance);
+                let mut partial = vec![base];
+                for others in secondary {
+                    let mut extended = Vec::new();
+                    for fixed in &partial {
+                        for &other in others {
+                            for p in grounder.parameters_accepting(schema, other) {
+                                if fixed[p].is_none() {
+                                    let mut f = fixed.clone();
+                                    f[p] = Some(other);
+                                    extended.push(f);
+                                }
+                            }
+                        }
+                    }
+                    // A phrase that fits no free parameter does not constrain the action.
+                    if !extended.is_empty() {
+                        partial = extended;
+                    }
+                }
+                out.extend(partial);
+            }
+        }
+        out
+    }
+
+    fn primary_instance(&self, action: &GroundAction, primary: Option<&[ObjectId]>) -> Option<String> {
+        let primary = primary?;
+        action.args.iter().find(|a| primary.contains(a)).map(|&a| self.scene.grounder.object_name(a).to_owned())
+    }
+
+    fn say_action(&self, action: &GroundAction) -> String {
+        let grounder = &self.scene.grounder;
+        let args: Vec<&str> = action.args.iter().map(|&a| grounder.object_name(a)).collect();
+        self.namer.action(grounder.schema_name(action.schema), &args)
+    }
+
+    /// `D_GA`: neither available nor blocked.
+    fn not_trained(&mut self, mut out: Explanation, schemas: &[usize], phrase: &str, primary: Option<&[ObjectId]>) -> Explanation {
+        out.divergence = Some(Divergence::GeneralAction);
+        let object = primary.and_then(|p| p.first()).map(|&o| self.scene.grounder.object_name(o).to_owned());
+        out.object_instance = object.clone();
+        let named = object.as_deref().map(|o| self.namer.object(o));
+        out.explanation = match (schemas.is_empty(), named) {
+            (true, Some(thing)) => format!("I can see {thing}, but I have not been trained to {phrase} it."),
+            (true, None) => format!("I have not been trained to {phrase}."),
+            (false, Some(thing)) => format!(
+                "I can {} some things, but I have not been trained to do it with {thing}.",
+                self.namer.verb(self.scene.grounder.schema_name(schemas[0]))
+            ),
+            (false, None) => format!("I know how to {phrase}, but there is nothing here I could do it with."),
+        };
+        self.note(4, "action_graph.blocked", "no matching action is blocked either: not trained".into());
+        self.finish(out)
+    }
+
+    /// A query without an action: ask what the person wants done.
+    fn ask_for_action(&mut self, mut out: Explanation, objects: &[Object]) -> Explanation {
+        let grounder = &self.scene.grounder;
+        let class = objects.first().and_then(|o| match &o.class {
+            Class::Known(c) => Some(c.clone()),
+            _ => None,
+        });
+        out.object_class = class.clone();
+        let instances = class.as_deref().map(|c| self.instances(c)).unwrap_or_default();
+        let mut offers = Vec::new();
+        for schema in 0..grounder.schema_count() {
+            for &instance in &instances {
+                for position in grounder.parameters_accepting(schema, instance) {
+                    let mut fixed = vec![None; self.scene.domain.actions[schema].parameters.len()];
+                    fixed[position] = Some(instance);
+                    if let Some(found) = grounder.best(&self.scene.state, schema, &fixed, 0) {
+                        let rendered = grounder.render_action(&found.action);
+                        if !offers.contains(&rendered) {
+                            offers.push(rendered);
+                        }
+                    }
+                }
+            }
+        }
+        out.explanation = match (&class, offers.is_empty()) {
+            (Some(c), false) => format!(
+                "What would you like me to do with the {}? Right now I could {}.",
+                self.namer.class(c),
+                join_or(&offers.iter().filter_map(|o| self.say_rendered(o)).collect::<Vec<_>>())
+            ),
+            (Some(c), true) => format!("What would you like me to do with the {}?", self.namer.class(c)),
+            (None, _) => "What would you like me to do? Please name the action, for example \"grasp the apple\".".to_owned(),
+        };
+        out.candidates = offers;
+        self.note(0, "query", "the query names no action: asking".into());
+        self.finish(out)
+    }
+
+    fn say_rendered(&self, rendered: &str) -> Option<String> {
+        let inner = rendered.trim_start_matches('(').trim_end_matches(')');
+        let mut words = inner.split_whitespace();
+        let schema = words.next()?;
+        let args: Vec<&str> = words.collect();
+        Some(self.namer.action(schema, &args))
+    }
+
+    fn finish(&mut self, mut out: Explanation) -> Explanation {
+        out.explanation = capitalise(&out.explanation);
+        out.trace = std::mem::take(&mut self.trace);
+        out
+    }
+}
+
+/// "a mug", "an apple".
+pub fn with_indefinite_article(noun_phrase: &str) -> String {
+    let first = noun_phrase.trim().chars().next().map(|c| c.to_ascii_lowercase());
+    let article = if matches!(first, Some('a' | 'e' | 'i' | 'o' | 'u')) { "an" } else { "a" };
+    format!("{article} {}", noun_phrase.trim())
+}
+
+fn join_or(parts: &[String]) -> String {
+    match parts {
+        [] => String::new(),
+        [one] => one.clone(),
+        [init @ .., last] => format!("{} or {last}", init.join(", ")),
+    }
+}
+
+fn plural(noun_phrase: &str) -> String {
+    if noun_phrase.ends_with('s') || noun_phrase.ends_with('x') || noun_phrase.ends_with("sh") || noun_phrase.ends_with("ch") {
+        format!("{noun_phrase}es")
+    } else {
+        format!("{noun_phrase}s")
+    }
+}

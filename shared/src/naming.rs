@@ -1,1 +1,211 @@
-//! naming (in progress).
+//! Naming things the way a person would: "the green mug" for `mug_green$2`, "the thermos is not
+//! grasped yet" for an unmet `(grasped thermos$3)`, "pour from the thermos into the green mug".
+//!
+//! Explanations never show raw ids. Names come from the scene's dictionary, the words of the
+//! symbol when they are English (reordered: modifiers before the noun), or its description.
+//! Sentences for predicates and actions come from `assets/language/`, with a generic fallback.
+
+use crate::lexical::{self, Lexicon};
+use crate::pddl::Atom;
+use crate::scene::Scene;
+use std::collections::HashMap;
+use std::sync::OnceLock;
+
+/// Sentences for predicates: name -> (when true, when false).
+fn predicate_templates() -> &'static HashMap<String, (String, String)> {
+    static TABLE: OnceLock<HashMap<String, (String, String)>> = OnceLock::new();
+    TABLE.get_or_init(|| {
+        parse_table(include_str!("../../assets/language/predicates.tsv"))
+            .into_iter()
+            .filter_map(|mut cols| {
+                (cols.len() == 3).then(|| {
+                    let negative = cols.pop().unwrap_or_default();
+                    let positive = cols.pop().unwrap_or_default();
+                    (cols.pop().unwrap_or_default(), (positive, negative))
+                })
+            })
+            .collect()
+    })
+}
+
+/// Phrases for actions: schema name -> phrase.
+fn action_templates() -> &'static HashMap<String, String> {
+    static TABLE: OnceLock<HashMap<String, String>> = OnceLock::new();
+    TABLE.get_or_init(|| {
+        parse_table(include_str!("../../assets/language/actions.tsv"))
+            .into_iter()
+            .filter_map(|mut cols| {
+                (cols.len() == 2).then(|| {
+                    let phrase = cols.pop().unwrap_or_default();
+                    (cols.pop().unwrap_or_default(), phrase)
+                })
+            })
+            .collect()
+    })
+}
+
+fn parse_table(text: &str) -> Vec<Vec<String>> {
+    text.lines()
+        .filter(|l| !l.trim().is_empty() && !l.starts_with('#'))
+        .map(|l| l.split('\t').map(|c| c.trim().to_owned()).collect())
+        .collect()
+}
+
+/// Words English uses between a verb's objects; a schema name's other words that are among these
+/// are placed between the arguments.
+const PREPOSITIONS: &[&str] = &[
+    "in", "into", "on", "onto", "from", "to", "with", "at", "out", "of", "off", "under", "over", "inside", "up",
+    "down",
+];
+
+/// Names the symbols of one scene.
+#[derive(Debug, Clone, Copy)]
+pub struct Namer<'a> {
+    scene: &'a Scene,
+    use_dictionary: bool,
+}
+
+impl<'a> Namer<'a> {
+    /// `use_dictionary: false` is experiment B2's ablation: uncommon symbols stay as they are.
+    pub fn new(scene: &'a Scene, use_dictionary: bool) -> Self {
+        Namer { scene, use_dictionary }
+    }
+
+    /// A class as a noun phrase without article: `mug_green` -> "green mug".
+    pub fn class(&self, class: &str) -> String {
+        if self.use_dictionary {
+            if let Some(plain) = self.scene.dictionary.get(class) {
+                return plain.clone();
+            }
+        }
+        let words = lexical::tokens(class);
+        let lexicon = Lexicon::embedded();
+        if !words.is_empty() && words.iter().all(|w| lexicon.is_known_word(w)) {
+            return modifiers_first(&words, lexicon);
+        }
+        if let Some(description) = self.scene.class(class).and_then(|c| c.description.as_deref()) {
+            if !description.trim().is_empty() {
+                return description.trim().to_owned();
+            }
+        }
+        if words.is_empty() { class.to_owned() } else { words.join(" ") }
+    }
+
+    /// An object of the world (an instance or a constant) with its article: "the green mug".
+    pub fn object(&self, id: &str) -> String {
+        match self.scene.instance(id) {
+            Some(instance) => format!("the {}", self.class(&instance.class)),
+            None => {
+                let words = lexical::tokens(id);
+                if words.is_empty() {
+                    format!("the {id}")
+                } else {
+                    format!("the {}", modifiers_first(&words, Lexicon::embedded()))
+                }
+            }
+        }
+    }
+
+    /// A predicate or action symbol in words, through the dictionary when it has the symbol.
+    pub fn symbol_words(&self, symbol: &str) -> String {
+        if self.use_dictionary {
+            if let Some(plain) = self.scene.dictionary.get(symbol) {
+                return plain.clone();
+            }
+        }
+        lexical::tokens(symbol).join(" ")
+    }
+
+    /// The verb of an action schema: `pour_from` -> "pour".
+    pub fn verb(&self, schema: &str) -> String {
+        if let Some(phrase) = action_templates().get(schema) {
+            return phrase.split_whitespace().take_while(|w| !w.starts_with('{')).collect::<Vec<_>>().join(" ");
+        }
+        lexical::tokens(schema).first().cloned().unwrap_or_else(|| schema.to_owned())
+    }
+
+    /// A ground action in words: `(pour_from thermos$3 mug_green$2)` -> "pour from the thermos
+    /// into the green mug".
+    pub fn action(&self, schema: &str, args: &[&str]) -> String {
+        let names: Vec<String> = args.iter().map(|a| self.object(a)).collect();
+        if let Some(template) = action_templates().get(schema) {
+            return fill(template, &names);
+        }
+        let words = lexical::tokens(schema);
+        let Some((verb, rest)) = words.split_first() else { return schema.to_owned() };
+        let mut phrase = vec![verb.clone()];
+        let mut names = names.into_iter();
+        if let Some(first) = names.next() {
+            // Words of the name that are not prepositions are its object: open_door -> "open door".
+            let (preps, nouns): (Vec<&String>, Vec<&String>) = rest.iter().partition(|w| PREPOSITIONS.contains(&w.as_str()));
+            phrase.extend(nouns.into_iter().cloned());
+            phrase.push(first);
+            for (i, name) in names.enumerate() {
+                if let Some(prep) = preps.get(i) {
+                    phrase.push((*prep).clone());
+                } else if i == 0 {
+                    phrase.push("with".to_owned());
+                }
+                phrase.push(name);
+            }
+        } else {
+            phrase.extend(rest.iter().cloned());
+        }
+        phrase.join(" ")
+    }
+
+    /// A ground literal as a clause: `(grasped thermos$3)` true -> "the thermos is grasped",
+    /// false -> "the thermos is not grasped yet".
+    pub fn literal(&self, atom: &Atom, truth: bool) -> String {
+        let names: Vec<String> = atom.args.iter().map(|a| self.object(a)).collect();
+        if let Some((positive, negative)) = predicate_templates().get(&atom.predicate) {
+            return fill(if truth { positive } else { negative }, &names);
+        }
+        let words = self.symbol_words(&atom.predicate);
+        let words = words.strip_prefix("is ").unwrap_or(&words).to_owned();
+        let not = if truth { "" } else { "not " };
+        match names.as_slice() {
+            [] => {
+                if truth {
+                    format!("{words} holds")
+                } else {
+                    format!("{words} does not hold")
+                }
+            }
+            [subject] => format!("{subject} is {not}{words}"),
+            [subject, rest @ ..] => format!("{subject} is {not}{words} {}", rest.join(" and ")),
+        }
+    }
+}
+
+fn fill(template: &str, names: &[String]) -> String {
+    let mut out = template.to_owned();
+    for (i, name) in names.iter().enumerate() {
+        out = out.replace(&format!("{{{i}}}"), name);
+    }
+    out
+}
+
+/// "mug green" -> "green mug": modifiers move before the other words, keeping their order.
+fn modifiers_first(words: &[String], lexicon: &Lexicon) -> String {
+    let (modifiers, rest): (Vec<&String>, Vec<&String>) = words.iter().partition(|w| lexicon.is_modifier(w));
+    modifiers.into_iter().chain(rest).cloned().collect::<Vec<_>>().join(" ")
+}
+
+/// Joins clauses as English does: "a", "a and b", "a, b and c".
+pub fn join_and(parts: &[String]) -> String {
+    match parts {
+        [] => String::new(),
+        [one] => one.clone(),
+        [init @ .., last] => format!("{} and {last}", init.join(", ")),
+    }
+}
+
+/// Capitalises the first letter of a sentence.
+pub fn capitalise(sentence: &str) -> String {
+    let mut chars = sentence.chars();
+    match chars.next() {
+        Some(first) => first.to_uppercase().chain(chars).collect(),
+        None => String::new(),
+    }
+}

@@ -17,7 +17,20 @@ impl Lexicon {
     pub fn is_modifier(&self, _word: &str) -> bool {
         false
     }
+
+    /// Whether `word` is an English word of the lexicon.
+    pub fn is_known_word(&self, _word: &str) -> bool {
+        true
+    }
 }
+
+/// The words of a robot symbol, lower case, without the `$n` instance suffix.
+pub fn tokens(symbol: &str) -> Vec<String> {
+    let base = symbol.split('$').next().unwrap_or(symbol);
+    base.split(|c: char| !c.is_alphanumeric()).filter(|t| !t.is_empty()).map(str::to_lowercase).collect()
+}
+
+
 
 /// The embedded oracle.
 #[derive(Debug, Default)]

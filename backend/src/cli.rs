@@ -1,0 +1,248 @@
+//! Command-line parsing and the subcommands.
+
+use crate::files::{read_scene, read_text};
+use anyhow::{Context, Result, anyhow};
+use clap::{Args, Parser, Subcommand, ValueEnum};
+use reconcile_core::explain::{ExplainOptions, explain};
+use reconcile_core::graph::Grounder;
+use reconcile_core::lexical::LexicalOracle;
+use reconcile_core::oracle::{Candidate, Choice, MatchKind, Oracle, OracleError, QueryParts};
+use reconcile_core::pddl::{parse_domain, parse_problem};
+use reconcile_core::wire::{ActionsReport, Explanation};
+use std::io::Write;
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+#[derive(Debug, Parser)]
+#[command(name = "reconcile", version, about = "Explain why an assistive robot disagrees with you, and fix it.")]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Debug, Subcommand)]
+enum Command {
+    /// Explain why the robot does not offer what a query asks about.
+    Explain(ExplainArgs),
+    /// Print the action graph: available and blocked ground actions.
+    Actions(ActionsArgs),
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+enum Format {
+    /// Plain English for a person.
+    Text,
+    /// One JSON object on stdout.
+    Json,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+enum OracleKind {
+    /// The embedded matcher (offline).
+    Lexical,
+    /// A language model over the OpenAI chat-completions protocol (`RECONCILE_LLM_URL`).
+    Llm,
+}
+
+#[derive(Debug, Args)]
+struct Common {
+    /// Output format.
+    #[arg(long, value_enum, default_value_t = Format::Text)]
+    format: Format,
+}
+
+#[derive(Debug, Args)]
+struct ExplainArgs {
+    /// The scene file (`reconcile-scene/1`).
+    #[arg(long)]
+    scene: PathBuf,
+    /// The person's question, in plain words.
+    #[arg(long)]
+    query: String,
+    /// The semantic matcher: `llm` when RECONCILE_LLM_URL is set, else `lexical`.
+    #[arg(long, value_enum)]
+    oracle: Option<OracleKind>,
+    /// Do not use the scene's dictionary of uncommon symbols (experiment B2's ablation).
+    #[arg(long)]
+    no_dictionary: bool,
+    #[command(flatten)]
+    common: Common,
+}
+
+#[derive(Debug, Args)]
+struct ActionsArgs {
+    /// The scene file (`reconcile-scene/1`).
+    #[arg(long, conflicts_with_all = ["domain", "problem"], required_unless_present = "domain")]
+    scene: Option<PathBuf>,
+    /// A standard PDDL domain file (with --problem).
+    #[arg(long, requires = "problem")]
+    domain: Option<PathBuf>,
+    /// A standard PDDL problem file: its objects and :init are the world model.
+    #[arg(long, requires = "domain")]
+    problem: Option<PathBuf>,
+    /// Print only the available actions.
+    #[arg(long)]
+    available_only: bool,
+    #[command(flatten)]
+    common: Common,
+}
+
+/// Runs the tool; bad input is reported on stderr with exit code 2.
+pub fn main() -> ExitCode {
+    let cli = match Cli::try_parse() {
+        Ok(cli) => cli,
+        Err(e) => {
+            // clap prints help and version to stdout with success, and usage errors with code 2.
+            let _ = e.print();
+            return ExitCode::from(if e.use_stderr() { 2 } else { 0 });
+        }
+    };
+    let result = match cli.command {
+        Command::Explain(args) => run_explain(args),
+        Command::Actions(args) => run_actions(args),
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("reconcile: {e:#}");
+            ExitCode::from(2)
+        }
+    }
+}
+
+fn print_json<T: serde::Serialize>(value: &T) -> Result<()> {
+    let mut out = std::io::stdout().lock();
+    serde_json::to_writer_pretty(&mut out, value)?;
+    writeln!(out)?;
+    Ok(())
+}
+
+/// The oracle to use, from `--oracle` and the environment (CONTRACT section 4).
+fn choose_oracle(requested: Option<OracleKind>) -> Box<dyn Oracle> {
+    let configured = std::env::var("RECONCILE_LLM_URL").ok().filter(|u| !u.trim().is_empty());
+    let kind = requested.unwrap_or(if configured.is_some() { OracleKind::Llm } else { OracleKind::Lexical });
+    match kind {
+        OracleKind::Lexical => Box::new(LexicalOracle::new()),
+        OracleKind::Llm => Box::new(MissingLlm { url: configured }),
+    }
+}
+
+/// Stands in for the language-model oracle in this version: every call fails, so the pipeline
+/// answers from the embedded oracle and reports `degraded: true` with the reason.
+#[derive(Debug)]
+struct MissingLlm {
+    url: Option<String>,
+}
+
+impl MissingLlm {
+    fn reason(&self) -> OracleError {
+        OracleError::Unavailable(match &self.url {
+            Some(url) => format!("this build has no language-model client yet (RECONCILE_LLM_URL={url})"),
+            None => "RECONCILE_LLM_URL is not set".into(),
+        })
+    }
+}
+
+impl Oracle for MissingLlm {
+    fn name(&self) -> &str {
+        "llm"
+    }
+
+    fn read_query(&mut self, _query: &str) -> Result<QueryParts, OracleError> {
+        Err(self.reason())
+    }
+
+    fn choose(&mut self, _kind: MatchKind, _phrase: &str, _candidates: &[Candidate]) -> Result<Choice, OracleError> {
+        Err(self.reason())
+    }
+}
+
+fn run_explain(args: ExplainArgs) -> Result<()> {
+    let scene = read_scene(&args.scene)?;
+    let mut oracle = choose_oracle(args.oracle);
+    let options = ExplainOptions { use_dictionary: !args.no_dictionary, ..ExplainOptions::default() };
+    let explanation = explain(&scene, &args.query, oracle.as_mut(), options).map_err(|e| anyhow!("{e}"))?;
+    match args.common.format {
+        Format::Json => print_json(&explanation),
+        Format::Text => print_explanation(&explanation),
+    }
+}
+
+fn print_explanation(e: &Explanation) -> Result<()> {
+    let mut out = std::io::stdout().lock();
+    writeln!(out, "{}", e.explanation)?;
+    let kind = match e.divergence.map(|d| d.code()) {
+        Some("D_GO") => "D_GO: the object is unknown to me",
+        Some("D_SO") => "D_SO: I know the object but have not seen one",
+        Some("D_GA") => "D_GA: I am not trained for this action here",
+        Some("D_SA") => "D_SA: the action is blocked by unmet preconditions",
+        Some("FD") => "FD: no divergence, the action is available",
+        _ => "a question back to you",
+    };
+    writeln!(out, "\n  divergence: {kind}")?;
+    if let Some(a) = &e.blocked_action {
+        writeln!(out, "  blocked:    {a}, needs {}", e.unmet_preconditions.join(" "))?;
+    }
+    if let Some(a) = &e.available_action {
+        writeln!(out, "  available:  {a}")?;
+    }
+    if !e.enabling_actions.is_empty() {
+        writeln!(out, "  enabled by: {}", e.enabling_actions.join(", then "))?;
+    }
+    if !e.candidates.is_empty() {
+        writeln!(out, "  candidates: {}", e.candidates.join(", "))?;
+    }
+    if e.degraded {
+        writeln!(out, "  (answered by the {} oracle: {})", e.oracle, e.degraded_reason.as_deref().unwrap_or("the configured oracle failed"))?;
+    }
+    Ok(())
+}
+
+fn run_actions(args: ActionsArgs) -> Result<()> {
+    let (grounder, state) = match (&args.scene, &args.domain, &args.problem) {
+        (Some(scene), _, _) => {
+            let scene = read_scene(scene)?;
+            (scene.grounder, scene.state)
+        }
+        (None, Some(domain_path), Some(problem_path)) => {
+            let domain = parse_domain(&read_text(domain_path)?)
+                .map_err(|e| anyhow!("{}: {e}", domain_path.display()))?;
+            let problem = parse_problem(&read_text(problem_path)?)
+                .map_err(|e| anyhow!("{}: {e}", problem_path.display()))?;
+            let objects: Vec<(&str, &str)> = problem
+                .objects
+                .iter()
+                .map(|o| (o.name.as_str(), o.types.first().map_or("object", String::as_str)))
+                .collect();
+            let grounder = Grounder::new(&domain, objects).with_context(|| format!("{}", problem_path.display()))?;
+            let state = grounder
+                .state(&problem.init)
+                .with_context(|| format!("{}: in :init", problem_path.display()))?;
+            (grounder, state)
+        }
+        _ => return Err(anyhow!("give --scene FILE, or --domain FILE and --problem FILE")),
+    };
+    let report = if args.available_only {
+        ActionsReport { available: grounder.available_actions(&state), blocked: None }
+    } else {
+        let graph = grounder.full_graph(&state);
+        ActionsReport { available: graph.available, blocked: Some(graph.blocked.into_iter().collect()) }
+    };
+    match args.common.format {
+        Format::Json => print_json(&report),
+        Format::Text => {
+            let mut out = std::io::stdout().lock();
+            writeln!(out, "Available now ({}):", report.available.len())?;
+            for a in &report.available {
+                writeln!(out, "  {a}")?;
+            }
+            if let Some(blocked) = &report.blocked {
+                writeln!(out, "Blocked ({}):", blocked.len())?;
+                for (a, unmet) in blocked {
+                    writeln!(out, "  {a}  needs {}", unmet.join(" "))?;
+                }
+            }
+            Ok(())
+        }
+    }
+}

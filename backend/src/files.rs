@@ -1,0 +1,31 @@
+//! Reading scene, domain and problem files for the core, which does no I/O itself.
+
+use anyhow::{Context, Result, bail};
+use reconcile_core::scene::{Scene, load_scene};
+use std::path::{Path, PathBuf};
+
+/// Files larger than this are refused before they are read: no scene needs more.
+pub const MAX_FILE_BYTES: u64 = 64 * 1024 * 1024;
+
+/// Reads a text file, refusing what is too large or not UTF-8, with the path in the message.
+pub fn read_text(path: &Path) -> Result<String> {
+    let metadata = std::fs::metadata(path).with_context(|| format!("cannot read `{}`", path.display()))?;
+    if metadata.is_dir() {
+        bail!("`{}` is a directory, not a file", path.display());
+    }
+    if metadata.len() > MAX_FILE_BYTES {
+        bail!("`{}` is {} bytes; at most {MAX_FILE_BYTES} are read", path.display(), metadata.len());
+    }
+    let bytes = std::fs::read(path).with_context(|| format!("cannot read `{}`", path.display()))?;
+    String::from_utf8(bytes).map_err(|_| anyhow::anyhow!("`{}` is not UTF-8 text", path.display()))
+}
+
+/// Loads a scene file; the files it names are read relative to its folder.
+pub fn read_scene(path: &Path) -> Result<Scene> {
+    let text = read_text(path)?;
+    let folder: PathBuf = path.parent().map(Path::to_path_buf).unwrap_or_default();
+    let mut read_relative = |name: &str| -> Result<String, String> {
+        read_text(&folder.join(name)).map_err(|e| format!("{e:#}"))
+    };
+    Ok(load_scene(&path.display().to_string(), &text, &mut read_relative)?)
+}
