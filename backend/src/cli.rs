@@ -209,12 +209,8 @@ fn run_actions(args: ActionsArgs) -> Result<()> {
                 .map_err(|e| anyhow!("{}: {e}", domain_path.display()))?;
             let problem = parse_problem(&read_text(problem_path)?)
                 .map_err(|e| anyhow!("{}: {e}", problem_path.display()))?;
-            let objects: Vec<(&str, &str)> = problem
-                .objects
-                .iter()
-                .map(|o| (o.name.as_str(), o.types.first().map_or("object", String::as_str)))
-                .collect();
-            let grounder = Grounder::new(&domain, objects).with_context(|| format!("{}", problem_path.display()))?;
+            let grounder = Grounder::with_typed_objects(&domain, &problem.objects)
+                .with_context(|| format!("{}", problem_path.display()))?;
             let state = grounder
                 .state(&problem.init)
                 .with_context(|| format!("{}: in :init", problem_path.display()))?;

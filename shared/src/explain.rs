@@ -352,7 +352,7 @@ impl<'a> Pipeline<'a> {
             })
             .filter(|i| !i.is_empty())
             .collect();
-        let searches: Vec<(usize, Vec<Option<ObjectId>>)> = schemas
+        let mut searches: Vec<(usize, Vec<Option<ObjectId>>)> = schemas
             .iter()
             .flat_map(|&schema| {
                 self.fixings(schema, primary.is_some(), primary_instances.as_deref().unwrap_or(&[]), &secondary)
@@ -360,6 +360,11 @@ impl<'a> Pipeline<'a> {
                     .map(move |fixed| (schema, fixed))
             })
             .collect();
+        // Only the groundings that involve as many of the named objects as any does: "put the
+        // mug in the microwave" is about the microwave, not about putting the mug on a table.
+        let coverage = |fixed: &[Option<ObjectId>]| fixed.iter().filter(|f| f.is_some()).count();
+        let most = searches.iter().map(|(_, f)| coverage(f)).max().unwrap_or(0);
+        searches.retain(|(_, f)| coverage(f) == most);
 
         // Step 2: the available actions.
         let grounder = &self.scene.grounder;

@@ -176,6 +176,18 @@ impl Grounder {
         domain: &Domain,
         objects: impl IntoIterator<Item = (&'a str, &'a str)>,
     ) -> Result<Grounder, GroundError> {
+        let typed: Vec<(String, Vec<String>)> =
+            objects.into_iter().map(|(n, t)| (n.to_lowercase(), vec![t.to_lowercase()])).collect();
+        Self::compile(domain, typed)
+    }
+
+    /// Like [`Grounder::new`] for objects that may have several types, as a problem file's
+    /// `(either a b)` declares.
+    pub fn with_typed_objects(domain: &Domain, objects: &[TypedName]) -> Result<Grounder, GroundError> {
+        Self::compile(domain, objects.iter().map(|o| (o.name.to_lowercase(), o.types.clone())).collect())
+    }
+
+    fn compile(domain: &Domain, objects: Vec<(String, Vec<String>)>) -> Result<Grounder, GroundError> {
         let mut type_ids: HashMap<String, u32> = HashMap::new();
         let mut type_names = Vec::new();
         let mut intern_type = |name: &str, type_ids: &mut HashMap<String, u32>| -> u32 {
@@ -213,7 +225,7 @@ impl Grounder {
             .iter()
             .map(|c| (c.name.clone(), c.types.clone()))
             .collect();
-        declared.extend(objects.into_iter().map(|(n, t)| (n.to_lowercase(), vec![t.to_lowercase()])));
+        declared.extend(objects);
         for (name, types) in declared {
             if grounder.object_ids.contains_key(&name) {
                 return Err(GroundError::DuplicateObject(name));

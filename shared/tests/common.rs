@@ -1,0 +1,24 @@
+//! Helpers shared by the core's integration tests: loading scenes and fixtures from `assets/`.
+#![allow(dead_code)]
+
+use reconcile_core::scene::{Scene, SceneError, load_scene};
+use std::path::{Path, PathBuf};
+
+/// The workspace's `assets/` folder.
+pub fn assets() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../assets")
+}
+
+/// Loads a scene from text, reading named files relative to `folder`.
+pub fn scene_from(name: &str, text: &str, folder: &Path) -> Result<Scene, SceneError> {
+    let mut read = |file: &str| std::fs::read_to_string(folder.join(file)).map_err(|e| e.to_string());
+    load_scene(name, text, &mut read)
+}
+
+/// Loads `assets/scenes/<name>.json`.
+pub fn scene(name: &str) -> Scene {
+    let folder = assets().join("scenes");
+    let path = folder.join(format!("{name}.json"));
+    let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    scene_from(&format!("{name}.json"), &text, &folder).unwrap_or_else(|e| panic!("{e}"))
+}
