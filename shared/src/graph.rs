@@ -622,7 +622,8 @@ impl Grounder {
     /// The grounding of `schema` with the fewest unmet preconditions among those with
     /// `fixed[i]` in parameter `i` where given, and at most `budget` unmet; `None` if there is
     /// none (no objects of a parameter's type, or every grounding needs more).
-    /// Ties go to the first grounding in object order.
+    /// Among equally good groundings, the first found wins: values the state supports most
+    /// first, then object order.
     pub fn best(&self, state: &State, schema: usize, fixed: &[Option<ObjectId>], budget: usize) -> Option<Assessment> {
         let s = &self.schemas[schema];
         let arity = s.params.len();
@@ -1004,22 +1005,32 @@ impl Search<'_> {
             .filter(|&c| matches!(&self.schema.conjuncts[c], Cond::Atom(_, args) if args.iter().any(|a| matches!(a, T::Var(v) if *v == param))))
             .collect();
         let alternatives = &self.schema.params[param];
-        let mut supported: Vec<ObjectId> = Vec::new();
+        // How many support conjuncts each supported value makes true; a value that makes k of
+        // them true leaves at least `support.len() - k` unmet.
+        let mut support_counts: HashMap<ObjectId, usize> = HashMap::new();
         for &c in &support {
             let Cond::Atom(p, args) = &self.schema.conjuncts[c] else { continue };
-            for value in self.supporting_values(*p, args, param) {
-                if self.grounder.fits(value, alternatives) && !supported.contains(&value) {
-                    supported.push(value);
+            let mut values = self.supporting_values(*p, args, param);
+            values.sort_unstable();
+            values.dedup();
+            for value in values {
+                if self.grounder.fits(value, alternatives) {
+                    *support_counts.entry(value).or_default() += 1;
                 }
             }
         }
-        supported.sort_unstable();
-        for &value in &supported {
-            if count >= self.bound {
-                return;
+        let mut ranked: Vec<(ObjectId, usize)> = support_counts.into_iter().collect();
+        // Most support first, then object order, for determinism.
+        ranked.sort_unstable_by(|a, b| b.1.cmp(&a.1).then(a.0.cmp(&b.0)));
+        for &(value, supported_by) in &ranked {
+            if count + (support.len() - supported_by) >= self.bound {
+                // Sorted by support: no later value can do better.
+                break;
             }
             self.try_value(depth, param, value, count, due);
         }
+        let mut supported: Vec<ObjectId> = ranked.iter().map(|(v, _)| *v).collect();
+        supported.sort_unstable();
         // Unsupported values: each leaves every support conjunct unmet.
         let floor = count + support.len();
         if floor >= self.bound {

@@ -14,4 +14,5 @@ pub mod pddl;
 pub mod plan;
 pub mod scene;
 pub mod sexpr;
+pub mod synth;
 pub mod wire;

@@ -10,7 +10,7 @@ use crate::pddl::{self, Atom, Domain};
 use crate::sexpr::parse_atom;
 use serde::{Deserialize, Serialize};
 use serde_json::Value;
-use std::collections::{BTreeMap, HashSet};
+use std::collections::{BTreeMap, HashMap, HashSet};
 use std::fmt;
 
 /// The only format this version reads and writes.
@@ -184,6 +184,8 @@ pub struct Scene {
     pub state: State,
     /// The twin's ground truth; its atoms were checked against the domain and the truth's ids.
     pub twin: Option<TwinFile>,
+    /// For each class, the indices of its instances in `instances`.
+    by_class: HashMap<String, Vec<usize>>,
 }
 
 impl Scene {
@@ -194,12 +196,15 @@ impl Scene {
 
     /// The instance of that id.
     pub fn instance(&self, id: &str) -> Option<&Instance> {
-        self.instances.iter().find(|i| i.id == id)
+        let object = self.grounder.object(id)? as usize;
+        // Constants come first among the grounder's objects, then the instances in order.
+        let index = object.checked_sub(self.domain.constants.len())?;
+        self.instances.get(index).filter(|i| i.id == id)
     }
 
     /// The instances of a class, in world-model order.
-    pub fn instances_of<'a>(&'a self, class: &'a str) -> impl Iterator<Item = &'a Instance> + 'a {
-        self.instances.iter().filter(move |i| i.class == class)
+    pub fn instances_of<'a>(&'a self, class: &str) -> impl Iterator<Item = &'a Instance> + 'a {
+        self.by_class.get(class).into_iter().flatten().map(|&i| &self.instances[i])
     }
 }
 
@@ -309,6 +314,10 @@ pub fn build_scene(
         validate_twin(twin, &domain, &classes, &instances).map_err(|(p, r)| error(&p, r))?;
     }
 
+    let mut by_class: HashMap<String, Vec<usize>> = HashMap::new();
+    for (i, instance) in instances.iter().enumerate() {
+        by_class.entry(instance.class.clone()).or_default().push(i);
+    }
     let dictionary = file.dictionary.iter().map(|(k, v)| (k.trim().to_lowercase(), v.trim().to_owned())).collect();
     Ok(Scene {
         file_name: file_name.to_owned(),
@@ -322,6 +331,7 @@ pub fn build_scene(
         atoms,
         grounder,
         state,
+        by_class,
     })
 }
 

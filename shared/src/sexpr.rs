@@ -56,7 +56,7 @@ fn tokenize(text: &str) -> Result<Vec<String>, String> {
                     tokens.push(std::mem::take(&mut current));
                 }
             }
-            c if c.is_alphanumeric() || "_-$.#@:/".contains(c) => {
+            c if c.is_alphanumeric() || "_-$.#@:/?".contains(c) => {
                 current.extend(c.to_lowercase());
             }
             other => return Err(format!("unexpected character `{other}`")),

@@ -1,3 +1,174 @@
-//! Developer and CI entry point (in progress).
+//! Developer and CI entry point: `cargo xtask run | test | demo | lexicon | bench`.
+//!
+//! One place for what a newcomer and CI do, so the README's two commands stay true on a fresh
+//! machine: every step installs what it needs (a rustup target) and skips what is already there.
+
 mod lexicon;
-fn main() {}
+
+use anyhow::{Context, Result, bail};
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+fn main() -> Result<()> {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    match args.first().map(String::as_str) {
+        Some("run") | Some("demo") => demo(),
+        Some("test") => test(),
+        Some("lexicon") => lexicon::run(&args[1..]),
+        Some("bench") => bench(&args[1..]),
+        Some("tidy") => tidy(),
+        _ => {
+            eprintln!(
+                "usage: cargo xtask <command>\n\n\
+                 \x20 run       build everything and start the app on the embedded defaults\n\
+                 \x20 test      everything CI checks: fmt, clippy (native and wasm32), tests, the core's purity\n\
+                 \x20 bench     run the criterion benchmarks and print their medians\n\
+                 \x20 lexicon   regenerate assets/lexicon/ from WordNet (Debian's wordnet-base)\n\
+                 \x20 tidy      check that every Rust file starts with a //! line"
+            );
+            bail!("unknown or missing command")
+        }
+    }
+}
+
+/// The workspace root (xtask lives one level below it).
+fn root() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).parent().map(Path::to_path_buf).unwrap_or_default()
+}
+
+fn cargo() -> Command {
+    let mut command = Command::new(std::env::var("CARGO").unwrap_or_else(|_| "cargo".into()));
+    command.current_dir(root());
+    command
+}
+
+fn run(step: &str, command: &mut Command) -> Result<()> {
+    eprintln!("\n==> {step}");
+    let status = command.status().with_context(|| format!("cannot start `{step}`"))?;
+    if !status.success() {
+        bail!("`{step}` failed ({status})");
+    }
+    Ok(())
+}
+
+fn output(command: &mut Command) -> Result<String> {
+    let out = command.output().context("cannot start command")?;
+    if !out.status.success() {
+        bail!("command failed: {}", String::from_utf8_lossy(&out.stderr));
+    }
+    Ok(String::from_utf8_lossy(&out.stdout).into_owned())
+}
+
+const WASM: &str = "wasm32-unknown-unknown";
+const CORE: &str = "reconcile-core";
+/// Crates that do I/O or need an OS: the core must never pull them in for wasm32.
+const DENIED_IN_CORE: &[&str] = &["tokio", "axum", "reqwest", "rusqlite", "hyper", "mio", "sqlx", "socket2"];
+
+fn ensure_wasm_target() -> Result<()> {
+    let installed = output(Command::new("rustup").args(["target", "list", "--installed"])).unwrap_or_default();
+    if installed.lines().any(|l| l.trim() == WASM) {
+        return Ok(());
+    }
+    run("rustup target add wasm32-unknown-unknown", Command::new("rustup").args(["target", "add", WASM]))
+}
+
+fn test() -> Result<()> {
+    ensure_wasm_target()?;
+    tidy()?;
+    run("cargo fmt --check", cargo().args(["fmt", "--all", "--check"]))?;
+    run(
+        "cargo clippy (native)",
+        cargo().args(["clippy", "--workspace", "--all-targets", "--locked", "--", "-D", "warnings"]),
+    )?;
+    run(
+        "cargo clippy (core, wasm32)",
+        cargo().args(["clippy", "-p", CORE, "--target", WASM, "--locked", "--", "-D", "warnings"]),
+    )?;
+    check_core_purity()?;
+    run("cargo build (core, wasm32)", cargo().args(["build", "-p", CORE, "--target", WASM, "--release", "--locked"]))?;
+    run("cargo test", cargo().args(["test", "--workspace", "--locked"]))?;
+    eprintln!("\nAll checks passed.");
+    Ok(())
+}
+
+/// The core crate must stay free of I/O crates on wasm32 (HOUSE_STYLE: rerun's denied deps).
+fn check_core_purity() -> Result<()> {
+    eprintln!("\n==> cargo tree (core, wasm32): no I/O crates");
+    let tree = output(cargo().args(["tree", "-p", CORE, "--target", WASM, "-e", "normal", "--prefix", "none", "--locked"]))?;
+    let found: Vec<&str> = tree
+        .lines()
+        .filter_map(|l| l.split_whitespace().next())
+        .filter(|name| DENIED_IN_CORE.contains(name))
+        .collect();
+    if !found.is_empty() {
+        bail!("the core crate depends on I/O crates for wasm32: {}", found.join(", "));
+    }
+    eprintln!("ok: {} crates, none of {}", tree.lines().count(), DENIED_IN_CORE.join(", "));
+    Ok(())
+}
+
+/// Every Rust file starts with a `//!` line saying what it is for (rust-analyzer's tidy).
+fn tidy() -> Result<()> {
+    let mut missing = Vec::new();
+    for folder in ["shared", "backend", "xtask", "frontend", "e2e"] {
+        let mut stack = vec![root().join(folder)];
+        while let Some(dir) = stack.pop() {
+            let Ok(entries) = std::fs::read_dir(&dir) else { continue };
+            for entry in entries.flatten() {
+                let path = entry.path();
+                if path.is_dir() {
+                    if path.file_name().is_some_and(|n| n != "target") {
+                        stack.push(path);
+                    }
+                } else if path.extension().is_some_and(|e| e == "rs") {
+                    let text = std::fs::read_to_string(&path).unwrap_or_default();
+                    if !text.trim_start().starts_with("//!") {
+                        missing.push(path.strip_prefix(root()).unwrap_or(&path).display().to_string());
+                    }
+                }
+            }
+        }
+    }
+    if !missing.is_empty() {
+        bail!("these files do not start with a //! line: {}", missing.join(", "));
+    }
+    Ok(())
+}
+
+/// Until the web app exists, `run` shows the explanations of the kitchen scene in a terminal.
+fn demo() -> Result<()> {
+    run("cargo build --release", cargo().args(["build", "--release", "-p", "reconcile-backend"]))?;
+    let binary = root().join("target/release/reconcile");
+    let scene = root().join("assets/scenes/kitchen.json");
+    let queries = [
+        "Why can't you grasp the pineapple?",
+        "Why can you not grasp the purple mug?",
+        "Why can't you cut the apple?",
+        "Why can't you pour into the green mug?",
+        "Why can you not grasp the apple?",
+        "Hey robot, I cannot open the drawer, what is the issue?",
+        "Why won't you put the greenish cup in the microwave?",
+        "Why can't you open the kitchen cabinet?",
+    ];
+    println!("\nreconcile on the kitchen twin (embedded lexical matcher, offline)\n");
+    for query in queries {
+        println!("> {query}");
+        let status = Command::new(&binary)
+            .args(["explain", "--scene"])
+            .arg(&scene)
+            .args(["--oracle", "lexical", "--query", query])
+            .status()
+            .context("cannot start reconcile")?;
+        if !status.success() {
+            bail!("reconcile explain failed for {query:?}");
+        }
+        println!();
+    }
+    println!("Try your own: target/release/reconcile explain --scene assets/scenes/kitchen.json --query \"...\"");
+    Ok(())
+}
+
+/// Runs the criterion benchmarks (extra arguments go to criterion, e.g. a filter).
+fn bench(args: &[String]) -> Result<()> {
+    run("cargo bench", cargo().args(["bench", "-p", CORE, "--bench", "explain", "--"]).args(args))
+}
