@@ -193,7 +193,12 @@ fn print_explanation(e: &Explanation) -> Result<()> {
         writeln!(out, "  candidates: {}", e.candidates.join(", "))?;
     }
     if e.degraded {
-        writeln!(out, "  (answered by the {} oracle: {})", e.oracle, e.degraded_reason.as_deref().unwrap_or("the configured oracle failed"))?;
+        writeln!(
+            out,
+            "  (answered by the {} oracle: {})",
+            e.oracle,
+            e.degraded_reason.as_deref().unwrap_or("the configured oracle failed")
+        )?;
     }
     Ok(())
 }
@@ -205,15 +210,14 @@ fn run_actions(args: ActionsArgs) -> Result<()> {
             (scene.grounder, scene.state)
         }
         (None, Some(domain_path), Some(problem_path)) => {
-            let domain = parse_domain(&read_text(domain_path)?)
-                .map_err(|e| anyhow!("{}: {e}", domain_path.display()))?;
-            let problem = parse_problem(&read_text(problem_path)?)
-                .map_err(|e| anyhow!("{}: {e}", problem_path.display()))?;
+            let domain =
+                parse_domain(&read_text(domain_path)?).map_err(|e| anyhow!("{}: {e}", domain_path.display()))?;
+            let problem =
+                parse_problem(&read_text(problem_path)?).map_err(|e| anyhow!("{}: {e}", problem_path.display()))?;
             let grounder = Grounder::with_typed_objects(&domain, &problem.objects)
                 .with_context(|| format!("{}", problem_path.display()))?;
-            let state = grounder
-                .state(&problem.init)
-                .with_context(|| format!("{}: in :init", problem_path.display()))?;
+            let state =
+                grounder.state(&problem.init).with_context(|| format!("{}: in :init", problem_path.display()))?;
             (grounder, state)
         }
         _ => return Err(anyhow!("give --scene FILE, or --domain FILE and --problem FILE")),

@@ -24,8 +24,7 @@ pub fn read_text(path: &Path) -> Result<String> {
 pub fn read_scene(path: &Path) -> Result<Scene> {
     let text = read_text(path)?;
     let folder: PathBuf = path.parent().map(Path::to_path_buf).unwrap_or_default();
-    let mut read_relative = |name: &str| -> Result<String, String> {
-        read_text(&folder.join(name)).map_err(|e| format!("{e:#}"))
-    };
+    let mut read_relative =
+        |name: &str| -> Result<String, String> { read_text(&folder.join(name)).map_err(|e| format!("{e:#}")) };
     Ok(load_scene(&path.display().to_string(), &text, &mut read_relative)?)
 }

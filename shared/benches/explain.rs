@@ -51,9 +51,7 @@ fn full_graph(c: &mut Criterion) {
 fn loading(c: &mut Criterion) {
     let mut group = c.benchmark_group("load_scene");
     for size in [200, 2000] {
-        group.bench_with_input(BenchmarkId::from_parameter(size), &size, |b, &size| {
-            b.iter(|| black_box(world(size)))
-        });
+        group.bench_with_input(BenchmarkId::from_parameter(size), &size, |b, &size| b.iter(|| black_box(world(size))));
     }
     group.finish();
 }

@@ -62,7 +62,12 @@ pub fn check_query(query: &str) -> Result<(), QueryError> {
 
 /// Explains why the robot does not offer what the query asks about. When `oracle` fails, the
 /// embedded lexical oracle answers and the result is marked `degraded`.
-pub fn explain(scene: &Scene, query: &str, oracle: &mut dyn Oracle, options: ExplainOptions) -> Result<Explanation, QueryError> {
+pub fn explain(
+    scene: &Scene,
+    query: &str,
+    oracle: &mut dyn Oracle,
+    options: ExplainOptions,
+) -> Result<Explanation, QueryError> {
     check_query(query)?;
     match Pipeline::new(scene, oracle, options).run(query) {
         Ok(explanation) => Ok(explanation),
@@ -106,7 +111,10 @@ enum Class {
     Known(String),
     Unknown,
     /// Several classes fit equally well and none (or several) of them has an instance.
-    Ambiguous { classes: Vec<String>, observed: bool },
+    Ambiguous {
+        classes: Vec<String>,
+        observed: bool,
+    },
 }
 
 struct Object {
@@ -185,10 +193,10 @@ impl<'a> Pipeline<'a> {
             .iter()
             .map(|c| {
                 let mut candidate = Candidate::new(&c.class);
-                if self.options.use_dictionary {
-                    if let Some(plain) = self.scene.dictionary.get(&c.class) {
-                        candidate = candidate.described(plain);
-                    }
+                if self.options.use_dictionary
+                    && let Some(plain) = self.scene.dictionary.get(&c.class)
+                {
+                    candidate = candidate.described(plain);
                 }
                 if let Some(d) = &c.description {
                     candidate = candidate.described(d);
@@ -208,10 +216,10 @@ impl<'a> Pipeline<'a> {
             .iter()
             .map(|a| {
                 let mut candidate = Candidate::new(&a.name);
-                if self.options.use_dictionary {
-                    if let Some(plain) = self.scene.dictionary.get(&a.name) {
-                        candidate = candidate.described(plain);
-                    }
+                if self.options.use_dictionary
+                    && let Some(plain) = self.scene.dictionary.get(&a.name)
+                {
+                    candidate = candidate.described(plain);
                 }
                 candidate
             })
@@ -322,7 +330,8 @@ impl<'a> Pipeline<'a> {
             .into_iter()
             .filter_map(|i| self.scene.grounder.schema(&action_candidates[i].symbol))
             .collect();
-        let schema_names: Vec<String> = schemas.iter().map(|&s| self.scene.grounder.schema_name(s).to_owned()).collect();
+        let schema_names: Vec<String> =
+            schemas.iter().map(|&s| self.scene.grounder.schema_name(s).to_owned()).collect();
         self.note(
             2,
             "action_graph",
@@ -443,7 +452,11 @@ impl<'a> Pipeline<'a> {
                     let predicates = grounder
                         .unmet_conditions(a)
                         .into_iter()
-                        .map(|u| u.literal.map_or(u.text, |(atom, positive)| format!("{}{}", if positive { "" } else { "not " }, atom.predicate)))
+                        .map(|u| {
+                            u.literal.map_or(u.text, |(atom, positive)| {
+                                format!("{}{}", if positive { "" } else { "not " }, atom.predicate)
+                            })
+                        })
                         .collect();
                     reasons.push((instance, predicates));
                 }
@@ -463,7 +476,11 @@ impl<'a> Pipeline<'a> {
 
         let rendered = grounder.render_action(&best.action);
         let unmet = grounder.unmet_conditions(&best);
-        self.note(4, "action_graph.blocked", format!("{rendered} is blocked by {}", unmet.iter().map(|u| u.text.as_str()).collect::<Vec<_>>().join(" ")));
+        self.note(
+            4,
+            "action_graph.blocked",
+            format!("{rendered} is blocked by {}", unmet.iter().map(|u| u.text.as_str()).collect::<Vec<_>>().join(" ")),
+        );
         out.divergence = Some(Divergence::SpecificAction);
         out.action = Some(grounder.schema_name(best.action.schema).to_owned());
         out.object_instance = self.primary_instance(&best.action, primary_instances.as_deref());
@@ -477,20 +494,21 @@ impl<'a> Pipeline<'a> {
                 None => format!("the condition {} does not hold", u.text),
             })
             .collect();
-        let mut explanation = format!("I can't {} because I believe {}.", self.say_action(&best.action), join_and(&reasons));
+        let mut explanation =
+            format!("I can't {} because I believe {}.", self.say_action(&best.action), join_and(&reasons));
         if changes_nothing(grounder, state, &best.action) {
             explanation.push_str(" So there is nothing to do: it is already done as far as I know.");
             self.note(4, "action_graph.blocked", "the action would change nothing".into());
-        } else if let Some(plan) = enabling_actions(grounder, state, &best.action, self.options.max_enabling_steps) {
-            if !plan.is_empty() {
-                let steps: Vec<String> = plan.iter().map(|a| self.say_action(a)).collect();
-                explanation.push_str(&match steps.as_slice() {
-                    [one] => format!(" I could {one} first."),
-                    _ => format!(" I could first {}, and then do it.", steps.join(", then ")),
-                });
-                out.enabling_actions = plan.iter().map(|a| grounder.render_action(a)).collect();
-                self.note(4, "action_graph.blocked", format!("enabled by {}", out.enabling_actions.join(" ")));
-            }
+        } else if let Some(plan) = enabling_actions(grounder, state, &best.action, self.options.max_enabling_steps)
+            && !plan.is_empty()
+        {
+            let steps: Vec<String> = plan.iter().map(|a| self.say_action(a)).collect();
+            explanation.push_str(&match steps.as_slice() {
+                [one] => format!(" I could {one} first."),
+                _ => format!(" I could first {}, and then do it.", steps.join(", then ")),
+            });
+            out.enabling_actions = plan.iter().map(|a| grounder.render_action(a)).collect();
+            self.note(4, "action_graph.blocked", format!("enabled by {}", out.enabling_actions.join(" ")));
         }
         out.explanation = explanation;
         Ok(self.finish(out))
@@ -498,7 +516,13 @@ impl<'a> Pipeline<'a> {
 
     /// Parameter bindings to search for one schema: each primary instance in each position it
     /// fits, with the other phrases' instances in other positions where they fit.
-    fn fixings(&self, schema: usize, has_object: bool, primary: &[ObjectId], secondary: &[Vec<ObjectId>]) -> Vec<Vec<Option<ObjectId>>> {
+    fn fixings(
+        &self,
+        schema: usize,
+        has_object: bool,
+        primary: &[ObjectId],
+        secondary: &[Vec<ObjectId>],
+    ) -> Vec<Vec<Option<ObjectId>>> {
         let grounder = &self.scene.grounder;
         let arity = self.scene.domain.action(grounder.schema_name(schema)).map_or(0, |a| a.parameters.len());
         if !has_object {
@@ -546,7 +570,13 @@ impl<'a> Pipeline<'a> {
     }
 
     /// `D_GA`: neither available nor blocked.
-    fn not_trained(&mut self, mut out: Explanation, schemas: &[usize], phrase: &str, primary: Option<&[ObjectId]>) -> Explanation {
+    fn not_trained(
+        &mut self,
+        mut out: Explanation,
+        schemas: &[usize],
+        phrase: &str,
+        primary: Option<&[ObjectId]>,
+    ) -> Explanation {
         out.divergence = Some(Divergence::GeneralAction);
         let object = primary.and_then(|p| p.first()).map(|&o| self.scene.grounder.object_name(o).to_owned());
         out.object_instance = object.clone();
@@ -595,7 +625,9 @@ impl<'a> Pipeline<'a> {
                 join_or(&offers.iter().filter_map(|o| self.say_rendered(o)).collect::<Vec<_>>())
             ),
             (Some(c), true) => format!("What would you like me to do with the {}?", self.namer.class(c)),
-            (None, _) => "What would you like me to do? Please name the action, for example \"grasp the apple\".".to_owned(),
+            (None, _) => {
+                "What would you like me to do? Please name the action, for example \"grasp the apple\".".to_owned()
+            }
         };
         out.candidates = offers;
         self.note(0, "query", "the query names no action: asking".into());
@@ -633,7 +665,11 @@ fn join_or(parts: &[String]) -> String {
 }
 
 fn plural(noun_phrase: &str) -> String {
-    if noun_phrase.ends_with('s') || noun_phrase.ends_with('x') || noun_phrase.ends_with("sh") || noun_phrase.ends_with("ch") {
+    if noun_phrase.ends_with('s')
+        || noun_phrase.ends_with('x')
+        || noun_phrase.ends_with("sh")
+        || noun_phrase.ends_with("ch")
+    {
         format!("{noun_phrase}es")
     } else {
         format!("{noun_phrase}s")

@@ -111,14 +111,17 @@ struct Schema {
     effects: Vec<Eff>,
 }
 
+/// An atom's key: the predicate id, then the argument objects.
+type AtomKey = Box<[u32]>;
+
 /// The true atoms of a world, indexed for lookups and for finding the objects that support a
 /// precondition. Build one with [`Grounder::state`].
 #[derive(Debug, Clone, Default)]
 pub struct State {
-    atoms: HashSet<Box<[u32]>>,
+    atoms: HashSet<AtomKey>,
     /// (predicate, argument position, object) -> atoms with that object there.
-    by_argument: HashMap<(u32, u32, ObjectId), Vec<Box<[u32]>>>,
-    by_predicate: HashMap<u32, Vec<Box<[u32]>>>,
+    by_argument: HashMap<(u32, u32, ObjectId), Vec<AtomKey>>,
+    by_predicate: HashMap<u32, Vec<AtomKey>>,
 }
 
 impl State {
@@ -128,10 +131,7 @@ impl State {
         }
         let predicate = key[0];
         for (position, &object) in key[1..].iter().enumerate() {
-            self.by_argument
-                .entry((predicate, position as u32, object))
-                .or_default()
-                .push(key.clone());
+            self.by_argument.entry((predicate, position as u32, object)).or_default().push(key.clone());
         }
         self.by_predicate.entry(predicate).or_default().push(key.clone());
         self.atoms.insert(key);
@@ -220,11 +220,8 @@ impl Grounder {
             schemas: Vec::new(),
         };
 
-        let mut declared: Vec<(String, Vec<String>)> = domain
-            .constants
-            .iter()
-            .map(|c| (c.name.clone(), c.types.clone()))
-            .collect();
+        let mut declared: Vec<(String, Vec<String>)> =
+            domain.constants.iter().map(|c| (c.name.clone(), c.types.clone())).collect();
         declared.extend(objects);
         for (name, types) in declared {
             if grounder.object_ids.contains_key(&name) {
@@ -249,7 +246,6 @@ impl Grounder {
             grounder.object_names.push(name);
             grounder.object_types.push(closure);
         }
-        drop(intern_type);
         grounder.objects_of_type = vec![Vec::new(); type_names.len()];
         for (object, types) in grounder.object_types.iter().enumerate() {
             for &t in types {
@@ -283,10 +279,7 @@ impl Grounder {
         let params: Vec<Vec<u32>> = action.parameters.iter().map(|p| self.type_list(p)).collect();
         let mut conjuncts = Vec::new();
         flatten_and(&action.precondition, &mut |c| conjuncts.push(c.clone()));
-        let conjuncts = conjuncts
-            .iter()
-            .map(|c| self.compile_cond(c, &mut vars))
-            .collect::<Result<Vec<_>, _>>()?;
+        let conjuncts = conjuncts.iter().map(|c| self.compile_cond(c, &mut vars)).collect::<Result<Vec<_>, _>>()?;
         let conjunct_params = conjuncts
             .iter()
             .map(|c| {
@@ -298,11 +291,8 @@ impl Grounder {
                 mentioned
             })
             .collect();
-        let effects = action
-            .effects
-            .iter()
-            .map(|e| self.compile_effect(e, &mut vars))
-            .collect::<Result<Vec<_>, _>>()?;
+        let effects =
+            action.effects.iter().map(|e| self.compile_effect(e, &mut vars)).collect::<Result<Vec<_>, _>>()?;
         Ok(Schema { name: action.name.clone(), params, var_names: vars, conjuncts, conjunct_params, effects })
     }
 
@@ -313,11 +303,9 @@ impl Grounder {
                 .rposition(|n| n == v)
                 .map(T::Var)
                 .ok_or_else(|| GroundError::UnknownConstant(format!("?{v}"))),
-            Term::Const(c) => self
-                .object_ids
-                .get(c)
-                .map(|&id| T::Obj(id))
-                .ok_or_else(|| GroundError::UnknownConstant(c.clone())),
+            Term::Const(c) => {
+                self.object_ids.get(c).map(|&id| T::Obj(id)).ok_or_else(|| GroundError::UnknownConstant(c.clone()))
+            }
         }
     }
 
@@ -515,10 +503,8 @@ impl Grounder {
     }
 
     fn describe_types(&self, alternatives: &[u32]) -> String {
-        let names: Vec<&str> = alternatives
-            .iter()
-            .map(|t| self.type_names.get(*t as usize).map(String::as_str).unwrap_or("?"))
-            .collect();
+        let names: Vec<&str> =
+            alternatives.iter().map(|t| self.type_names.get(*t as usize).map(String::as_str).unwrap_or("?")).collect();
         if names.len() == 1 { format!("`{}`", names[0]) } else { format!("(either {})", names.join(" ")) }
     }
 
@@ -559,8 +545,8 @@ impl Grounder {
             Cond::And(parts) => parts.iter().all(|p| self.holds(p, state, binding, key)),
             Cond::Or(parts) => parts.iter().any(|p| self.holds(p, state, binding, key)),
             Cond::Imply(a, b) => !self.holds(a, state, binding, key) || self.holds(b, state, binding, key),
-            Cond::Exists(vars, body) => self.quantify(vars, 0, binding, &mut |g, bnd| g.holds(body, state, bnd, key), true),
-            Cond::Forall(vars, body) => !self.quantify(vars, 0, binding, &mut |g, bnd| !g.holds(body, state, bnd, key), true),
+            Cond::Exists(vars, body) => self.quantify(vars, 0, binding, &mut |g, bnd| g.holds(body, state, bnd, key)),
+            Cond::Forall(vars, body) => !self.quantify(vars, 0, binding, &mut |g, bnd| !g.holds(body, state, bnd, key)),
         }
     }
 
@@ -571,7 +557,6 @@ impl Grounder {
         depth: usize,
         binding: &mut Vec<ObjectId>,
         test: &mut dyn FnMut(&Grounder, &mut Vec<ObjectId>) -> bool,
-        any: bool,
     ) -> bool {
         let Some((slot, alternatives)) = vars.get(depth) else {
             return test(self, binding);
@@ -581,7 +566,7 @@ impl Grounder {
         }
         for object in self.candidates(alternatives) {
             binding[*slot] = object;
-            if self.quantify(vars, depth + 1, binding, test, any) {
+            if self.quantify(vars, depth + 1, binding, test) {
                 return true;
             }
         }
@@ -628,10 +613,10 @@ impl Grounder {
         let s = &self.schemas[schema];
         let arity = s.params.len();
         for (i, f) in fixed.iter().enumerate() {
-            if let Some(o) = f {
-                if i >= arity || !self.fits(*o, &s.params[i]) {
-                    return None;
-                }
+            if let Some(o) = f
+                && (i >= arity || !self.fits(*o, &s.params[i]))
+            {
+                return None;
             }
         }
         // Fixed parameters first, then the free ones in order.
@@ -640,7 +625,8 @@ impl Grounder {
         // The conjuncts that become fully bound at each depth of the search.
         let mut due: Vec<Vec<usize>> = vec![Vec::new(); arity + 1];
         for (c, mentioned) in s.conjunct_params.iter().enumerate() {
-            let depth = mentioned.iter().map(|p| order.iter().position(|o| o == p).map_or(0, |d| d + 1)).max().unwrap_or(0);
+            let depth =
+                mentioned.iter().map(|p| order.iter().position(|o| o == p).map_or(0, |d| d + 1)).max().unwrap_or(0);
             due[depth].push(c);
         }
         let mut search = Search {
@@ -779,18 +765,12 @@ impl Grounder {
                 }
             }
             Eff::Forall(vars, effects) => {
-                self.quantify(
-                    vars,
-                    0,
-                    binding,
-                    &mut |g, bnd| {
-                        for e in effects {
-                            g.collect_effect(e, state, bnd, adds, dels);
-                        }
-                        false
-                    },
-                    true,
-                );
+                self.quantify(vars, 0, binding, &mut |g, bnd| {
+                    for e in effects {
+                        g.collect_effect(e, state, bnd, adds, dels);
+                    }
+                    false
+                });
             }
         }
     }
@@ -907,11 +887,7 @@ impl Grounder {
     pub fn render_unmet(&self, assessment: &Assessment) -> Vec<String> {
         let schema = &self.schemas[assessment.action.schema];
         let binding = self.new_binding(assessment.action.schema, &assessment.action.args);
-        assessment
-            .unmet
-            .iter()
-            .map(|&c| self.render_cond(&schema.conjuncts[c], schema, &binding))
-            .collect()
+        assessment.unmet.iter().map(|&c| self.render_cond(&schema.conjuncts[c], schema, &binding)).collect()
     }
 
     fn render_term(&self, term: &T, schema: &Schema, binding: &[ObjectId], quantified: &[usize]) -> String {
@@ -926,7 +902,13 @@ impl Grounder {
         self.render_cond_in(cond, schema, binding, &mut Vec::new())
     }
 
-    fn render_cond_in(&self, cond: &Cond, schema: &Schema, binding: &[ObjectId], quantified: &mut Vec<usize>) -> String {
+    fn render_cond_in(
+        &self,
+        cond: &Cond,
+        schema: &Schema,
+        binding: &[ObjectId],
+        quantified: &mut Vec<usize>,
+    ) -> String {
         let list = |head: &str, parts: Vec<String>| {
             if parts.is_empty() { format!("({head})") } else { format!("({head} {})", parts.join(" ")) }
         };
@@ -942,8 +924,12 @@ impl Grounder {
                 self.render_term(b, schema, binding, quantified)
             ),
             Cond::Not(inner) => format!("(not {})", self.render_cond_in(inner, schema, binding, quantified)),
-            Cond::And(parts) => list("and", parts.iter().map(|p| self.render_cond_in(p, schema, binding, quantified)).collect()),
-            Cond::Or(parts) => list("or", parts.iter().map(|p| self.render_cond_in(p, schema, binding, quantified)).collect()),
+            Cond::And(parts) => {
+                list("and", parts.iter().map(|p| self.render_cond_in(p, schema, binding, quantified)).collect())
+            }
+            Cond::Or(parts) => {
+                list("or", parts.iter().map(|p| self.render_cond_in(p, schema, binding, quantified)).collect())
+            }
             Cond::Imply(a, b) => format!(
                 "(imply {} {})",
                 self.render_cond_in(a, schema, binding, quantified),
@@ -954,7 +940,11 @@ impl Grounder {
                 let declared: Vec<String> = vars
                     .iter()
                     .map(|(v, types)| {
-                        format!("?{} - {}", schema.var_names[*v].trim_start_matches('\u{0}'), self.describe_types(types).trim_matches('`'))
+                        format!(
+                            "?{} - {}",
+                            schema.var_names[*v].trim_start_matches('\u{0}'),
+                            self.describe_types(types).trim_matches('`')
+                        )
                     })
                     .collect();
                 let depth = quantified.len();

@@ -54,8 +54,7 @@ fn parse_table(text: &str) -> Vec<Vec<String>> {
 /// Words English uses between a verb's objects; a schema name's other words that are among these
 /// are placed between the arguments.
 const PREPOSITIONS: &[&str] = &[
-    "in", "into", "on", "onto", "from", "to", "with", "at", "out", "of", "off", "under", "over", "inside", "up",
-    "down",
+    "in", "into", "on", "onto", "from", "to", "with", "at", "out", "of", "off", "under", "over", "inside", "up", "down",
 ];
 
 /// Names the symbols of one scene.
@@ -73,20 +72,20 @@ impl<'a> Namer<'a> {
 
     /// A class as a noun phrase without article: `mug_green` -> "green mug".
     pub fn class(&self, class: &str) -> String {
-        if self.use_dictionary {
-            if let Some(plain) = self.scene.dictionary.get(class) {
-                return plain.clone();
-            }
+        if self.use_dictionary
+            && let Some(plain) = self.scene.dictionary.get(class)
+        {
+            return plain.clone();
         }
         let words = lexical::tokens(class);
         let lexicon = Lexicon::embedded();
         if !words.is_empty() && words.iter().all(|w| lexicon.is_known_word(w)) {
             return modifiers_first(&words, lexicon);
         }
-        if let Some(description) = self.scene.class(class).and_then(|c| c.description.as_deref()) {
-            if !description.trim().is_empty() {
-                return description.trim().to_owned();
-            }
+        if let Some(description) = self.scene.class(class).and_then(|c| c.description.as_deref())
+            && !description.trim().is_empty()
+        {
+            return description.trim().to_owned();
         }
         if words.is_empty() { class.to_owned() } else { words.join(" ") }
     }
@@ -108,10 +107,10 @@ impl<'a> Namer<'a> {
 
     /// A predicate or action symbol in words, through the dictionary when it has the symbol.
     pub fn symbol_words(&self, symbol: &str) -> String {
-        if self.use_dictionary {
-            if let Some(plain) = self.scene.dictionary.get(symbol) {
-                return plain.clone();
-            }
+        if self.use_dictionary
+            && let Some(plain) = self.scene.dictionary.get(symbol)
+        {
+            return plain.clone();
         }
         lexical::tokens(symbol).join(" ")
     }
@@ -137,7 +136,8 @@ impl<'a> Namer<'a> {
         let mut names = names.into_iter();
         if let Some(first) = names.next() {
             // Words of the name that are not prepositions are its object: open_door -> "open door".
-            let (preps, nouns): (Vec<&String>, Vec<&String>) = rest.iter().partition(|w| PREPOSITIONS.contains(&w.as_str()));
+            let (preps, nouns): (Vec<&String>, Vec<&String>) =
+                rest.iter().partition(|w| PREPOSITIONS.contains(&w.as_str()));
             phrase.extend(nouns.into_iter().cloned());
             phrase.push(first);
             for (i, name) in names.enumerate() {

@@ -87,10 +87,5 @@ pub trait Oracle {
     fn read_query(&mut self, query: &str) -> Result<QueryParts, OracleError>;
 
     /// Chooses which candidates `phrase` means. `candidates` is never empty.
-    fn choose(
-        &mut self,
-        kind: MatchKind,
-        phrase: &str,
-        candidates: &[Candidate],
-    ) -> Result<Choice, OracleError>;
+    fn choose(&mut self, kind: MatchKind, phrase: &str, candidates: &[Candidate]) -> Result<Choice, OracleError>;
 }

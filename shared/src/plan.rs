@@ -11,7 +11,12 @@ use crate::graph::{GroundAction, Grounder, State};
 
 /// The shortest enabling sequence of at most `max_steps` actions, or `None` when there is none
 /// within that many steps (or the target is already available: then `Some(vec![])`).
-pub fn enabling_actions(grounder: &Grounder, state: &State, target: &GroundAction, max_steps: usize) -> Option<Vec<GroundAction>> {
+pub fn enabling_actions(
+    grounder: &Grounder,
+    state: &State,
+    target: &GroundAction,
+    max_steps: usize,
+) -> Option<Vec<GroundAction>> {
     (0..=max_steps).find_map(|depth| search(grounder, state, target, depth, &mut Vec::new()))
 }
 
@@ -73,5 +78,6 @@ fn search(
 /// deletions are already false): then there is nothing to enable.
 pub fn changes_nothing(grounder: &Grounder, state: &State, action: &GroundAction) -> bool {
     let (adds, dels) = grounder.effects(state, action);
-    adds.iter().all(|a| grounder.holds_atom(state, a)) && dels.iter().all(|d| !grounder.holds_atom(state, d) || adds.contains(d))
+    adds.iter().all(|a| grounder.holds_atom(state, a))
+        && dels.iter().all(|d| !grounder.holds_atom(state, d) || adds.contains(d))
 }

@@ -215,11 +215,8 @@ pub fn load_scene(
     text: &str,
     read_file: &mut dyn FnMut(&str) -> Result<String, String>,
 ) -> Result<Scene, SceneError> {
-    let error = |place: &str, reason: String| SceneError {
-        file: file_name.to_owned(),
-        place: place.to_owned(),
-        reason,
-    };
+    let error =
+        |place: &str, reason: String| SceneError { file: file_name.to_owned(), place: place.to_owned(), reason };
 
     // The format is checked first so a file of another kind gets a message about that.
     let value: Value = serde_json::from_str(text).map_err(|e| {
@@ -247,11 +244,8 @@ pub fn build_scene(
     file: SceneFile,
     read_file: &mut dyn FnMut(&str) -> Result<String, String>,
 ) -> Result<Scene, SceneError> {
-    let error = |place: &str, reason: String| SceneError {
-        file: file_name.to_owned(),
-        place: place.to_owned(),
-        reason,
-    };
+    let error =
+        |place: &str, reason: String| SceneError { file: file_name.to_owned(), place: place.to_owned(), reason };
 
     // The action model.
     let inline = file.domain.trim_start().starts_with('(');
@@ -264,7 +258,8 @@ pub fn build_scene(
             .map_err(|e| error("domain", format!("cannot read the domain file `{}`: {e}", file.domain)))?;
         (text, format!("domain file `{}`", file.domain))
     };
-    let domain = pddl::parse_domain(&domain_text).map_err(|e| error(&format!("{domain_place}, {}", place_of(&e)), e.message.clone()))?;
+    let domain = pddl::parse_domain(&domain_text)
+        .map_err(|e| error(&format!("{domain_place}, {}", place_of(&e)), e.message.clone()))?;
 
     // The object database.
     let mut classes: Vec<ObjectClass> = Vec::new();
@@ -300,10 +295,8 @@ pub fn build_scene(
         }
         instances.push(Instance { id, class });
     }
-    let typed: Vec<(String, String)> = instances
-        .iter()
-        .map(|i| (i.id.clone(), class_type(&i.class).unwrap_or_default()))
-        .collect();
+    let typed: Vec<(String, String)> =
+        instances.iter().map(|i| (i.id.clone(), class_type(&i.class).unwrap_or_default())).collect();
     let grounder = Grounder::new(&domain, typed.iter().map(|(a, b)| (a.as_str(), b.as_str())))
         .map_err(|e| error("domain", e.to_string()))?;
     let atoms = parse_state(&file.world_model.state, "world_model.state", &grounder).map_err(|(p, r)| error(&p, r))?;
@@ -371,7 +364,9 @@ fn parse_state(literals: &[String], place: &str, grounder: &Grounder) -> Result<
 
 fn describe_ground_error(e: &GroundError) -> String {
     match e {
-        GroundError::UnknownObject(o) => format!("`{o}` is neither an instance of the world model nor a constant of the domain"),
+        GroundError::UnknownObject(o) => {
+            format!("`{o}` is neither an instance of the world model nor a constant of the domain")
+        }
         other => other.to_string(),
     }
 }
@@ -383,7 +378,11 @@ fn validate_twin(
     instances: &[Instance],
 ) -> Result<(), (String, String)> {
     let finite = |place: &str, values: &[f64]| -> Result<(), (String, String)> {
-        if values.iter().all(|v| v.is_finite()) { Ok(()) } else { Err((place.to_owned(), "numbers must be finite".into())) }
+        if values.iter().all(|v| v.is_finite()) {
+            Ok(())
+        } else {
+            Err((place.to_owned(), "numbers must be finite".into()))
+        }
     };
     let robot = &twin.robot;
     finite("twin.robot.base", &robot.base)?;

@@ -1,6 +1,7 @@
 //! The action graph on classic planning domains: the applicable actions of each fixture problem
 //! (checked by hand, in `assets/pddl/**/<problem>.expected.json`), and the query-time search
 //! `Grounder::best` agreeing with brute force over the full graph.
+#![allow(clippy::unwrap_used, clippy::expect_used, reason = "tests fail loudly")]
 
 mod common;
 
@@ -24,10 +25,10 @@ fn fixtures() -> Vec<(std::path::PathBuf, std::path::PathBuf, std::path::PathBuf
             let path = entry.unwrap().path();
             if path.is_dir() {
                 stack.push(path);
-            } else if let Some(name) = path.file_name().and_then(|n| n.to_str()) {
-                if let Some(stem) = name.strip_suffix(".expected.json") {
-                    found.push((dir.join("domain.pddl"), dir.join(format!("{stem}.pddl")), path.clone()));
-                }
+            } else if let Some(name) = path.file_name().and_then(|n| n.to_str())
+                && let Some(stem) = name.strip_suffix(".expected.json")
+            {
+                found.push((dir.join("domain.pddl"), dir.join(format!("{stem}.pddl")), path.clone()));
             }
         }
     }
@@ -87,17 +88,27 @@ fn best_agrees_with_brute_force() {
                     let object_name = grounder.object_name(object).to_owned();
                     let brute = groundings
                         .iter()
-                        .filter(|a| a.trim_matches(['(', ')']).split(' ').nth(position + 1) == Some(object_name.as_str()))
+                        .filter(|a| {
+                            a.trim_matches(['(', ')']).split(' ').nth(position + 1) == Some(object_name.as_str())
+                        })
                         .map(|a| unmet_of(a))
                         .min();
                     let mut fixed = vec![None; position + 1];
                     fixed[position] = Some(object);
                     let found = grounder.best(&state, schema, &fixed, usize::MAX);
-                    assert_eq!(found.as_ref().map(|a| a.unmet.len()), brute, "{} {name} {object_name}@{position}", problem.display());
+                    assert_eq!(
+                        found.as_ref().map(|a| a.unmet.len()),
+                        brute,
+                        "{} {name} {object_name}@{position}",
+                        problem.display()
+                    );
                     if let Some(found) = found {
                         let rendered = grounder.render_action(&found.action);
                         assert_eq!(unmet_of(&rendered), found.unmet.len(), "{rendered}");
-                        assert_eq!(grounder.render_unmet(&found), grounder.render_unmet(&grounder.assess(&state, &found.action)));
+                        assert_eq!(
+                            grounder.render_unmet(&found),
+                            grounder.render_unmet(&grounder.assess(&state, &found.action))
+                        );
                     }
                     // Available only when brute force has one with nothing unmet.
                     let available = grounder.best(&state, schema, &fixed, 0).is_some();

@@ -4,19 +4,15 @@
 //! The fixtures' `*.expected.json` files (the ground actions applicable in the initial state)
 //! are checked here against a small brute-force grounder, so the hand-written oracles, the
 //! fixtures and the parser agree with each other.
+#![allow(clippy::unwrap_used, clippy::expect_used, reason = "tests fail loudly")]
 
 use std::collections::BTreeSet;
 use std::path::PathBuf;
 
-use expect_test::expect;
-use reconcile_core::pddl::{
-    Condition, Domain, EffectItem, PddlError, Problem, Term, TypedName, parse_domain, parse_problem,
-};
+use reconcile_core::pddl::{Condition, Domain, Problem, Term, TypedName, parse_domain, parse_problem};
 
 fn asset(rel: &str) -> String {
-    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .join("../assets/pddl")
-        .join(rel);
+    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../assets/pddl").join(rel);
     std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("cannot read {}: {e}", path.display()))
 }
 
@@ -29,17 +25,11 @@ fn problem(text: &str) -> Problem {
 }
 
 fn tn(name: &str, types: &[&str]) -> TypedName {
-    TypedName {
-        name: name.into(),
-        types: types.iter().map(|t| t.to_string()).collect(),
-    }
+    TypedName { name: name.into(), types: types.iter().map(|t| t.to_string()).collect() }
 }
 
 fn atom(p: &str, args: &[&str]) -> Condition {
-    Condition::Atom {
-        predicate: p.into(),
-        args: args.iter().map(|a| term(a)).collect(),
-    }
+    Condition::Atom { predicate: p.into(), args: args.iter().map(|a| term(a)).collect() }
 }
 
 fn term(a: &str) -> Term {
@@ -60,31 +50,17 @@ struct World<'a> {
 
 impl World<'_> {
     fn fits(&self, object: &TypedName, types: &[String]) -> bool {
-        object.types.iter().any(|t| {
-            self.domain
-                .type_ancestors(t)
-                .iter()
-                .any(|a| types.contains(a))
-        })
+        object.types.iter().any(|t| self.domain.type_ancestors(t).iter().any(|a| types.contains(a)))
     }
 
     fn candidates(&self, types: &[String]) -> Vec<String> {
-        self.objects
-            .iter()
-            .filter(|o| self.fits(o, types))
-            .map(|o| o.name.clone())
-            .collect()
+        self.objects.iter().filter(|o| self.fits(o, types)).map(|o| o.name.clone()).collect()
     }
 
     fn value(&self, t: &Term, b: &[(String, String)]) -> String {
         match t {
             Term::Const(c) => c.clone(),
-            Term::Var(v) => b
-                .iter()
-                .rev()
-                .find(|(n, _)| n == v)
-                .map(|(_, o)| o.clone())
-                .expect("bound"),
+            Term::Var(v) => b.iter().rev().find(|(n, _)| n == v).map(|(_, o)| o.clone()).expect("bound"),
         }
     }
 
@@ -100,24 +76,20 @@ impl World<'_> {
             Condition::And(xs) => xs.iter().all(|x| self.holds(x, b)),
             Condition::Or(xs) => xs.iter().any(|x| self.holds(x, b)),
             Condition::Imply(x, y) => !self.holds(x, b) || self.holds(y, b),
-            Condition::Exists { variables, body } => {
-                self.bindings(variables).into_iter().any(|extra| {
-                    let n = b.len();
-                    b.extend(extra);
-                    let r = self.holds(body, b);
-                    b.truncate(n);
-                    r
-                })
-            }
-            Condition::Forall { variables, body } => {
-                self.bindings(variables).into_iter().all(|extra| {
-                    let n = b.len();
-                    b.extend(extra);
-                    let r = self.holds(body, b);
-                    b.truncate(n);
-                    r
-                })
-            }
+            Condition::Exists { variables, body } => self.bindings(variables).into_iter().any(|extra| {
+                let n = b.len();
+                b.extend(extra);
+                let r = self.holds(body, b);
+                b.truncate(n);
+                r
+            }),
+            Condition::Forall { variables, body } => self.bindings(variables).into_iter().all(|extra| {
+                let n = b.len();
+                b.extend(extra);
+                let r = self.holds(body, b);
+                b.truncate(n);
+                r
+            }),
         }
     }
 
@@ -143,16 +115,8 @@ impl World<'_> {
 fn available(d: &Domain, p: &Problem) -> Vec<String> {
     let mut objects = p.objects.clone();
     objects.extend(d.constants.iter().cloned());
-    let init = p
-        .init
-        .iter()
-        .map(|a| (a.predicate.clone(), a.args.clone()))
-        .collect();
-    let world = World {
-        domain: d,
-        objects,
-        init,
-    };
+    let init = p.init.iter().map(|a| (a.predicate.clone(), a.args.clone())).collect();
+    let world = World { domain: d, objects, init };
     let mut out = Vec::new();
     for action in &d.actions {
         for mut b in world.bindings(&action.parameters) {
@@ -174,10 +138,7 @@ fn available(d: &Domain, p: &Problem) -> Vec<String> {
 fn expected(rel: &str) -> Vec<String> {
     let json: serde_json::Value = serde_json::from_str(&asset(rel)).expect("valid json");
     let list = json["available"].as_array().expect("an `available` list");
-    let list: Vec<String> = list
-        .iter()
-        .map(|v| v.as_str().expect("strings").to_owned())
-        .collect();
+    let list: Vec<String> = list.iter().map(|v| v.as_str().expect("strings").to_owned()).collect();
     let mut sorted = list.clone();
     sorted.sort();
     assert_eq!(list, sorted, "{rel} must be sorted");

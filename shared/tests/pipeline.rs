@@ -1,5 +1,6 @@
 //! The explanation pipeline's logic, with a scripted oracle so that what is tested is the search
 //! in the robot's models, not language matching (that is `lexical.rs` and `explain.rs`).
+#![allow(clippy::unwrap_used, clippy::expect_used, reason = "tests fail loudly")]
 
 mod common;
 
@@ -46,8 +47,12 @@ impl Oracle for Scripted {
             return Ok(Choice::One { index: candidates.len() + 7, confidence: 1.0 });
         }
         let wanted = self.symbols.get(phrase).cloned().unwrap_or_default();
-        let found: Vec<usize> =
-            candidates.iter().enumerate().filter(|(_, c)| wanted.contains(&c.symbol.as_str())).map(|(i, _)| i).collect();
+        let found: Vec<usize> = candidates
+            .iter()
+            .enumerate()
+            .filter(|(_, c)| wanted.contains(&c.symbol.as_str()))
+            .map(|(i, _)| i)
+            .collect();
         Ok(match found.as_slice() {
             [] => Choice::NoMatch,
             [one] => Choice::One { index: *one, confidence: 1.0 },
@@ -111,8 +116,20 @@ const NONE: Want = Want { divergence: None, action: None, class: None, instance:
 #[test]
 fn the_five_divergences() {
     check("grasp | pineapple", Want { divergence: Some(Divergence::GeneralObject), ..NONE });
-    check("grasp | purple mug", Want { divergence: Some(Divergence::SpecificObject), action: Some("grasp"), class: Some("mug_lilac"), ..NONE });
-    check("cut | red apple", Want { divergence: Some(Divergence::GeneralAction), action: Some("slice"), class: Some("red_apple"), instance: Some("red_apple$1"), ..NONE });
+    check(
+        "grasp | purple mug",
+        Want { divergence: Some(Divergence::SpecificObject), action: Some("grasp"), class: Some("mug_lilac"), ..NONE },
+    );
+    check(
+        "cut | red apple",
+        Want {
+            divergence: Some(Divergence::GeneralAction),
+            action: Some("slice"),
+            class: Some("red_apple"),
+            instance: Some("red_apple$1"),
+            ..NONE
+        },
+    );
     let e = check(
         "pour | into:green mug",
         Want {
@@ -125,8 +142,20 @@ fn the_five_divergences() {
         },
     );
     assert_eq!(e.enabling_actions, ["(grasp thermos$3)"]);
-    assert_eq!(e.explanation, "I can't pour from the thermos into the green mug because I believe the thermos is not grasped yet. I could grasp the thermos first.");
-    let e = check("grasp | red apple", Want { divergence: Some(Divergence::False), action: Some("grasp"), class: Some("red_apple"), instance: Some("red_apple$1"), ..NONE });
+    assert_eq!(
+        e.explanation,
+        "I can't pour from the thermos into the green mug because I believe the thermos is not grasped yet. I could grasp the thermos first."
+    );
+    let e = check(
+        "grasp | red apple",
+        Want {
+            divergence: Some(Divergence::False),
+            action: Some("grasp"),
+            class: Some("red_apple"),
+            instance: Some("red_apple$1"),
+            ..NONE
+        },
+    );
     assert_eq!(e.available_action.as_deref(), Some("(grasp red_apple$1)"));
 }
 
@@ -138,9 +167,25 @@ fn the_order_of_the_flowchart() {
     // An unknown object is D_GO before anything else.
     check("fly | pineapple", Want { divergence: Some(Divergence::GeneralObject), ..NONE });
     // No known action, but the object is there: not trained.
-    check("fly | red apple", Want { divergence: Some(Divergence::GeneralAction), class: Some("red_apple"), instance: Some("red_apple$1"), ..NONE });
+    check(
+        "fly | red apple",
+        Want {
+            divergence: Some(Divergence::GeneralAction),
+            class: Some("red_apple"),
+            instance: Some("red_apple$1"),
+            ..NONE
+        },
+    );
     // A source object without an instance is D_SO too.
-    check("pour | from:water bottle | into:green mug", Want { divergence: Some(Divergence::SpecificObject), action: Some("pour_from"), class: Some("water_bottle"), ..NONE });
+    check(
+        "pour | from:water bottle | into:green mug",
+        Want {
+            divergence: Some(Divergence::SpecificObject),
+            action: Some("pour_from"),
+            class: Some("water_bottle"),
+            ..NONE
+        },
+    );
 }
 
 #[test]
@@ -175,7 +220,16 @@ fn already_done_and_blocked_by_state() {
 fn queries_without_object_or_action() {
     // No object: any grounding of the skill.
     check("grasp", Want { divergence: Some(Divergence::False), action: Some("grasp"), ..NONE });
-    check("pour", Want { divergence: Some(Divergence::SpecificAction), action: Some("pour_from"), blocked: Some("(pour_from thermos$3 mug_green$2)"), unmet: &["(grasped thermos$3)"], ..NONE });
+    check(
+        "pour",
+        Want {
+            divergence: Some(Divergence::SpecificAction),
+            action: Some("pour_from"),
+            blocked: Some("(pour_from thermos$3 mug_green$2)"),
+            unmet: &["(grasped thermos$3)"],
+            ..NONE
+        },
+    );
     check("fly", Want { divergence: Some(Divergence::GeneralAction), ..NONE });
     // No action: a question back, offering what is possible.
     let e = check(" | red apple", Want { class: Some("red_apple"), ..NONE });
@@ -186,9 +240,27 @@ fn queries_without_object_or_action() {
 #[test]
 fn ambiguity() {
     // "the mug" among four mug classes, one observed: that one.
-    check("grasp | mug", Want { divergence: Some(Divergence::False), action: Some("grasp"), class: Some("mug_green"), instance: Some("mug_green$2"), ..NONE });
+    check(
+        "grasp | mug",
+        Want {
+            divergence: Some(Divergence::False),
+            action: Some("grasp"),
+            class: Some("mug_green"),
+            instance: Some("mug_green$2"),
+            ..NONE
+        },
+    );
     // "the apple": red and green apples known, only the red one observed.
-    check("grasp | apple", Want { divergence: Some(Divergence::False), action: Some("grasp"), class: Some("red_apple"), instance: Some("red_apple$1"), ..NONE });
+    check(
+        "grasp | apple",
+        Want {
+            divergence: Some(Divergence::False),
+            action: Some("grasp"),
+            class: Some("red_apple"),
+            instance: Some("red_apple$1"),
+            ..NONE
+        },
+    );
 }
 
 #[test]
@@ -255,7 +327,10 @@ fn bad_queries_are_refused() {
     let scene = common::scene("kitchen");
     assert_eq!(explain(&scene, "  ", &mut kitchen_oracle(), ExplainOptions::default()), Err(QueryError::Empty));
     let long = "a".repeat(200_000);
-    assert_eq!(explain(&scene, &long, &mut kitchen_oracle(), ExplainOptions::default()), Err(QueryError::TooLong { length: 200_000 }));
+    assert_eq!(
+        explain(&scene, &long, &mut kitchen_oracle(), ExplainOptions::default()),
+        Err(QueryError::TooLong { length: 200_000 })
+    );
 }
 
 #[test]

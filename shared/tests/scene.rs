@@ -1,5 +1,6 @@
 //! Loading scene files: the shipped scenes load, and every kind of bad scene is refused with a
 //! message naming the file, the place and the reason.
+#![allow(clippy::unwrap_used, clippy::expect_used, reason = "tests fail loudly")]
 
 mod common;
 
@@ -61,7 +62,10 @@ fn bad_json_and_format() {
     check_text("{\"format\": ", "bad.json: line 1, column 11: not valid JSON: EOF while parsing a value");
     check_text("[1, 2]", "bad.json: top level: a scene file is a JSON object");
     check_text("{}", "bad.json: format: missing; a scene file starts with \"format\": \"reconcile-scene/1\"");
-    check(|v| v["format"] = "reconcile-scene/2".into(), "bad.json: format: unknown format `reconcile-scene/2`; this version reads `reconcile-scene/1`");
+    check(
+        |v| v["format"] = "reconcile-scene/2".into(),
+        "bad.json: format: unknown format `reconcile-scene/2`; this version reads `reconcile-scene/1`",
+    );
     check(|v| v["format"] = 1.into(), "bad.json: format: must be the string `reconcile-scene/1`");
     check(
         |v| {
@@ -77,13 +81,21 @@ fn bad_json_and_format() {
 
 #[test]
 fn bad_domain() {
-    check(|v| v["domain"] = "missing.pddl".into(), "bad.json: domain: cannot read the domain file `missing.pddl`: No such file or directory (os error 2)");
+    check(
+        |v| v["domain"] = "missing.pddl".into(),
+        "bad.json: domain: cannot read the domain file `missing.pddl`: No such file or directory (os error 2)",
+    );
     check(|v| v["domain"] = "".into(), "bad.json: domain: empty; give a PDDL file's path or the domain text");
-    let refused = scene_from("bad.json", &{
-        let mut v = base();
-        v["domain"] = "(define (domain d) (:action a :parameters (?x) :precondition (undeclared ?x) :effect ()))".into();
-        v.to_string()
-    }, &assets());
+    let refused = scene_from(
+        "bad.json",
+        &{
+            let mut v = base();
+            v["domain"] =
+                "(define (domain d) (:action a :parameters (?x) :precondition (undeclared ?x) :effect ()))".into();
+            v.to_string()
+        },
+        &assets(),
+    );
     let message = refused.unwrap_err().to_string();
     assert!(message.starts_with("bad.json: domain (inline), line 1, column "), "{message}");
     assert!(message.contains("undeclared"), "{message}");
@@ -142,7 +154,10 @@ fn bad_twin() {
                   "state": ["(hand_empty)"]},
         "obstacles": [{"name": "fridge", "position": [1.0, 0.0, 0.9], "size": [0.6, 0.6, 1.8]}]
     });
-    fn with_twin(twin: &serde_json::Value, edit: impl Fn(&mut serde_json::Value)) -> impl FnOnce(&mut serde_json::Value) {
+    fn with_twin(
+        twin: &serde_json::Value,
+        edit: impl Fn(&mut serde_json::Value),
+    ) -> impl FnOnce(&mut serde_json::Value) {
         let twin = twin.clone();
         move |v: &mut serde_json::Value| {
             v["twin"] = twin;
@@ -154,17 +169,32 @@ fn bad_twin() {
     let mut ok = base();
     with(|_| {})(&mut ok);
     assert!(scene_from("ok.json", &ok.to_string(), &assets()).is_ok());
-    check(with(|t| t["robot"]["camera"]["hfov_deg"] = 0.into()), "bad.json: twin.robot.camera.hfov_deg: must be in (0, 360]");
+    check(
+        with(|t| t["robot"]["camera"]["hfov_deg"] = 0.into()),
+        "bad.json: twin.robot.camera.hfov_deg: must be in (0, 360]",
+    );
     check(with(|t| t["robot"]["camera"]["range"] = (-1).into()), "bad.json: twin.robot.camera.range: must be positive");
     check(with(|t| t["robot"]["reach"] = 0.into()), "bad.json: twin.robot.reach: must be positive");
-    check(with(|t| t["truth"]["instances"][0]["size"][2] = 0.into()), "bad.json: twin.truth.instances[0].size: every extent must be positive");
-    check(with(|t| t["obstacles"][0]["size"][0] = (-0.5).into()), "bad.json: twin.obstacles[0].size: every extent must be positive");
-    check(with(|t| t["truth"]["instances"][1]["id"] = "mug_green$2".into()), "bad.json: twin.truth.instances[1].id: `mug_green$2` is listed twice");
+    check(
+        with(|t| t["truth"]["instances"][0]["size"][2] = 0.into()),
+        "bad.json: twin.truth.instances[0].size: every extent must be positive",
+    );
+    check(
+        with(|t| t["obstacles"][0]["size"][0] = (-0.5).into()),
+        "bad.json: twin.obstacles[0].size: every extent must be positive",
+    );
+    check(
+        with(|t| t["truth"]["instances"][1]["id"] = "mug_green$2".into()),
+        "bad.json: twin.truth.instances[1].id: `mug_green$2` is listed twice",
+    );
     check(
         with(|t| t["truth"]["state"][0] = "(grasped unicorn$1)".into()),
         "bad.json: twin.truth.state[0]: `(grasped unicorn$1)`: `unicorn$1` is neither an instance of the world model nor a constant of the domain",
     );
-    check(with(|t| t["robot"]["base"] = serde_json::json!([0.0, 0.0])), "bad.json: top level: does not have the shape of a scene: invalid length 2, expected an array of length 3");
+    check(
+        with(|t| t["robot"]["base"] = serde_json::json!([0.0, 0.0])),
+        "bad.json: top level: does not have the shape of a scene: invalid length 2, expected an array of length 3",
+    );
 }
 
 #[test]

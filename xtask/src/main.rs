@@ -94,12 +94,10 @@ fn test() -> Result<()> {
 /// The core crate must stay free of I/O crates on wasm32 (HOUSE_STYLE: rerun's denied deps).
 fn check_core_purity() -> Result<()> {
     eprintln!("\n==> cargo tree (core, wasm32): no I/O crates");
-    let tree = output(cargo().args(["tree", "-p", CORE, "--target", WASM, "-e", "normal", "--prefix", "none", "--locked"]))?;
-    let found: Vec<&str> = tree
-        .lines()
-        .filter_map(|l| l.split_whitespace().next())
-        .filter(|name| DENIED_IN_CORE.contains(name))
-        .collect();
+    let tree =
+        output(cargo().args(["tree", "-p", CORE, "--target", WASM, "-e", "normal", "--prefix", "none", "--locked"]))?;
+    let found: Vec<&str> =
+        tree.lines().filter_map(|l| l.split_whitespace().next()).filter(|name| DENIED_IN_CORE.contains(name)).collect();
     if !found.is_empty() {
         bail!("the core crate depends on I/O crates for wasm32: {}", found.join(", "));
     }

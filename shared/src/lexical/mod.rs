@@ -30,8 +30,6 @@ pub fn tokens(symbol: &str) -> Vec<String> {
     base.split(|c: char| !c.is_alphanumeric()).filter(|t| !t.is_empty()).map(str::to_lowercase).collect()
 }
 
-
-
 /// The embedded oracle.
 #[derive(Debug, Default)]
 pub struct LexicalOracle {}
@@ -51,12 +49,7 @@ impl Oracle for LexicalOracle {
         Ok(QueryParts::default())
     }
 
-    fn choose(
-        &mut self,
-        _kind: MatchKind,
-        _phrase: &str,
-        _candidates: &[Candidate],
-    ) -> Result<Choice, OracleError> {
+    fn choose(&mut self, _kind: MatchKind, _phrase: &str, _candidates: &[Candidate]) -> Result<Choice, OracleError> {
         Ok(Choice::NoMatch)
     }
 }

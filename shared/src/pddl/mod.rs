@@ -40,14 +40,23 @@ pub enum Term {
 pub enum Condition {
     /// The empty precondition `()` or `(and)`.
     True,
-    Atom { predicate: String, args: Vec<Term> },
+    Atom {
+        predicate: String,
+        args: Vec<Term>,
+    },
     Equal(Term, Term),
     Not(Box<Condition>),
     And(Vec<Condition>),
     Or(Vec<Condition>),
     Imply(Box<Condition>, Box<Condition>),
-    Exists { variables: Vec<TypedName>, body: Box<Condition> },
-    Forall { variables: Vec<TypedName>, body: Box<Condition> },
+    Exists {
+        variables: Vec<TypedName>,
+        body: Box<Condition>,
+    },
+    Forall {
+        variables: Vec<TypedName>,
+        body: Box<Condition>,
+    },
 }
 
 /// An atom in an effect, with terms still to be bound.
@@ -139,10 +148,10 @@ impl Domain {
         let mut seen = BTreeSet::new();
         let mut stack = vec![ty.to_owned()];
         while let Some(t) = stack.pop() {
-            if seen.insert(t.clone()) {
-                if let Some(parents) = self.types.get(&t) {
-                    stack.extend(parents.iter().cloned());
-                }
+            if seen.insert(t.clone())
+                && let Some(parents) = self.types.get(&t)
+            {
+                stack.extend(parents.iter().cloned());
             }
         }
         seen.insert(OBJECT_TYPE.to_owned());

@@ -6,9 +6,8 @@ use super::PddlError;
 use super::sexpr::Sexpr;
 use crate::pddl::{AtomTemplate, Condition, EffectItem, OBJECT_TYPE, Term, TypedName};
 use pddl::{
-    AtomicFormula, ConditionalEffect, EffectCondition, Effects, GoalDefinition, Literal,
-    PreconditionGoalDefinition, PreconditionGoalDefinitions, PreferenceGoalDefinition,
-    PrimitiveEffect, Type, Typed, TypedList,
+    AtomicFormula, ConditionalEffect, EffectCondition, Effects, GoalDefinition, Literal, PreconditionGoalDefinition,
+    PreconditionGoalDefinitions, PreferenceGoalDefinition, PrimitiveEffect, Type, Typed, TypedList,
 };
 
 /// Where conversion errors point: the expression being converted (a section or an action).
@@ -22,10 +21,7 @@ pub(crate) struct Ctx<'a> {
 impl Ctx<'_> {
     /// An error at the first list headed `head` inside the node (or at the node itself).
     fn unsupported(&self, head: &str, message: &str) -> PddlError {
-        let pos = self
-            .node
-            .find_list(head, &|_| true)
-            .map_or(self.node.pos(), Sexpr::pos);
+        let pos = self.node.find_list(head, &|_| true).map_or(self.node.pos(), Sexpr::pos);
         pos.error(format!("{message} (in {})", self.what))
     }
 }
@@ -40,11 +36,7 @@ pub(crate) fn types_of(ty: &Type) -> Vec<String> {
         Type::Exactly(t) => vec![lower(t)],
         Type::EitherOf(ts) => ts.iter().map(|t| lower(t)).collect(),
     };
-    if types.is_empty() {
-        vec![OBJECT_TYPE.to_owned()]
-    } else {
-        types
-    }
+    if types.is_empty() { vec![OBJECT_TYPE.to_owned()] } else { types }
 }
 
 /// A typed list of names or variables (`?x ?y - block`), as [`TypedName`]s.
@@ -53,10 +45,7 @@ pub(crate) fn typed_names<T: AsRef<str>>(list: &TypedList<T>) -> Vec<TypedName> 
 }
 
 fn typed_name<T: AsRef<str>>(item: &Typed<T>) -> TypedName {
-    TypedName {
-        name: lower(item.value().as_ref()),
-        types: types_of(item.type_()),
-    }
+    TypedName { name: lower(item.value().as_ref()), types: types_of(item.type_()) }
 }
 
 fn term(t: &pddl::Term, ctx: Ctx<'_>) -> Result<Term, PddlError> {
@@ -65,10 +54,7 @@ fn term(t: &pddl::Term, ctx: Ctx<'_>) -> Result<Term, PddlError> {
         pddl::Term::Variable(v) => Ok(Term::Var(lower(v.as_ref()))),
         pddl::Term::Function(f) => {
             let symbol: &str = f.symbol().as_ref();
-            Err(ctx.unsupported(
-                symbol,
-                &format!("function term `({symbol} ...)` is not supported as an argument"),
-            ))
+            Err(ctx.unsupported(symbol, &format!("function term `({symbol} ...)` is not supported as an argument")))
         }
     }
 }
@@ -79,13 +65,10 @@ fn terms(ts: &[pddl::Term], ctx: Ctx<'_>) -> Result<Vec<Term>, PddlError> {
 
 fn atomic(af: &AtomicFormula<pddl::Term>, ctx: Ctx<'_>) -> Result<Condition, PddlError> {
     Ok(match af {
-        AtomicFormula::Equality(eq) => {
-            Condition::Equal(term(eq.first(), ctx)?, term(eq.second(), ctx)?)
+        AtomicFormula::Equality(eq) => Condition::Equal(term(eq.first(), ctx)?, term(eq.second(), ctx)?),
+        AtomicFormula::Predicate(p) => {
+            Condition::Atom { predicate: lower(p.predicate().as_ref()), args: terms(p.values(), ctx)? }
         }
-        AtomicFormula::Predicate(p) => Condition::Atom {
-            predicate: lower(p.predicate().as_ref()),
-            args: terms(p.values(), ctx)?,
-        },
     })
 }
 
@@ -112,31 +95,17 @@ pub(crate) fn goal(gd: &GoalDefinition, ctx: Ctx<'_>) -> Result<Condition, PddlE
     Ok(match gd {
         GoalDefinition::AtomicFormula(af) => atomic(af, ctx)?,
         GoalDefinition::Literal(Literal::AtomicFormula(af)) => atomic(af, ctx)?,
-        GoalDefinition::Literal(Literal::NotAtomicFormula(af)) => {
-            Condition::Not(Box::new(atomic(af, ctx)?))
-        }
-        GoalDefinition::And(items) => and(items
-            .iter()
-            .map(|g| goal(g, ctx))
-            .collect::<Result<_, _>>()?),
-        GoalDefinition::Or(items) => Condition::Or(
-            items
-                .iter()
-                .map(|g| goal(g, ctx))
-                .collect::<Result<_, _>>()?,
-        ),
+        GoalDefinition::Literal(Literal::NotAtomicFormula(af)) => Condition::Not(Box::new(atomic(af, ctx)?)),
+        GoalDefinition::And(items) => and(items.iter().map(|g| goal(g, ctx)).collect::<Result<_, _>>()?),
+        GoalDefinition::Or(items) => Condition::Or(items.iter().map(|g| goal(g, ctx)).collect::<Result<_, _>>()?),
         GoalDefinition::Not(inner) => Condition::Not(Box::new(goal(inner, ctx)?)),
-        GoalDefinition::Imply(a, b) => {
-            Condition::Imply(Box::new(goal(a, ctx)?), Box::new(goal(b, ctx)?))
+        GoalDefinition::Imply(a, b) => Condition::Imply(Box::new(goal(a, ctx)?), Box::new(goal(b, ctx)?)),
+        GoalDefinition::Exists(vars, body) => {
+            Condition::Exists { variables: typed_names(vars), body: Box::new(goal(body, ctx)?) }
         }
-        GoalDefinition::Exists(vars, body) => Condition::Exists {
-            variables: typed_names(vars),
-            body: Box::new(goal(body, ctx)?),
-        },
-        GoalDefinition::ForAll(vars, body) => Condition::Forall {
-            variables: typed_names(vars),
-            body: Box::new(goal(body, ctx)?),
-        },
+        GoalDefinition::ForAll(vars, body) => {
+            Condition::Forall { variables: typed_names(vars), body: Box::new(goal(body, ctx)?) }
+        }
         GoalDefinition::FluentComparison(_) => {
             return Err(comparison_error(ctx));
         }
@@ -148,12 +117,7 @@ fn comparison_error(ctx: Ctx<'_>) -> PddlError {
     let pos = ["<", "<=", ">", ">=", "="]
         .iter()
         .filter_map(|op| {
-            ctx.node.find_list(op, &|items| {
-                items
-                    .iter()
-                    .skip(1)
-                    .any(|i| i.items().is_some() || is_number(i))
-            })
+            ctx.node.find_list(op, &|items| items.iter().skip(1).any(|i| i.items().is_some() || is_number(i)))
         })
         .map(Sexpr::pos)
         .min_by_key(|p| (p.line, p.column))
@@ -170,14 +134,8 @@ fn is_number(node: &Sexpr) -> bool {
 
 /// A precondition or problem goal (`<pre-GD>`), whose top-level `and` the crate has already
 /// split into a list.
-pub(crate) fn precondition(
-    pre: &PreconditionGoalDefinitions,
-    ctx: Ctx<'_>,
-) -> Result<Condition, PddlError> {
-    let items = pre
-        .iter()
-        .map(|p| pre_gd(p, ctx))
-        .collect::<Result<Vec<_>, _>>()?;
+pub(crate) fn precondition(pre: &PreconditionGoalDefinitions, ctx: Ctx<'_>) -> Result<Condition, PddlError> {
+    let items = pre.iter().map(|p| pre_gd(p, ctx)).collect::<Result<Vec<_>, _>>()?;
     Ok(and(items))
 }
 
@@ -187,10 +145,9 @@ fn pre_gd(pre: &PreconditionGoalDefinition, ctx: Ctx<'_>) -> Result<Condition, P
         PreconditionGoalDefinition::Preference(PreferenceGoalDefinition::Preference(_)) => {
             Err(ctx.unsupported("preference", "preferences are not supported"))
         }
-        PreconditionGoalDefinition::Forall(vars, body) => Ok(Condition::Forall {
-            variables: typed_names(vars),
-            body: Box::new(precondition(body, ctx)?),
-        }),
+        PreconditionGoalDefinition::Forall(vars, body) => {
+            Ok(Condition::Forall { variables: typed_names(vars), body: Box::new(precondition(body, ctx)?) })
+        }
     }
 }
 
@@ -215,10 +172,7 @@ pub(crate) fn effects(effects: &Effects, ctx: Ctx<'_>) -> Result<Vec<EffectItem>
                         v
                     }
                 };
-                out.push(EffectItem::When {
-                    condition: goal(&w.condition, ctx)?,
-                    effects: inner,
-                });
+                out.push(EffectItem::When { condition: goal(&w.condition, ctx)?, effects: inner });
             }
         }
     }
@@ -231,9 +185,10 @@ fn primitive(p: &PrimitiveEffect, ctx: Ctx<'_>) -> Result<Option<EffectItem>, Pd
             AtomicFormula::Predicate(p) => {
                 Ok(AtomTemplate { predicate: lower(p.predicate().as_ref()), args: terms(p.values(), ctx)? })
             }
-            AtomicFormula::Equality(_) => {
-                Err(ctx.unsupported("=", "an equality `(= ...)` cannot be an effect; only predicates can be made true or false"))
-            }
+            AtomicFormula::Equality(_) => Err(ctx.unsupported(
+                "=",
+                "an equality `(= ...)` cannot be an effect; only predicates can be made true or false",
+            )),
         }
     };
     Ok(match p {
@@ -241,10 +196,7 @@ fn primitive(p: &PrimitiveEffect, ctx: Ctx<'_>) -> Result<Option<EffectItem>, Pd
         PrimitiveEffect::NotAtomicFormula(af) => Some(EffectItem::Del(template(af)?)),
         PrimitiveEffect::AssignNumericFluent(..) => None,
         PrimitiveEffect::AssignObjectFluent(..) => {
-            return Err(ctx.unsupported(
-                "assign",
-                "object fluents (`assign` to an object) are not supported",
-            ));
+            return Err(ctx.unsupported("assign", "object fluents (`assign` to an object) are not supported"));
         }
     })
 }

@@ -33,10 +33,7 @@ const MAX_TEXT_BYTES: usize = 8 * 1024 * 1024;
 pub fn parse_domain(text: &str) -> Result<Domain, PddlError> {
     let forms = read(text)?;
     let (name, sections) = definition(&forms, "domain")?;
-    let mut domain = Domain {
-        name,
-        ..Domain::default()
-    };
+    let mut domain = Domain { name, ..Domain::default() };
     let mut seen: Vec<(&str, Pos)> = Vec::new();
     let mut actions: Vec<(ActionSchema, &Sexpr)> = Vec::new();
     let mut nodes = validate::Nodes::default();
@@ -50,11 +47,7 @@ pub fn parse_domain(text: &str) -> Result<Domain, PddlError> {
             ":types" => {
                 nodes.types = Some(section);
                 if has_body(section) {
-                    let types = run(
-                        |s| pddl::parsers::parse_types_def(s),
-                        section,
-                        "the (:types ...) section",
-                    )?;
+                    let types = run(|s| pddl::parsers::parse_types_def(s), section, "the (:types ...) section")?;
                     for item in convert::typed_names(types.values()) {
                         if item.name == OBJECT_TYPE {
                             continue;
@@ -71,22 +64,16 @@ pub fn parse_domain(text: &str) -> Result<Domain, PddlError> {
             ":constants" => {
                 nodes.constants = Some(section);
                 if has_body(section) {
-                    let constants = run(
-                        |s| pddl::parsers::parse_constants_def(s),
-                        section,
-                        "the (:constants ...) section",
-                    )?;
+                    let constants =
+                        run(|s| pddl::parsers::parse_constants_def(s), section, "the (:constants ...) section")?;
                     domain.constants = convert::typed_names(&constants);
                 }
             }
             ":predicates" => {
                 nodes.predicates = Some(section);
                 if has_body(section) {
-                    let predicates = run(
-                        |s| pddl::parsers::parse_predicates_def(s),
-                        section,
-                        "the (:predicates ...) section",
-                    )?;
+                    let predicates =
+                        run(|s| pddl::parsers::parse_predicates_def(s), section, "the (:predicates ...) section")?;
                     domain.predicates = predicates
                         .values()
                         .iter()
@@ -100,18 +87,14 @@ pub fn parse_domain(text: &str) -> Result<Domain, PddlError> {
             // Numeric fluents such as `(total-cost)`: read to check the syntax, then dropped.
             ":functions" => {
                 if has_body(section) {
-                    run(
-                        |s| pddl::parsers::parse_functions_def(s),
-                        section,
-                        "the (:functions ...) section",
-                    )?;
+                    run(|s| pddl::parsers::parse_functions_def(s), section, "the (:functions ...) section")?;
                 }
             }
             ":action" => actions.push((action(section)?, section)),
             ":constraints" | ":derived" | ":durative-action" | ":timeless" | ":extends" => {
-                return Err(section.pos().error(format!(
-                    "`({head} ...)` is not supported: only STRIPS/ADL-style actions (:action) are"
-                )));
+                return Err(section
+                    .pos()
+                    .error(format!("`({head} ...)` is not supported: only STRIPS/ADL-style actions (:action) are")));
             }
             other => {
                 return Err(section.pos().error(format!(
@@ -125,10 +108,7 @@ pub fn parse_domain(text: &str) -> Result<Domain, PddlError> {
     let parents: Vec<String> = domain.types.values().flatten().cloned().collect();
     for parent in parents {
         if parent != OBJECT_TYPE {
-            domain
-                .types
-                .entry(parent)
-                .or_insert_with(|| vec![OBJECT_TYPE.to_owned()]);
+            domain.types.entry(parent).or_insert_with(|| vec![OBJECT_TYPE.to_owned()]);
         }
     }
     nodes.actions = actions.iter().map(|(_, node)| *node).collect();
@@ -141,13 +121,7 @@ pub fn parse_domain(text: &str) -> Result<Domain, PddlError> {
 pub fn parse_problem(text: &str) -> Result<Problem, PddlError> {
     let forms = read(text)?;
     let (name, sections) = definition(&forms, "problem")?;
-    let mut problem = Problem {
-        name,
-        domain_name: String::new(),
-        objects: Vec::new(),
-        init: Vec::new(),
-        goal: None,
-    };
+    let mut problem = Problem { name, domain_name: String::new(), objects: Vec::new(), init: Vec::new(), goal: None };
     let mut seen: Vec<(&str, Pos)> = Vec::new();
     let mut objects_node = None;
     for section in sections {
@@ -157,9 +131,7 @@ pub fn parse_problem(text: &str) -> Result<Problem, PddlError> {
             ":domain" => match section.items() {
                 Some([_, Sexpr::Atom(name, _)]) => problem.domain_name = name.clone(),
                 _ => {
-                    return Err(section
-                        .pos()
-                        .error("expected `(:domain NAME)` with exactly one name"));
+                    return Err(section.pos().error("expected `(:domain NAME)` with exactly one name"));
                 }
             },
             ":requirements" => {
@@ -178,20 +150,12 @@ pub fn parse_problem(text: &str) -> Result<Problem, PddlError> {
             }
             ":init" => problem.init = init(section)?,
             ":goal" => {
-                let ctx = Ctx {
-                    node: section,
-                    what: "the goal",
-                };
+                let ctx = Ctx { node: section, what: "the goal" };
                 let goal = match section.items() {
-                    Some([_, Sexpr::List(empty, _, _)]) if empty.is_empty() => {
-                        super::Condition::True
-                    }
+                    Some([_, Sexpr::List(empty, _, _)]) if empty.is_empty() => super::Condition::True,
                     _ => {
-                        let goal = run(
-                            |s| pddl::parsers::parse_problem_goal_def(s),
-                            section,
-                            "the (:goal ...) section",
-                        )?;
+                        let goal =
+                            run(|s| pddl::parsers::parse_problem_goal_def(s), section, "the (:goal ...) section")?;
                         convert::precondition(goal.value(), ctx)?
                     }
                 };
@@ -200,9 +164,7 @@ pub fn parse_problem(text: &str) -> Result<Problem, PddlError> {
             // Plan metrics and the deprecated length spec have no bearing on applicability.
             ":metric" | ":length" => {}
             ":constraints" => {
-                return Err(section
-                    .pos()
-                    .error("`(:constraints ...)` is not supported in problems"));
+                return Err(section.pos().error("`(:constraints ...)` is not supported in problems"));
             }
             other => {
                 return Err(section.pos().error(format!(
@@ -242,9 +204,9 @@ fn definition<'a>(forms: &'a [Sexpr], kind: &str) -> Result<(String, &'a [Sexpr]
         return Err(Pos { line: 1, column: 1 }.error(format!("the text holds no PDDL: {expected}")));
     };
     if let Some(extra) = forms.get(1) {
-        return Err(extra.pos().error(format!(
-            "unexpected text after the end of the {kind} definition (one definition per text)"
-        )));
+        return Err(extra
+            .pos()
+            .error(format!("unexpected text after the end of the {kind} definition (one definition per text)")));
     }
     let items = match first {
         Sexpr::List(items, _, _) if first.head() == Some("define") => items,
@@ -256,14 +218,10 @@ fn definition<'a>(forms: &'a [Sexpr], kind: &str) -> Result<(String, &'a [Sexpr]
     let name = match header.items() {
         Some([Sexpr::Atom(k, _), Sexpr::Atom(name, _)]) if k == kind => name.clone(),
         Some([Sexpr::Atom(k, pos), ..]) if k != kind => {
-            return Err(pos.error(format!(
-                "this is a `{k}` definition, but a {kind} was expected"
-            )));
+            return Err(pos.error(format!("this is a `{k}` definition, but a {kind} was expected")));
         }
         _ => {
-            return Err(header.pos().error(format!(
-                "{expected}: the first part must be `({kind} NAME)`"
-            )));
+            return Err(header.pos().error(format!("{expected}: the first part must be `({kind} NAME)`")));
         }
     };
     Ok((name, items.get(2..).unwrap_or_default()))
@@ -305,12 +263,7 @@ where
 }
 
 /// Runs a `pddl` crate parser on already rendered text; it must read all of it.
-fn run_rendered<T, F>(
-    parser: F,
-    rendered: &Rendered,
-    node: &Sexpr,
-    what: &str,
-) -> Result<T, PddlError>
+fn run_rendered<T, F>(parser: F, rendered: &Rendered, node: &Sexpr, what: &str) -> Result<T, PddlError>
 where
     F: for<'a> FnOnce(Span<'a>) -> ParseResult<'a, T>,
 {
@@ -322,14 +275,8 @@ where
     };
     let pos = rendered.origin(offset).unwrap_or(node.pos());
     let word = rendered.word_at(offset);
-    let near = if word.is_empty() {
-        String::new()
-    } else {
-        format!(" at `{word}`")
-    };
-    Err(pos.error(format!(
-        "cannot read {what}: the PDDL syntax does not allow what comes{near}"
-    )))
+    let near = if word.is_empty() { String::new() } else { format!(" at `{word}`") };
+    Err(pos.error(format!("cannot read {what}: the PDDL syntax does not allow what comes{near}")))
 }
 
 /// `(:requirements :strips ...)`: each key must be one PDDL 3.1 knows.
@@ -367,32 +314,19 @@ fn requirements(section: &Sexpr) -> Result<Vec<String>, PddlError> {
 /// `(:init ...)`: the true ground atoms; numeric values and negative literals (the initial state
 /// is closed-world) are dropped.
 fn init(section: &Sexpr) -> Result<Vec<Atom>, PddlError> {
-    let elements = run(
-        |s| pddl::parsers::parse_problem_init_def(s),
-        section,
-        "the (:init ...) section",
-    )?;
+    let elements = run(|s| pddl::parsers::parse_problem_init_def(s), section, "the (:init ...) section")?;
     let mut atoms: Vec<Atom> = Vec::new();
     for element in elements.iter() {
         match element {
-            pddl::InitElement::Literal(pddl::Literal::AtomicFormula(
-                pddl::AtomicFormula::Predicate(p),
-            )) => {
-                let atom = Atom::new(
-                    p.predicate().to_lowercase(),
-                    p.values().iter().map(|n| n.to_lowercase()),
-                );
+            pddl::InitElement::Literal(pddl::Literal::AtomicFormula(pddl::AtomicFormula::Predicate(p))) => {
+                let atom = Atom::new(p.predicate().to_lowercase(), p.values().iter().map(|n| n.to_lowercase()));
                 if !atoms.contains(&atom) {
                     atoms.push(atom);
                 }
             }
-            pddl::InitElement::Literal(_)
-            | pddl::InitElement::IsValue(..)
-            | pddl::InitElement::IsObject(..) => {}
+            pddl::InitElement::Literal(_) | pddl::InitElement::IsValue(..) | pddl::InitElement::IsObject(..) => {}
             pddl::InitElement::At(..) => {
-                let pos = section
-                    .find_list("at", &|items| items.len() == 3)
-                    .map_or(section.pos(), Sexpr::pos);
+                let pos = section.find_list("at", &|items| items.len() == 3).map_or(section.pos(), Sexpr::pos);
                 return Err(pos.error("timed initial literals `(at TIME ...)` are not supported"));
             }
         }
@@ -406,9 +340,7 @@ fn action(section: &Sexpr) -> Result<ActionSchema, PddlError> {
     let (name, name_node) = match items.get(1) {
         Some(node @ Sexpr::Atom(name, _)) if !name.starts_with(':') => (name.clone(), node),
         Some(other) => {
-            return Err(other
-                .pos()
-                .error("expected the action's name after `(:action`"));
+            return Err(other.pos().error("expected the action's name after `(:action`"));
         }
         None => return Err(section.pos().error("`(:action` needs a name")),
     };
@@ -416,9 +348,7 @@ fn action(section: &Sexpr) -> Result<ActionSchema, PddlError> {
     let keys = [":parameters", ":precondition", ":effect"];
     let mut rest = items.get(2..).unwrap_or_default().iter();
     while let Some(key) = rest.next() {
-        let slot = key
-            .atom()
-            .and_then(|k| keys.iter().position(|known| *known == k));
+        let slot = key.atom().and_then(|k| keys.iter().position(|known| *known == k));
         let Some(slot) = slot else {
             return Err(key.pos().error(format!(
                 "unexpected `{}` in action `{name}`; expected :parameters, :precondition or :effect",
@@ -426,26 +356,20 @@ fn action(section: &Sexpr) -> Result<ActionSchema, PddlError> {
             )));
         };
         let Some(value) = rest.next() else {
-            return Err(key
-                .pos()
-                .error(format!("`{}` in action `{name}` has no value", keys[slot])));
+            return Err(key.pos().error(format!("`{}` in action `{name}` has no value", keys[slot])));
         };
         if let Some(slot_value) = parts.get_mut(slot) {
             if slot_value.is_some() {
-                return Err(key
-                    .pos()
-                    .error(format!("action `{name}` gives `{}` twice", keys[slot])));
+                return Err(key.pos().error(format!("action `{name}` gives `{}` twice", keys[slot])));
             }
             *slot_value = Some(value);
         }
     }
     let [parameters, precondition, effect] = parts;
-    if let Some(p) = parameters {
-        if p.items().is_none() {
-            return Err(p.pos().error(format!(
-                "the parameters of action `{name}` must be a list, like `(?x - block)`"
-            )));
-        }
+    if let Some(p) = parameters
+        && p.items().is_none()
+    {
+        return Err(p.pos().error(format!("the parameters of action `{name}` must be a list, like `(?x - block)`")));
     }
     let mut rendered = Rendered::new();
     let pos = section.pos();
@@ -466,16 +390,8 @@ fn action(section: &Sexpr) -> Result<ActionSchema, PddlError> {
     }
     rendered.push_str(")", pos);
     let what = format!("action `{name}`");
-    let parsed = run_rendered(
-        |s| pddl::parsers::parse_action_def(s),
-        &rendered,
-        section,
-        &what,
-    )?;
-    let ctx = Ctx {
-        node: section,
-        what: &what,
-    };
+    let parsed = run_rendered(|s| pddl::parsers::parse_action_def(s), &rendered, section, &what)?;
+    let ctx = Ctx { node: section, what: &what };
     Ok(ActionSchema {
         name,
         parameters: convert::typed_names(parsed.parameters()),

@@ -20,11 +20,7 @@ pub(crate) struct Pos {
 
 impl Pos {
     pub(crate) fn error(self, message: impl Into<String>) -> PddlError {
-        PddlError {
-            line: self.line,
-            column: self.column,
-            message: message.into(),
-        }
+        PddlError { line: self.line, column: self.column, message: message.into() }
     }
 }
 
@@ -60,9 +56,7 @@ impl Sexpr {
 
     /// The lower-cased head atom of a list, such as `:action` in `(:action ...)`.
     pub(crate) fn head(&self) -> Option<&str> {
-        self.items()
-            .and_then(|items| items.first())
-            .and_then(Sexpr::atom)
+        self.items().and_then(|items| items.first()).and_then(Sexpr::atom)
     }
 
     /// The first list (pre-order) in this tree whose head is `head` and that satisfies `also`.
@@ -87,13 +81,7 @@ impl Sexpr {
                 Sexpr::Atom(t, pos) if !is_head && t == text => return Some(*pos),
                 Sexpr::Atom(..) => {}
                 Sexpr::List(items, _, _) => {
-                    stack.extend(
-                        items
-                            .iter()
-                            .enumerate()
-                            .rev()
-                            .map(|(i, item)| (item, i == 0)),
-                    );
+                    stack.extend(items.iter().enumerate().rev().map(|(i, item)| (item, i == 0)));
                 }
             }
         }
@@ -142,9 +130,7 @@ pub(crate) fn read(text: &str) -> Result<Vec<Sexpr>, PddlError> {
                 chars.next();
                 column += 1;
                 let Some((items, open_pos)) = open.pop() else {
-                    return Err(
-                        pos.error("this `)` closes nothing: there is no `(` left open before it")
-                    );
+                    return Err(pos.error("this `)` closes nothing: there is no `(` left open before it"));
                 };
                 let list = Sexpr::List(items, open_pos, pos);
                 match open.last_mut() {
@@ -219,9 +205,7 @@ impl Rendered {
     /// The original position of the rendered byte `offset`.
     pub(crate) fn origin(&self, offset: usize) -> Option<Pos> {
         let i = self.marks.partition_point(|(o, _)| *o <= offset);
-        i.checked_sub(1)
-            .and_then(|i| self.marks.get(i))
-            .map(|(_, pos)| *pos)
+        i.checked_sub(1).and_then(|i| self.marks.get(i)).map(|(_, pos)| *pos)
     }
 
     /// The rendered word at `offset`, for messages.

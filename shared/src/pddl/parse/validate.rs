@@ -25,21 +25,14 @@ pub(crate) fn domain(domain: &Domain, nodes: &Nodes<'_>) -> Result<(), PddlError
         for (ty, parents) in &domain.types {
             for parent in parents {
                 if !domain.has_type(parent) {
-                    return Err(at(node, parent).error(format!(
-                        "type `{parent}` (parent of `{ty}`) is not declared"
-                    )));
+                    return Err(at(node, parent).error(format!("type `{parent}` (parent of `{ty}`) is not declared")));
                 }
             }
         }
     }
     if let Some(node) = nodes.constants {
         unique(&domain.constants, node, "constant")?;
-        declared_types(
-            domain,
-            &domain.constants,
-            node,
-            "the (:constants ...) section",
-        )?;
+        declared_types(domain, &domain.constants, node, "the (:constants ...) section")?;
     }
     if let Some(node) = nodes.predicates {
         for (i, p) in domain.predicates.iter().enumerate() {
@@ -51,10 +44,7 @@ pub(crate) fn domain(domain: &Domain, nodes: &Nodes<'_>) -> Result<(), PddlError
                     .filter(|item| item.head() == Some(p.name.as_str()))
                     .nth(1)
                     .map_or(node.pos(), Sexpr::pos);
-                return Err(pos.error(format!(
-                    "predicate `{}` is declared twice in (:predicates ...)",
-                    p.name
-                )));
+                return Err(pos.error(format!("predicate `{}` is declared twice in (:predicates ...)", p.name)));
             }
             let what = format!("the declaration of predicate `{}`", p.name);
             let decl = node.find_list(&p.name, &|_| true).unwrap_or(node);
@@ -62,12 +52,7 @@ pub(crate) fn domain(domain: &Domain, nodes: &Nodes<'_>) -> Result<(), PddlError
         }
     }
     for (i, (action, node)) in domain.actions.iter().zip(&nodes.actions).enumerate() {
-        if let Some(first) = domain
-            .actions
-            .iter()
-            .take(i)
-            .position(|a| a.name == action.name)
-        {
+        if let Some(first) = domain.actions.iter().take(i).position(|a| a.name == action.name) {
             let first = nodes.actions.get(first).map_or(node.pos(), |n| n.pos());
             return Err(node.pos().error(format!(
                 "action `{}` is defined twice; the first definition is at line {}, column {}",
@@ -93,25 +78,16 @@ pub(crate) fn unique(items: &[TypedName], node: &Sexpr, kind: &str) -> Result<()
 /// The `n`th (0-based) direct item of `node` equal to `atom`, in `node` or its first list.
 fn nth_arg(node: &Sexpr, atom: &str, n: usize) -> Option<Pos> {
     let items = node.items()?;
-    items
-        .iter()
-        .filter(|i| i.atom() == Some(atom))
-        .nth(n)
-        .map(Sexpr::pos)
+    items.iter().filter(|i| i.atom() == Some(atom)).nth(n).map(Sexpr::pos)
 }
 
-fn declared_types(
-    domain: &Domain,
-    items: &[TypedName],
-    node: &Sexpr,
-    what: &str,
-) -> Result<(), PddlError> {
+fn declared_types(domain: &Domain, items: &[TypedName], node: &Sexpr, what: &str) -> Result<(), PddlError> {
     for item in items {
         for ty in &item.types {
             if !domain.has_type(ty) {
-                return Err(at(node, ty).error(format!(
-                    "type `{ty}` is used in {what} but not declared in (:types ...)"
-                )));
+                return Err(
+                    at(node, ty).error(format!("type `{ty}` is used in {what} but not declared in (:types ...)"))
+                );
             }
         }
     }
@@ -127,28 +103,19 @@ struct ActionCheck<'a> {
 
 fn check_action(domain: &Domain, action: &ActionSchema, node: &Sexpr) -> Result<(), PddlError> {
     let what = format!("action `{}`", action.name);
-    let params = node.items().and_then(|items| {
-        items
-            .iter()
-            .position(|i| i.atom() == Some(":parameters"))
-            .and_then(|p| items.get(p + 1))
-    });
+    let params = node
+        .items()
+        .and_then(|items| items.iter().position(|i| i.atom() == Some(":parameters")).and_then(|p| items.get(p + 1)));
     for (i, p) in action.parameters.iter().enumerate() {
         if action.parameters.iter().take(i).any(|q| q.name == p.name) {
             let var = format!("?{}", p.name);
-            let pos = params
-                .and_then(|list| nth_arg(list, &var, 1))
-                .unwrap_or(node.pos());
+            let pos = params.and_then(|list| nth_arg(list, &var, 1)).unwrap_or(node.pos());
             return Err(pos.error(format!("parameter `{var}` of {what} is declared twice")));
         }
     }
     declared_types(domain, &action.parameters, params.unwrap_or(node), &what)?;
-    let mut check = ActionCheck {
-        domain,
-        node,
-        what,
-        scope: action.parameters.iter().map(|p| p.name.clone()).collect(),
-    };
+    let mut check =
+        ActionCheck { domain, node, what, scope: action.parameters.iter().map(|p| p.name.clone()).collect() };
     check.condition(&action.precondition)?;
     check.effects(&action.effects)
 }
@@ -180,10 +147,7 @@ impl ActionCheck<'_> {
 
     fn atom(&self, predicate: &str, args: &[Term]) -> Result<(), PddlError> {
         let Some(sig) = self.domain.predicate(predicate) else {
-            let pos = self
-                .node
-                .find_list(predicate, &|_| true)
-                .map_or(self.node.pos(), Sexpr::pos);
+            let pos = self.node.find_list(predicate, &|_| true).map_or(self.node.pos(), Sexpr::pos);
             return Err(pos.error(format!(
                 "predicate `{predicate}` is used in {} but not declared in (:predicates ...)",
                 self.what
@@ -191,10 +155,7 @@ impl ActionCheck<'_> {
         };
         if sig.parameters.len() != args.len() {
             let n = args.len();
-            let pos = self
-                .node
-                .find_list(predicate, &|items| items.len() == n + 1)
-                .map_or(self.node.pos(), Sexpr::pos);
+            let pos = self.node.find_list(predicate, &|items| items.len() == n + 1).map_or(self.node.pos(), Sexpr::pos);
             return Err(pos.error(format!(
                 "predicate `{predicate}` takes {} argument{} but is given {n} in {}",
                 sig.parameters.len(),
@@ -224,9 +185,7 @@ impl ActionCheck<'_> {
             Condition::Atom { predicate, args } => self.atom(predicate, args),
             Condition::Equal(a, b) => self.terms(&[a.clone(), b.clone()]),
             Condition::Not(inner) => self.condition(inner),
-            Condition::And(items) | Condition::Or(items) => {
-                items.iter().try_for_each(|c| self.condition(c))
-            }
+            Condition::And(items) | Condition::Or(items) => items.iter().try_for_each(|c| self.condition(c)),
             Condition::Imply(a, b) => {
                 self.condition(a)?;
                 self.condition(b)
@@ -245,9 +204,7 @@ impl ActionCheck<'_> {
                     self.condition(condition)?;
                     self.effects(effects)?;
                 }
-                EffectItem::Forall { variables, effects } => {
-                    self.bind(variables, |me| me.effects(effects))?
-                }
+                EffectItem::Forall { variables, effects } => self.bind(variables, |me| me.effects(effects))?,
             }
         }
         Ok(())
