@@ -15,4 +15,5 @@ pub mod plan;
 pub mod scene;
 pub mod sexpr;
 pub mod synth;
+pub mod twin;
 pub mod wire;

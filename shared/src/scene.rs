@@ -248,7 +248,8 @@ pub fn build_scene(
         |place: &str, reason: String| SceneError { file: file_name.to_owned(), place: place.to_owned(), reason };
 
     // The action model.
-    let inline = file.domain.trim_start().starts_with('(');
+    // A path never holds `(define`; the domain text always does (comments may come first).
+    let inline = file.domain.to_lowercase().contains("(define");
     let (domain_text, domain_place) = if inline {
         (file.domain.clone(), "domain (inline)".to_owned())
     } else if file.domain.trim().is_empty() {

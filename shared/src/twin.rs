@@ -1,0 +1,1 @@
+//! The digital twin: simulated perception and viewpoint search (in progress).
