@@ -139,10 +139,10 @@ impl Domain {
         let mut seen = BTreeSet::new();
         let mut stack = vec![ty.to_owned()];
         while let Some(t) = stack.pop() {
-            if seen.insert(t.clone()) {
-                if let Some(parents) = self.types.get(&t) {
-                    stack.extend(parents.iter().cloned());
-                }
+            if seen.insert(t.clone())
+                && let Some(parents) = self.types.get(&t)
+            {
+                stack.extend(parents.iter().cloned());
             }
         }
         seen.insert(OBJECT_TYPE.to_owned());

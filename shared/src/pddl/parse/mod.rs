@@ -11,8 +11,7 @@ mod convert;
 mod sexpr;
 mod validate;
 
-use super::{ActionSchema, Atom, Domain, OBJECT_TYPE, PredicateSig, Problem};
-use convert::Ctx;
+use super::{ActionSchema, Atom, Condition, Domain, OBJECT_TYPE, PredicateSig, Problem};
 use pddl::parsers::{ParseResult, Span};
 use sexpr::{Pos, Rendered, Sexpr};
 use thiserror::Error;
@@ -177,26 +176,14 @@ pub fn parse_problem(text: &str) -> Result<Problem, PddlError> {
                 }
             }
             ":init" => problem.init = init(section)?,
-            ":goal" => {
-                let ctx = Ctx {
-                    node: section,
-                    what: "the goal",
-                };
-                let goal = match section.items() {
-                    Some([_, Sexpr::List(empty, _, _)]) if empty.is_empty() => {
-                        super::Condition::True
-                    }
-                    _ => {
-                        let goal = run(
-                            |s| pddl::parsers::parse_problem_goal_def(s),
-                            section,
-                            "the (:goal ...) section",
-                        )?;
-                        convert::precondition(goal.value(), ctx)?
-                    }
-                };
-                problem.goal = Some(goal);
-            }
+            ":goal" => match section.items() {
+                Some([_, goal]) => problem.goal = Some(convert::condition(goal, "the goal")?),
+                _ => {
+                    return Err(section
+                        .pos()
+                        .error("expected `(:goal CONDITION)` with exactly one condition"));
+                }
+            },
             // Plan metrics and the deprecated length spec have no bearing on applicability.
             ":metric" | ":length" => {}
             ":constraints" => {
@@ -403,8 +390,8 @@ fn init(section: &Sexpr) -> Result<Vec<Atom>, PddlError> {
 /// One `(:action NAME :parameters (...) :precondition ... :effect ...)`, its keys in any order.
 fn action(section: &Sexpr) -> Result<ActionSchema, PddlError> {
     let items = section.items().unwrap_or_default();
-    let (name, name_node) = match items.get(1) {
-        Some(node @ Sexpr::Atom(name, _)) if !name.starts_with(':') => (name.clone(), node),
+    let name = match items.get(1) {
+        Some(Sexpr::Atom(name, _)) if !name.starts_with(':') => name.clone(),
         Some(other) => {
             return Err(other
                 .pos()
@@ -440,49 +427,20 @@ fn action(section: &Sexpr) -> Result<ActionSchema, PddlError> {
         }
     }
     let [parameters, precondition, effect] = parts;
-    if let Some(p) = parameters {
-        if p.items().is_none() {
-            return Err(p.pos().error(format!(
-                "the parameters of action `{name}` must be a list, like `(?x - block)`"
-            )));
-        }
-    }
-    let mut rendered = Rendered::new();
-    let pos = section.pos();
-    rendered.push_str("(:action ", pos);
-    rendered.push(name_node);
-    rendered.push_str(" :parameters ", pos);
-    match parameters {
-        Some(p) => rendered.push(p),
-        None => rendered.push_str("()", pos),
-    }
-    if let Some(p) = precondition {
-        rendered.push_str(" :precondition ", p.pos());
-        rendered.push(p);
-    }
-    if let Some(e) = effect {
-        rendered.push_str(" :effect ", e.pos());
-        rendered.push(e);
-    }
-    rendered.push_str(")", pos);
     let what = format!("action `{name}`");
-    let parsed = run_rendered(
-        |s| pddl::parsers::parse_action_def(s),
-        &rendered,
-        section,
-        &what,
-    )?;
-    let ctx = Ctx {
-        node: section,
-        what: &what,
-    };
     Ok(ActionSchema {
-        name,
-        parameters: convert::typed_names(parsed.parameters()),
-        precondition: convert::precondition(parsed.precondition(), ctx)?,
-        effects: match parsed.effect() {
-            Some(effects) => convert::effects(effects, ctx)?,
+        parameters: match parameters {
+            Some(p) => convert::variables(p, &format!("the parameters of {what}"))?,
             None => Vec::new(),
         },
+        precondition: match precondition {
+            Some(p) => convert::condition(p, &what)?,
+            None => Condition::True,
+        },
+        effects: match effect {
+            Some(e) => convert::effect(e, &what)?,
+            None => Vec::new(),
+        },
+        name,
     })
 }

@@ -9,7 +9,7 @@ use super::PddlError;
 
 /// Deepest nesting accepted. Real domains stay below 15; the bound keeps the recursive parsers
 /// that run afterwards far from any stack limit (wasm32 included).
-pub(crate) const MAX_DEPTH: usize = 40;
+pub(crate) const MAX_DEPTH: usize = 32;
 
 /// A 1-based place in the original text (column counted in characters).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -63,6 +63,19 @@ impl Sexpr {
         self.items()
             .and_then(|items| items.first())
             .and_then(Sexpr::atom)
+    }
+
+    /// How deeply lists nest in this tree (an atom is 0, `()` and `(a)` are 1).
+    pub(crate) fn depth(&self) -> usize {
+        let mut deepest = 0;
+        let mut stack = vec![(self, 0usize)];
+        while let Some((node, d)) = stack.pop() {
+            if let Sexpr::List(items, _, _) = node {
+                deepest = deepest.max(d + 1);
+                stack.extend(items.iter().map(|i| (i, d + 1)));
+            }
+        }
+        deepest
     }
 
     /// The first list (pre-order) in this tree whose head is `head` and that satisfies `also`.
@@ -209,11 +222,14 @@ impl Rendered {
         }
     }
 
-    /// Appends literal text that has no place of its own in the original (it is credited to
-    /// `pos`).
-    pub(crate) fn push_str(&mut self, text: &str, pos: Pos) {
-        self.marks.push((self.text.len(), pos));
-        self.text.push_str(text);
+    /// Appends `items` separated by one space, without parentheses around them.
+    pub(crate) fn push_items(&mut self, items: &[Sexpr]) {
+        for (i, item) in items.iter().enumerate() {
+            if i > 0 {
+                self.text.push(' ');
+            }
+            self.push(item);
+        }
     }
 
     /// The original position of the rendered byte `offset`.
