@@ -1,14 +1,14 @@
 //! Parsing PDDL domain and problem text into [`super::Domain`] and [`super::Problem`].
 //!
-//! The text is first read by a small s-expression reader ([`sexpr`]) that keeps positions,
+//! The text is first read by a small s-expression reader (`sexpr`) that keeps positions,
 //! checks the parentheses and bounds the nesting. Flat sections (`(:requirements ...)`,
 //! `(:types ...)`, `(:constants ...)`, `(:predicates ...)`, `(:functions ...)`, `(:objects ...)`,
 //! `(:init ...)`) and the leaves of formulas (atoms, primitive and numeric effects, typed
 //! variable lists) are rendered as normalised text (lower case, one space between expressions,
 //! so `(a)(b)` becomes `(a) (b)`) and parsed by the `pddl` crate; the connectives of conditions
-//! and effects are walked in [`convert`], because the crate's deep backtracking would need
+//! and effects are walked in `convert`, because the crate's deep backtracking would need
 //! megabytes of stack. Sections and action keys may come in any order. The domain is then
-//! checked ([`validate`]) for the mistakes people make when writing one.
+//! checked (`validate`) for the mistakes people make when writing one.
 
 mod convert;
 mod sexpr;
