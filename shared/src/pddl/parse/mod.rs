@@ -1,18 +1,20 @@
 //! Parsing PDDL domain and problem text into [`super::Domain`] and [`super::Problem`].
 //!
-//! The text is first read by a small s-expression reader ([`sexpr`]) that keeps positions,
-//! checks the parentheses and bounds the nesting. Each section (`(:types ...)`, each
-//! `(:action ...)`, `(:init ...)`, ...) is then rendered as normalised text (lower case, one
-//! space between expressions, so `(a)(b)` becomes `(a) (b)`, sections in any order) and parsed
-//! by the `pddl` crate; its syntax tree is converted ([`convert`]) into the core's types, and
-//! the domain is checked ([`validate`]) for the mistakes people make when writing one.
+//! The text is first read by a small s-expression reader (`sexpr`) that keeps positions,
+//! checks the parentheses and bounds the nesting. Flat sections (`(:requirements ...)`,
+//! `(:types ...)`, `(:constants ...)`, `(:predicates ...)`, `(:functions ...)`, `(:objects ...)`,
+//! `(:init ...)`) and the leaves of formulas (atoms, primitive and numeric effects, typed
+//! variable lists) are rendered as normalised text (lower case, one space between expressions,
+//! so `(a)(b)` becomes `(a) (b)`) and parsed by the `pddl` crate; the connectives of conditions
+//! and effects are walked in `convert`, because the crate's deep backtracking would need
+//! megabytes of stack. Sections and action keys may come in any order. The domain is then
+//! checked (`validate`) for the mistakes people make when writing one.
 
 mod convert;
 mod sexpr;
 mod validate;
 
-use super::{ActionSchema, Atom, Domain, OBJECT_TYPE, PredicateSig, Problem};
-use convert::Ctx;
+use super::{ActionSchema, Atom, Condition, Domain, OBJECT_TYPE, PredicateSig, Problem};
 use pddl::parsers::{ParseResult, Span};
 use sexpr::{Pos, Rendered, Sexpr};
 use thiserror::Error;
@@ -149,18 +151,12 @@ pub fn parse_problem(text: &str) -> Result<Problem, PddlError> {
                 }
             }
             ":init" => problem.init = init(section)?,
-            ":goal" => {
-                let ctx = Ctx { node: section, what: "the goal" };
-                let goal = match section.items() {
-                    Some([_, Sexpr::List(empty, _, _)]) if empty.is_empty() => super::Condition::True,
-                    _ => {
-                        let goal =
-                            run(|s| pddl::parsers::parse_problem_goal_def(s), section, "the (:goal ...) section")?;
-                        convert::precondition(goal.value(), ctx)?
-                    }
-                };
-                problem.goal = Some(goal);
-            }
+            ":goal" => match section.items() {
+                Some([_, goal]) => problem.goal = Some(convert::condition(goal, "the goal")?),
+                _ => {
+                    return Err(section.pos().error("expected `(:goal CONDITION)` with exactly one condition"));
+                }
+            },
             // Plan metrics and the deprecated length spec have no bearing on applicability.
             ":metric" | ":length" => {}
             ":constraints" => {
@@ -337,8 +333,8 @@ fn init(section: &Sexpr) -> Result<Vec<Atom>, PddlError> {
 /// One `(:action NAME :parameters (...) :precondition ... :effect ...)`, its keys in any order.
 fn action(section: &Sexpr) -> Result<ActionSchema, PddlError> {
     let items = section.items().unwrap_or_default();
-    let (name, name_node) = match items.get(1) {
-        Some(node @ Sexpr::Atom(name, _)) if !name.starts_with(':') => (name.clone(), node),
+    let name = match items.get(1) {
+        Some(Sexpr::Atom(name, _)) if !name.starts_with(':') => name.clone(),
         Some(other) => {
             return Err(other.pos().error("expected the action's name after `(:action`"));
         }
@@ -366,39 +362,20 @@ fn action(section: &Sexpr) -> Result<ActionSchema, PddlError> {
         }
     }
     let [parameters, precondition, effect] = parts;
-    if let Some(p) = parameters
-        && p.items().is_none()
-    {
-        return Err(p.pos().error(format!("the parameters of action `{name}` must be a list, like `(?x - block)`")));
-    }
-    let mut rendered = Rendered::new();
-    let pos = section.pos();
-    rendered.push_str("(:action ", pos);
-    rendered.push(name_node);
-    rendered.push_str(" :parameters ", pos);
-    match parameters {
-        Some(p) => rendered.push(p),
-        None => rendered.push_str("()", pos),
-    }
-    if let Some(p) = precondition {
-        rendered.push_str(" :precondition ", p.pos());
-        rendered.push(p);
-    }
-    if let Some(e) = effect {
-        rendered.push_str(" :effect ", e.pos());
-        rendered.push(e);
-    }
-    rendered.push_str(")", pos);
     let what = format!("action `{name}`");
-    let parsed = run_rendered(|s| pddl::parsers::parse_action_def(s), &rendered, section, &what)?;
-    let ctx = Ctx { node: section, what: &what };
     Ok(ActionSchema {
-        name,
-        parameters: convert::typed_names(parsed.parameters()),
-        precondition: convert::precondition(parsed.precondition(), ctx)?,
-        effects: match parsed.effect() {
-            Some(effects) => convert::effects(effects, ctx)?,
+        parameters: match parameters {
+            Some(p) => convert::variables(p, &format!("the parameters of {what}"))?,
             None => Vec::new(),
         },
+        precondition: match precondition {
+            Some(p) => convert::condition(p, &what)?,
+            None => Condition::True,
+        },
+        effects: match effect {
+            Some(e) => convert::effect(e, &what)?,
+            None => Vec::new(),
+        },
+        name,
     })
 }
