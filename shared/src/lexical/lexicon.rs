@@ -1,0 +1,791 @@
+//! The embedded lexicon: WordNet-derived synsets, morphology and hand-written household data,
+//! parsed once from the text in `assets/lexicon/`, and the word similarities built on them.
+
+use std::collections::{HashMap, HashSet};
+use std::sync::OnceLock;
+
+use super::tokens::edit_distance;
+
+const WORDNET: &str = include_str!("../../../assets/lexicon/wordnet.tsv");
+const WORDS: &str = include_str!("../../../assets/lexicon/words.txt");
+const HOUSEHOLD: &str = include_str!("../../../assets/lexicon/household.tsv");
+
+/// How far up the hypernym hierarchy similarity looks.
+const MAX_HOPS: u8 = 6;
+
+/// A part of speech of the lexicon.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Pos {
+    Noun,
+    Verb,
+    Adjective,
+}
+
+/// A value of a modifier: a dimension (`colour`, `size`, `openness`...) and a value in it.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub struct Modifier {
+    pub dimension: u16,
+    pub value: u16,
+    /// Whether the word is the canonical word of its value (`green`, not `olive`).
+    pub canonical: bool,
+}
+
+#[derive(Debug, Default)]
+struct Synset {
+    pos: Option<Pos>,
+    parents: Vec<u32>,
+    links: Vec<u32>,
+    generic: bool,
+    /// Ancestors (self included, at 0) with their distance in hops.
+    ancestors: Vec<(u32, u8)>,
+}
+
+/// What the lexicon knows of one lemma.
+#[derive(Debug, Default, Clone)]
+pub(crate) struct Entry {
+    /// Synsets of the lemma with the lemma's sense rank in each.
+    pub nouns: Vec<(u32, u8)>,
+    pub verbs: Vec<(u32, u8)>,
+    pub adjectives: Vec<(u32, u8)>,
+    pub modifier: Option<Modifier>,
+    /// Action concepts with a membership weight.
+    pub concepts: Vec<(u16, f32)>,
+}
+
+/// Word classes of the query reader, from `household.tsv`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) enum WordClass {
+    Frame,
+    Det,
+    Prep,
+    Particle,
+    Position,
+    Generic,
+    Conj,
+}
+
+/// The embedded lexicon (from `assets/lexicon/`).
+#[derive(Debug, Default)]
+pub struct Lexicon {
+    entries: HashMap<String, Entry>,
+    synsets: Vec<Synset>,
+    exceptions: HashMap<String, Vec<String>>,
+    known: HashSet<String>,
+    classes: HashMap<String, Vec<WordClass>>,
+    dimensions: Vec<String>,
+    values: Vec<String>,
+    concepts: Vec<String>,
+    colour_dimension: Option<u16>,
+    /// Lemmas with noun or verb senses, by length, for typo correction.
+    by_length: Vec<Vec<String>>,
+}
+
+fn ids(field: Option<&str>) -> Vec<u32> {
+    field
+        .map(|f| {
+            f.split_whitespace()
+                .filter_map(|x| x.parse().ok())
+                .collect()
+        })
+        .unwrap_or_default()
+}
+
+impl Lexicon {
+    /// The lexicon compiled into the binary.
+    pub fn embedded() -> &'static Lexicon {
+        static LEXICON: OnceLock<Lexicon> = OnceLock::new();
+        LEXICON.get_or_init(|| Lexicon::parse(WORDNET, WORDS, HOUSEHOLD))
+    }
+
+    /// Builds a lexicon from the text of `wordnet.tsv`, `words.txt` and `household.tsv`.
+    /// Malformed lines are skipped.
+    pub fn parse(wordnet: &str, words: &str, household: &str) -> Lexicon {
+        let mut lex = Lexicon::default();
+        for line in wordnet.lines() {
+            let f: Vec<&str> = line.split('\t').collect();
+            match f.first().copied() {
+                Some(kind @ ("n" | "v" | "a")) if f.len() >= 5 => {
+                    let Ok(id) = f[1].parse::<u32>() else {
+                        continue;
+                    };
+                    let pos = match kind {
+                        "n" => Pos::Noun,
+                        "v" => Pos::Verb,
+                        _ => Pos::Adjective,
+                    };
+                    let idx = id as usize;
+                    if lex.synsets.len() <= idx {
+                        lex.synsets.resize_with(idx + 1, Synset::default);
+                    }
+                    let s = &mut lex.synsets[idx];
+                    s.pos = Some(pos);
+                    s.parents = ids(f.get(4).copied());
+                    s.links = ids(f.get(5).copied());
+                    for w in f[3].split_whitespace() {
+                        let (word, rank) = w.rsplit_once('/').unwrap_or((w, "99"));
+                        let rank = rank.parse::<u8>().unwrap_or(99);
+                        let e = lex.entries.entry(word.to_string()).or_default();
+                        let list = match pos {
+                            Pos::Noun => &mut e.nouns,
+                            Pos::Verb => &mut e.verbs,
+                            Pos::Adjective => &mut e.adjectives,
+                        };
+                        list.push((id, rank));
+                    }
+                }
+                Some("x") if f.len() >= 4 => {
+                    lex.exceptions
+                        .entry(f[2].to_string())
+                        .or_default()
+                        .push(f[3].to_string());
+                }
+                _ => {}
+            }
+        }
+        for e in lex.entries.values_mut() {
+            e.nouns.sort_by_key(|x| x.1);
+            e.verbs.sort_by_key(|x| x.1);
+            e.adjectives.sort_by_key(|x| x.1);
+        }
+        for w in words.lines() {
+            let w = w.trim();
+            if !w.is_empty() && !w.starts_with('#') {
+                lex.known.insert(w.to_string());
+            }
+        }
+        lex.read_household(household);
+        lex.compute_ancestors();
+        let mut by_length: Vec<Vec<String>> = vec![Vec::new(); 32];
+        for (w, e) in &lex.entries {
+            if (!e.nouns.is_empty() || !e.verbs.is_empty()) && w.len() < 32 && !w.contains('_') {
+                by_length[w.len()].push(w.clone());
+            }
+        }
+        for l in &mut by_length {
+            l.sort();
+        }
+        lex.by_length = by_length;
+        lex
+    }
+
+    fn read_household(&mut self, text: &str) {
+        let mut isa: Vec<(String, String)> = Vec::new();
+        let mut modifier_words: Vec<(String, Modifier)> = Vec::new();
+        for line in text.lines() {
+            let line = line.trim();
+            if line.is_empty() || line.starts_with('#') {
+                continue;
+            }
+            let f: Vec<&str> = line.split_whitespace().collect();
+            match f[0] {
+                "value" if f.len() >= 3 => {
+                    let dim = intern(&mut self.dimensions, f[1]);
+                    let value = intern(&mut self.values, f[2]);
+                    if f[1] == "colour" {
+                        self.colour_dimension = Some(dim);
+                    }
+                    for w in std::iter::once(f[2]).chain(f[3..].iter().copied()) {
+                        let m = Modifier {
+                            dimension: dim,
+                            value,
+                            canonical: w == f[2],
+                        };
+                        let e = self.entries.entry(w.to_string()).or_default();
+                        if e.modifier.is_none() {
+                            e.modifier = Some(m);
+                        }
+                    }
+                    modifier_words.push((
+                        f[2].to_string(),
+                        Modifier {
+                            dimension: dim,
+                            value,
+                            canonical: false,
+                        },
+                    ));
+                }
+                "action" if f.len() >= 3 => {
+                    let c = intern(&mut self.concepts, f[1]);
+                    for w in &f[2..] {
+                        let e = self.entries.entry((*w).to_string()).or_default();
+                        if !e.concepts.iter().any(|x| x.0 == c) {
+                            e.concepts.push((c, 1.0));
+                        }
+                    }
+                }
+                "isa" if f.len() >= 3 => isa.push((f[1].to_string(), f[2].to_string())),
+                kind => {
+                    let class = match kind {
+                        "frame" => WordClass::Frame,
+                        "det" => WordClass::Det,
+                        "prep" => WordClass::Prep,
+                        "particle" => WordClass::Particle,
+                        "position" => WordClass::Position,
+                        "generic" => WordClass::Generic,
+                        "conj" => WordClass::Conj,
+                        _ => continue,
+                    };
+                    for w in &f[1..] {
+                        let classes = self.classes.entry((*w).to_string()).or_default();
+                        if !classes.contains(&class) {
+                            classes.push(class);
+                        }
+                    }
+                }
+            }
+        }
+        // Satellites of a canonical modifier's first adjective sense share its value.
+        for (word, m) in modifier_words {
+            let Some(first) = self
+                .entries
+                .get(&word)
+                .and_then(|e| e.adjectives.first().copied())
+            else {
+                continue;
+            };
+            let mut synsets = vec![first.0];
+            if let Some(s) = self.synsets.get(first.0 as usize) {
+                synsets.extend(s.links.iter().copied());
+            }
+            let members: Vec<String> = self
+                .entries
+                .iter()
+                .filter(|(_, e)| e.adjectives.iter().any(|(s, _)| synsets.contains(s)))
+                .map(|(w, _)| w.clone())
+                .collect();
+            for w in members {
+                if let Some(e) = self.entries.get_mut(&w)
+                    && e.modifier.is_none()
+                    && !w.contains('_')
+                {
+                    e.modifier = Some(m);
+                }
+            }
+        }
+        // WordNet synonyms of an action concept's member join the concept (weaker) when the
+        // shared synset is one of their own first senses.
+        let mut joins: Vec<(String, u16)> = Vec::new();
+        let mut synset_words: HashMap<u32, Vec<(String, u8)>> = HashMap::new();
+        for (w, e) in &self.entries {
+            for (s, r) in &e.verbs {
+                synset_words.entry(*s).or_default().push((w.clone(), *r));
+            }
+        }
+        for e in self.entries.values() {
+            for (c, weight) in &e.concepts {
+                if *weight < 1.0 {
+                    continue;
+                }
+                for (s, rank) in &e.verbs {
+                    if *rank > 8 {
+                        continue;
+                    }
+                    for (w, r) in synset_words.get(s).into_iter().flatten() {
+                        if *r <= 2 {
+                            joins.push((w.clone(), *c));
+                        }
+                    }
+                }
+            }
+        }
+        // A verb whose first sense is directly below a member's sense joins too (snatch, seize).
+        let mut members: HashMap<u32, Vec<u16>> = HashMap::new();
+        for (w, e) in &self.entries {
+            for (c, weight) in &e.concepts {
+                if *weight < 1.0 {
+                    continue;
+                }
+                for (s, rank) in &e.verbs {
+                    if *rank <= 8 && !w.is_empty() {
+                        members.entry(*s).or_default().push(*c);
+                    }
+                }
+            }
+        }
+        let mut below: Vec<(String, u16)> = Vec::new();
+        for (w, e) in &self.entries {
+            for (s, rank) in &e.verbs {
+                if *rank > 2 {
+                    continue;
+                }
+                for p in self
+                    .synsets
+                    .get(*s as usize)
+                    .map(|x| x.parents.as_slice())
+                    .unwrap_or(&[])
+                {
+                    for c in members.get(p).into_iter().flatten() {
+                        below.push((w.clone(), *c));
+                    }
+                }
+            }
+        }
+        for (w, c) in below {
+            if let Some(e) = self.entries.get_mut(&w) {
+                add_concept(e, c, 0.8);
+            }
+        }
+        for (w, c) in joins {
+            if let Some(e) = self.entries.get_mut(&w) {
+                add_concept(e, c, 0.85);
+            }
+        }
+        // Generic synsets: those with a generic word.
+        let generic: Vec<u32> = self
+            .classes
+            .iter()
+            .filter(|(_, c)| c.contains(&WordClass::Generic))
+            .filter_map(|(w, _)| self.entries.get(w))
+            .flat_map(|e| e.nouns.iter().map(|x| x.0))
+            .collect();
+        for g in generic {
+            if let Some(s) = self.synsets.get_mut(g as usize) {
+                s.generic = true;
+            }
+        }
+        // Everyday is-a links: each noun sense of the word gets the parent's first sense in the
+        // same lexicographer file, or its first sense.
+        for (child, parent) in isa {
+            let Some(p) = self
+                .entries
+                .get(&parent)
+                .and_then(|e| e.nouns.first())
+                .map(|x| x.0)
+            else {
+                continue;
+            };
+            let children: Vec<u32> = self
+                .entries
+                .get(&child)
+                .map(|e| e.nouns.iter().map(|x| x.0).collect())
+                .unwrap_or_default();
+            for c in children.into_iter().take(2) {
+                if c != p
+                    && let Some(s) = self.synsets.get_mut(c as usize)
+                    && !s.parents.contains(&p)
+                {
+                    s.parents.push(p);
+                }
+            }
+        }
+    }
+
+    fn compute_ancestors(&mut self) {
+        let n = self.synsets.len();
+        let mut all = Vec::with_capacity(n);
+        for id in 0..n {
+            let mut anc: Vec<(u32, u8)> = vec![(id as u32, 0)];
+            let mut frontier = vec![id as u32];
+            for hop in 1..=MAX_HOPS {
+                let mut next = Vec::new();
+                for s in &frontier {
+                    for p in self
+                        .synsets
+                        .get(*s as usize)
+                        .map(|s| s.parents.as_slice())
+                        .unwrap_or(&[])
+                    {
+                        if !anc.iter().any(|a| a.0 == *p) {
+                            anc.push((*p, hop));
+                            next.push(*p);
+                        }
+                    }
+                }
+                if next.is_empty() {
+                    break;
+                }
+                frontier = next;
+            }
+            all.push(anc);
+        }
+        for (s, anc) in self.synsets.iter_mut().zip(all) {
+            s.ancestors = anc;
+        }
+    }
+
+    pub(crate) fn entry(&self, lemma: &str) -> Option<&Entry> {
+        self.entries.get(lemma)
+    }
+
+    pub(crate) fn has_class(&self, word: &str, class: WordClass) -> bool {
+        self.classes.get(word).is_some_and(|c| c.contains(&class))
+    }
+
+    pub(crate) fn is_colour_dimension(&self, dim: u16) -> bool {
+        self.colour_dimension == Some(dim)
+    }
+
+    /// The base form of `word` as a `pos` the lexicon knows (WordNet's morphy: exceptions, then
+    /// suffix rules), or `None`.
+    pub fn base_form(&self, word: &str, pos: Pos) -> Option<String> {
+        let has = |w: &str| {
+            self.entries.get(w).is_some_and(|e| match pos {
+                Pos::Noun => !e.nouns.is_empty(),
+                Pos::Verb => !e.verbs.is_empty() || !e.concepts.is_empty(),
+                Pos::Adjective => !e.adjectives.is_empty() || e.modifier.is_some(),
+            })
+        };
+        if has(word) {
+            return Some(word.to_string());
+        }
+        if let Some(bases) = self.exceptions.get(word)
+            && let Some(b) = bases.iter().find(|b| has(b))
+        {
+            return Some(b.clone());
+        }
+        let rules: &[(&str, &str)] = match pos {
+            Pos::Noun => &[
+                ("ies", "y"),
+                ("ses", "s"),
+                ("xes", "x"),
+                ("zes", "z"),
+                ("ches", "ch"),
+                ("shes", "sh"),
+                ("men", "man"),
+                ("ves", "f"),
+                ("ves", "fe"),
+                ("s", ""),
+            ],
+            Pos::Verb => &[
+                ("ies", "y"),
+                ("es", "e"),
+                ("es", ""),
+                ("s", ""),
+                ("ed", "e"),
+                ("ed", ""),
+                ("ing", "e"),
+                ("ing", ""),
+            ],
+            Pos::Adjective => &[("er", ""), ("est", ""), ("er", "e"), ("est", "e")],
+        };
+        for (suffix, repl) in rules {
+            if let Some(stem) = word.strip_suffix(suffix)
+                && stem.len() >= 2
+            {
+                let cand = format!("{stem}{repl}");
+                if has(&cand) {
+                    return Some(cand);
+                }
+                // Doubled consonant: "dropped" -> "drop", "bigger" -> "big".
+                if repl.is_empty() && matches!(pos, Pos::Verb | Pos::Adjective) {
+                    let b = stem.as_bytes();
+                    if b.len() >= 3 && b[b.len() - 1] == b[b.len() - 2] {
+                        let cand = &stem[..stem.len() - 1];
+                        if has(cand) {
+                            return Some(cand.to_string());
+                        }
+                    }
+                }
+            }
+        }
+        None
+    }
+
+    /// The lemma of `word` (lower case): its base form as a noun, else as a verb, else as an
+    /// adjective, else the word itself.
+    pub fn lemma(&self, word: &str) -> String {
+        let w = word.to_lowercase();
+        if self.entries.contains_key(&w) || self.classes.contains_key(&w) {
+            return w;
+        }
+        self.base_form(&w, Pos::Noun)
+            .or_else(|| self.base_form(&w, Pos::Verb))
+            .or_else(|| self.base_form(&w, Pos::Adjective))
+            .unwrap_or(w)
+    }
+
+    /// Whether `word` is an English word the lexicon knows (any WordNet lemma that is sense-tagged,
+    /// a verb, or household vocabulary; inflected forms too; function words of the query frame).
+    pub fn is_known_word(&self, word: &str) -> bool {
+        let w = word.to_lowercase();
+        if w.is_empty() {
+            return false;
+        }
+        if self.known.contains(&w) || self.entries.contains_key(&w) || self.classes.contains_key(&w)
+        {
+            return true;
+        }
+        if self
+            .exceptions
+            .get(&w)
+            .is_some_and(|b| b.iter().any(|b| self.known.contains(b)))
+        {
+            return true;
+        }
+        let stems: [(&str, &str); 8] = [
+            ("ies", "y"),
+            ("es", ""),
+            ("s", ""),
+            ("ed", ""),
+            ("ed", "e"),
+            ("ing", ""),
+            ("ing", "e"),
+            ("ish", ""),
+        ];
+        stems.iter().any(|(suffix, repl)| {
+            w.strip_suffix(suffix)
+                .filter(|s| s.len() >= 2)
+                .is_some_and(|s| self.known.contains(&format!("{s}{repl}")))
+        }) || self.modifier(&w).is_some()
+    }
+
+    /// The modifier value of `word`, with the `-ish`/`-y` colour rule (greenish, greeny, reddish,
+    /// bluish).
+    pub fn modifier(&self, word: &str) -> Option<Modifier> {
+        if let Some(m) = self.entries.get(word).and_then(|e| e.modifier) {
+            return Some(m);
+        }
+        for suffix in ["ish", "y"] {
+            let Some(stem) = word.strip_suffix(suffix) else {
+                continue;
+            };
+            if stem.len() < 2 {
+                continue;
+            }
+            let b = stem.as_bytes();
+            let mut cands = vec![stem.to_string(), format!("{stem}e")];
+            if b.len() >= 3 && b[b.len() - 1] == b[b.len() - 2] {
+                cands.push(stem[..stem.len() - 1].to_string());
+            }
+            for c in cands {
+                if let Some(m) = self.entries.get(&c).and_then(|e| e.modifier)
+                    && self.is_colour_dimension(m.dimension)
+                {
+                    return Some(Modifier {
+                        canonical: false,
+                        ..m
+                    });
+                }
+            }
+        }
+        None
+    }
+
+    /// Whether `word` is a modifier (colour, size, material, state...) that English puts before
+    /// a noun.
+    pub fn is_modifier(&self, word: &str) -> bool {
+        let w = word.to_lowercase();
+        self.modifier(&w).is_some()
+            || self.has_class(&w, WordClass::Position)
+            || self
+                .base_form(&w, Pos::Adjective)
+                .is_some_and(|b| self.modifier(&b).is_some())
+    }
+
+    /// The name of a modifier's dimension and value: `("colour", "green")`.
+    pub fn modifier_name(&self, m: Modifier) -> (&str, &str) {
+        (
+            self.dimensions
+                .get(m.dimension as usize)
+                .map_or("", String::as_str),
+            self.values.get(m.value as usize).map_or("", String::as_str),
+        )
+    }
+
+    /// Whether the lexicon has `lemma` as a noun (household senses).
+    pub fn is_noun(&self, lemma: &str) -> bool {
+        self.entries.get(lemma).is_some_and(|e| !e.nouns.is_empty())
+    }
+
+    /// Whether the lexicon has `lemma` as a manipulation verb or an action-concept member.
+    pub fn is_verb(&self, lemma: &str) -> bool {
+        self.entries
+            .get(lemma)
+            .is_some_and(|e| !e.verbs.is_empty() || !e.concepts.is_empty())
+    }
+
+    /// The action concepts `lemma` belongs to (`grab` -> `grasp`), with membership weights.
+    pub fn concepts(&self, lemma: &str) -> Vec<(&str, f32)> {
+        self.entries
+            .get(lemma)
+            .map(|e| {
+                e.concepts
+                    .iter()
+                    .filter_map(|(c, w)| self.concepts.get(*c as usize).map(|n| (n.as_str(), *w)))
+                    .collect()
+            })
+            .unwrap_or_default()
+    }
+
+    /// Whether `lemma` is listed in an action concept of `household.tsv` (not only joined).
+    pub fn is_action_word(&self, lemma: &str) -> bool {
+        self.entries
+            .get(lemma)
+            .is_some_and(|e| e.concepts.iter().any(|c| c.1 >= 1.0))
+    }
+
+    /// A known noun or verb lemma within the typo distance of an unknown `word`, if exactly one
+    /// is nearest.
+    pub fn correct(&self, word: &str) -> Option<String> {
+        let n = word.chars().count();
+        let max = max_typos(n);
+        if max == 0 || !word.is_ascii() {
+            return None;
+        }
+        let mut best: Option<(usize, &String)> = None;
+        let mut tie = false;
+        for len in n.saturating_sub(max)..=(n + max).min(31) {
+            for cand in self.by_length.get(len).into_iter().flatten() {
+                let d = edit_distance(word, cand, max);
+                if d > max {
+                    continue;
+                }
+                match best {
+                    Some((bd, _)) if d > bd => {}
+                    Some((bd, _)) if d == bd => tie = true,
+                    _ => {
+                        best = Some((d, cand));
+                        tie = false;
+                    }
+                }
+            }
+        }
+        match best {
+            Some((_, w)) if !tie => Some(w.clone()),
+            _ => None,
+        }
+    }
+
+    /// The ancestor map of a lemma's senses of `pos`: synset -> hops (min over senses).
+    pub(crate) fn ancestor_map(&self, lemma: &str, pos: Pos) -> HashMap<u32, u8> {
+        let mut map = HashMap::new();
+        let Some(e) = self.entries.get(lemma) else {
+            return map;
+        };
+        let senses = if pos == Pos::Noun { &e.nouns } else { &e.verbs };
+        for (s, _) in senses {
+            for (a, h) in self
+                .synsets
+                .get(*s as usize)
+                .map(|s| s.ancestors.as_slice())
+                .unwrap_or(&[])
+            {
+                let slot = map.entry(*a).or_insert(u8::MAX);
+                *slot = (*slot).min(*h);
+            }
+        }
+        map
+    }
+
+    /// Similarity of a phrase's noun (given by its [`Lexicon::ancestor_map`]) to a candidate's
+    /// noun lemma, from the hypernym hierarchy: same synset 0.95; the phrase word more general
+    /// (`container` for a mug) 0.9 minus 0.07 a hop; more specific (`coffee mug` for a mug) 0.85
+    /// minus 0.07 a hop; co-hyponyms (`pineapple`, `apple`) at most 0.35, below any match.
+    pub(crate) fn noun_relation(&self, phrase: &HashMap<u32, u8>, candidate: &str) -> f32 {
+        let Some(e) = self.entries.get(candidate) else {
+            return 0.0;
+        };
+        let mut best = 0.0f32;
+        for (s, _) in &e.nouns {
+            let Some(syn) = self.synsets.get(*s as usize) else {
+                continue;
+            };
+            for (a, j) in &syn.ancestors {
+                let Some(i) = phrase.get(a).copied() else {
+                    continue;
+                };
+                let generic = self.synsets.get(*a as usize).is_some_and(|s| s.generic);
+                let score = match (i, *j) {
+                    (0, 0) => 0.95,
+                    _ if generic => 0.0,
+                    (0, j) => 0.9 - 0.07 * f32::from(j - 1),
+                    (i, 0) => 0.85 - 0.07 * f32::from(i - 1),
+                    (i, j) => (0.35 - 0.05 * f32::from(i + j - 2)).max(0.05),
+                };
+                best = best.max(score);
+            }
+        }
+        best
+    }
+
+    /// Similarity of two verb lemmas: action concept (0.92 times the memberships), same
+    /// synset 0.85, verb group 0.75, direct hypernym or troponym 0.75 less 0.1 a hop (two at most).
+    pub fn verb_similarity(&self, a: &str, b: &str) -> f32 {
+        if a == b {
+            return 1.0;
+        }
+        let (Some(ea), Some(eb)) = (self.entries.get(a), self.entries.get(b)) else {
+            return 0.0;
+        };
+        let mut best = 0.0f32;
+        for (ca, wa) in &ea.concepts {
+            for (cb, wb) in &eb.concepts {
+                // Two derived memberships (fly and place are both below "move") are no match.
+                if ca == cb && (*wa >= 1.0 || *wb >= 1.0) {
+                    best = best.max(0.92 * wa * wb);
+                }
+            }
+        }
+        for (sa, _) in &ea.verbs {
+            let Some(syn_a) = self.synsets.get(*sa as usize) else {
+                continue;
+            };
+            for (sb, _) in &eb.verbs {
+                let Some(syn_b) = self.synsets.get(*sb as usize) else {
+                    continue;
+                };
+                if sa == sb {
+                    best = best.max(0.85);
+                } else if syn_a.links.contains(sb) || syn_b.links.contains(sa) {
+                    best = best.max(0.75);
+                } else {
+                    let up = |x: &Synset, y: u32| {
+                        x.ancestors
+                            .iter()
+                            .find(|(s, h)| *s == y && *h <= 2)
+                            .map(|(_, h)| *h)
+                    };
+                    if let Some(h) = up(syn_a, *sb).or_else(|| up(syn_b, *sa)) {
+                        best = best.max(0.75 - 0.1 * f32::from(h - 1));
+                    }
+                }
+            }
+        }
+        best
+    }
+
+    /// Similarity of two nouns in `0..=1` (1 for the same lemma); see [`Lexicon::noun_relation`].
+    pub fn noun_similarity(&self, a: &str, b: &str) -> f32 {
+        let (a, b) = (self.lemma(a), self.lemma(b));
+        if a == b {
+            return 1.0;
+        }
+        self.noun_relation(&self.ancestor_map(&a, Pos::Noun), &b)
+    }
+
+    /// Similarity of two words in `0..=1`: the best of their noun and verb similarities.
+    pub fn similarity(&self, a: &str, b: &str) -> f32 {
+        let verb = match (
+            self.base_form(&a.to_lowercase(), Pos::Verb),
+            self.base_form(&b.to_lowercase(), Pos::Verb),
+        ) {
+            (Some(x), Some(y)) => self.verb_similarity(&x, &y),
+            _ => 0.0,
+        };
+        self.noun_similarity(a, b).max(verb)
+    }
+}
+
+/// How many typos a word of `n` letters may have: 1 from 4 letters, 2 from 8.
+pub(crate) fn max_typos(n: usize) -> usize {
+    match n {
+        0..=3 => 0,
+        4..=7 => 1,
+        _ => 2,
+    }
+}
+
+fn add_concept(e: &mut Entry, c: u16, weight: f32) {
+    match e.concepts.iter_mut().find(|x| x.0 == c) {
+        Some(x) => x.1 = x.1.max(weight),
+        None => e.concepts.push((c, weight)),
+    }
+}
+
+fn intern(list: &mut Vec<String>, s: &str) -> u16 {
+    if let Some(i) = list.iter().position(|x| x == s) {
+        return i as u16;
+    }
+    list.push(s.to_string());
+    (list.len() - 1) as u16
+}

@@ -1,0 +1,615 @@
+//! Choosing which candidate symbols a phrase means: the head word must match the candidate's
+//! head concept; modifiers then raise, lower or veto the score.
+
+use std::collections::HashMap;
+
+use super::lexicon::{Lexicon, Modifier, Pos, WordClass, max_typos};
+use super::tokens::{Piece, edit_distance, tokens, words};
+use crate::oracle::{Candidate, Choice, MatchKind};
+
+/// Scores below this are no match.
+pub(crate) const THRESHOLD: f32 = 0.5;
+/// Scores within this of the best tie.
+pub(crate) const EPSILON: f32 = 0.03;
+/// Weights of a candidate's descriptions, most specific first.
+const DESCRIPTION_WEIGHTS: [f32; 3] = [1.0, 0.95, 0.85];
+/// At most this many words of a phrase or description are looked at.
+const MAX_PHRASE_WORDS: usize = 16;
+
+/// A word of the person's phrase, looked up once.
+#[derive(Debug)]
+struct Probe {
+    text: String,
+    lemma: String,
+    known: bool,
+    /// A lexicon word an unknown word is probably a typo of.
+    corrected: Option<String>,
+    ancestors: HashMap<u32, u8>,
+    corrected_ancestors: HashMap<u32, u8>,
+    modifier: Option<Modifier>,
+}
+
+fn probe(
+    lex: &Lexicon,
+    word: &str,
+    pos: Pos,
+    cache: &mut HashMap<String, Option<String>>,
+) -> Probe {
+    let lemma = match pos {
+        Pos::Verb => lex
+            .base_form(word, Pos::Verb)
+            .unwrap_or_else(|| lex.lemma(word)),
+        _ => lex
+            .base_form(word, Pos::Noun)
+            .unwrap_or_else(|| lex.lemma(word)),
+    };
+    let known = lex.is_known_word(word) || lex.entry(&lemma).is_some();
+    let corrected = if known {
+        None
+    } else {
+        cache
+            .entry(word.to_string())
+            .or_insert_with(|| lex.correct(word))
+            .clone()
+    };
+    let ancestors = lex.ancestor_map(&lemma, pos);
+    let corrected_ancestors = corrected
+        .as_deref()
+        .map(|c| lex.ancestor_map(c, pos))
+        .unwrap_or_default();
+    let modifier = lex.modifier(word).or_else(|| lex.modifier(&lemma));
+    Probe {
+        text: word.to_string(),
+        lemma,
+        known,
+        corrected,
+        ancestors,
+        corrected_ancestors,
+        modifier,
+    }
+}
+
+/// A word of a candidate, with the weight of where it came from.
+#[derive(Debug, Clone)]
+struct Term {
+    lemma: String,
+    raw: String,
+    known: bool,
+    weight: f32,
+    /// From the symbol or the first description: the candidate's own kind.
+    primary: bool,
+}
+
+/// What a candidate offers to match against.
+#[derive(Debug, Default)]
+struct View {
+    /// Head concepts (nouns for objects, verbs for actions).
+    heads: Vec<Term>,
+    /// Every word, for modifier agreement.
+    words: Vec<Term>,
+    modifiers: Vec<Modifier>,
+    /// Action candidates: prepositions and nouns beside the verb (`in` of `place_in`).
+    preps: Vec<String>,
+    nouns: Vec<String>,
+}
+
+/// Splits a run-together token into lexicon words (`pickupobject` -> pick up object).
+fn segment(lex: &Lexicon, token: &str) -> Vec<String> {
+    let n = token.len();
+    if !(6..=40).contains(&n) || !token.is_ascii() || lex.is_known_word(token) {
+        return vec![token.to_string()];
+    }
+    let piece_ok = |p: &str| {
+        let short = lex.has_class(p, WordClass::Particle) || lex.has_class(p, WordClass::Prep);
+        (p.len() >= 3 && lex.entry(p).is_some()) || (short && p.len() >= 2)
+    };
+    // best[i]: fewest pieces covering token[..i], with the previous cut.
+    let mut best: Vec<Option<(usize, usize)>> = vec![None; n + 1];
+    best[0] = Some((0, 0));
+    for end in 1..=n {
+        for start in 0..end {
+            let Some((count, _)) = best[start] else {
+                continue;
+            };
+            if piece_ok(&token[start..end]) && best[end].is_none_or(|(c, _)| count + 1 < c) {
+                best[end] = Some((count + 1, start));
+            }
+        }
+    }
+    match best[n] {
+        Some((count, _)) if count <= 3 => {
+            let mut pieces = Vec::new();
+            let mut end = n;
+            while end > 0 {
+                let Some((_, start)) = best[end] else { break };
+                pieces.push(token[start..end].to_string());
+                end = start;
+            }
+            pieces.reverse();
+            pieces
+        }
+        _ => vec![token.to_string()],
+    }
+}
+
+/// A verb for an action token: the token, a phrasal verb it runs together (`pickup`), or `None`.
+fn verb_of(lex: &Lexicon, token: &str) -> Option<String> {
+    if let Some(v) = lex.base_form(token, Pos::Verb) {
+        return Some(v);
+    }
+    (2..token.len().saturating_sub(1)).find_map(|i| {
+        let (a, b) = (token.get(..i)?, token.get(i..)?);
+        let c = format!("{a}_{b}");
+        lex.is_verb(&c).then_some(c)
+    })
+}
+
+fn term(lex: &Lexicon, w: &str, pos: Pos, weight: f32) -> Term {
+    let lemma = lex.base_form(w, pos).unwrap_or_else(|| lex.lemma(w));
+    let known = lex.is_known_word(w);
+    Term {
+        lemma,
+        raw: w.to_string(),
+        known,
+        weight,
+        primary: false,
+    }
+}
+
+/// Joins adjacent words that form a known compound (`coffee mug` -> `coffee_mug`,
+/// `pick up` -> `pick_up`).
+fn compounds(lex: &Lexicon, ws: Vec<String>, pos: Pos) -> Vec<String> {
+    let mut out: Vec<String> = Vec::new();
+    let mut i = 0;
+    while i < ws.len() {
+        let mut joined = None;
+        for n in [3usize, 2] {
+            if i + n <= ws.len() {
+                let mut parts = ws[i..i + n].to_vec();
+                if let Some(last) = parts.last_mut() {
+                    *last = lex.base_form(last, pos).unwrap_or_else(|| last.clone());
+                }
+                let c = parts.join("_");
+                let first = lex.base_form(&ws[i], pos).unwrap_or_else(|| ws[i].clone());
+                let c2 = std::iter::once(first)
+                    .chain(ws[i + 1..i + n].iter().cloned())
+                    .collect::<Vec<_>>()
+                    .join("_");
+                // "put in" stays a verb and a role unless it names an action concept.
+                let role = ws[i + n - 1].as_str();
+                let role = lex.has_class(role, WordClass::Prep);
+                let ok = |c: &str| match pos {
+                    Pos::Verb if role => lex.is_action_word(c),
+                    Pos::Verb => lex.is_verb(c),
+                    _ => lex.is_noun(c),
+                };
+                if ok(&c) {
+                    joined = Some((c, n));
+                } else if ok(&c2) {
+                    joined = Some((c2, n));
+                }
+                if joined.is_some() {
+                    break;
+                }
+            }
+        }
+        match joined {
+            Some((c, n)) => {
+                out.push(c);
+                i += n;
+            }
+            None => {
+                out.push(ws[i].clone());
+                i += 1;
+            }
+        }
+    }
+    out
+}
+
+/// Content words of a text in chunks split at prepositions and breaks; articles and frame words
+/// dropped (frame words that are household nouns, like `can`, kept).
+fn chunks(lex: &Lexicon, text: &str) -> Vec<Vec<String>> {
+    let mut out: Vec<Vec<String>> = vec![Vec::new()];
+    let mut count = 0;
+    for p in words(text) {
+        if count >= MAX_PHRASE_WORDS {
+            break;
+        }
+        let Piece::Word(w) = p else {
+            out.push(Vec::new());
+            continue;
+        };
+        count += 1;
+        if lex.has_class(&w, WordClass::Det) || lex.has_class(&w, WordClass::Conj) {
+            continue;
+        }
+        let noun_or_verb = lex
+            .entry(&lex.lemma(&w))
+            .is_some_and(|e| !e.nouns.is_empty() || !e.verbs.is_empty());
+        if lex.has_class(&w, WordClass::Prep) {
+            out.push(vec![]);
+            if let Some(c) = out.last_mut() {
+                c.push(format!("@{w}"));
+            }
+            continue;
+        }
+        if lex.has_class(&w, WordClass::Frame) && !noun_or_verb {
+            continue;
+        }
+        if let Some(c) = out.last_mut() {
+            c.push(w);
+        }
+    }
+    out.retain(|c| !c.is_empty());
+    out
+}
+
+fn is_modifier_only(lex: &Lexicon, w: &str) -> bool {
+    lex.is_modifier(w) && !lex.is_noun(&lex.lemma(w))
+}
+
+/// Reads a candidate's symbol and descriptions.
+fn view(lex: &Lexicon, kind: MatchKind, c: &Candidate) -> View {
+    let mut v = View::default();
+    let mut sym: Vec<String> = Vec::new();
+    for t in tokens(&c.symbol).into_iter().take(MAX_PHRASE_WORDS) {
+        sym.extend(segment(lex, &t));
+    }
+    if kind == MatchKind::Action {
+        let sym = compounds(lex, sym, Pos::Verb);
+        read_action_words(lex, &mut v, &sym, 1.0);
+        for (i, d) in c.descriptions.iter().enumerate().take(8) {
+            let w = DESCRIPTION_WEIGHTS.get(i).copied().unwrap_or(0.8) * 0.95;
+            let ws: Vec<String> = chunks(lex, d).into_iter().flatten().collect();
+            let ws = compounds(lex, ws, Pos::Verb);
+            read_action_words(lex, &mut v, &ws, w);
+        }
+        return v;
+    }
+    let mut sym = compounds(lex, sym, Pos::Noun);
+    // Symbols put the modifier last: `bottle_water` is a water bottle.
+    if let [a, b] = sym.as_slice() {
+        let reversed = format!("{b}_{a}");
+        if lex.is_noun(&reversed) {
+            sym = vec![reversed];
+        }
+    }
+    read_object_words(lex, &mut v, &sym, 1.0, 0.8);
+    for t in &mut v.heads {
+        t.primary = true;
+    }
+    for (i, d) in c.descriptions.iter().enumerate().take(8) {
+        let w = DESCRIPTION_WEIGHTS.get(i).copied().unwrap_or(0.8);
+        let cs = chunks(lex, d);
+        for (k, chunk) in cs.into_iter().enumerate() {
+            let chunk: Vec<String> = chunk.into_iter().filter(|x| !x.starts_with('@')).collect();
+            let chunk = compounds(lex, chunk, Pos::Noun);
+            if k == 0 {
+                let from = v.heads.len();
+                read_object_words(lex, &mut v, &chunk, w, 0.6 * w);
+                if i == 0 {
+                    for t in &mut v.heads[from..] {
+                        t.primary = true;
+                    }
+                }
+            } else {
+                for x in &chunk {
+                    v.words.push(term(lex, x, Pos::Noun, 0.6 * w));
+                }
+            }
+        }
+    }
+    v
+}
+
+fn read_object_words(lex: &Lexicon, v: &mut View, ws: &[String], head_w: f32, other_w: f32) {
+    let nouns: Vec<&String> = ws
+        .iter()
+        .filter(|w| !is_modifier_only(lex, w) && !lex.has_class(w, WordClass::Position))
+        .collect();
+    let non_mod: Vec<&String> = nouns
+        .iter()
+        .copied()
+        .filter(|w| lex.modifier(w).is_none())
+        .collect();
+    let head = non_mod
+        .last()
+        .copied()
+        .or(nouns.last().copied())
+        .or(ws.last());
+    for w in ws {
+        let is_head = Some(w) == head;
+        if !is_head && let Some(m) = lex.modifier(w) {
+            v.modifiers.push(m);
+        }
+        let t = term(lex, w, Pos::Noun, if is_head { head_w } else { other_w });
+        if is_head || nouns.contains(&w) {
+            v.heads.push(t.clone());
+        }
+        v.words.push(t);
+    }
+}
+
+fn read_action_words(lex: &Lexicon, v: &mut View, ws: &[String], weight: f32) {
+    let mut verb_found = false;
+    for w in ws {
+        let w = w.trim_start_matches('@');
+        if !verb_found && let Some(verb) = verb_of(lex, w) {
+            v.heads.push(Term {
+                lemma: verb,
+                raw: w.to_string(),
+                known: true,
+                weight,
+                primary: false,
+            });
+            verb_found = true;
+            continue;
+        }
+        if lex.has_class(w, WordClass::Prep) || lex.has_class(w, WordClass::Particle) {
+            v.preps.push(w.to_string());
+        } else if !lex.has_class(w, WordClass::Generic) {
+            v.nouns.push(lex.lemma(w));
+        }
+        v.words.push(term(lex, w, Pos::Noun, weight));
+    }
+    if !verb_found && let Some(first) = ws.first() {
+        v.heads
+            .push(term(lex, first.trim_start_matches('@'), Pos::Verb, weight));
+    }
+}
+
+/// How well a probe word matches a candidate term, before the term's weight.
+fn word_score(lex: &Lexicon, p: &Probe, t: &Term, pos: Pos) -> f32 {
+    if p.lemma == t.lemma || p.text == t.raw || p.text == t.lemma {
+        return 1.0;
+    }
+    let relation = |anc: &HashMap<u32, u8>, lemma: &str| match pos {
+        Pos::Verb => lex.verb_similarity(lemma, &t.lemma),
+        _ => lex.noun_relation(anc, &t.lemma),
+    };
+    let mut best = relation(&p.ancestors, &p.lemma);
+    // Typos: only when one side is not a known word, so known different lemmas never match.
+    if !p.known || !t.known {
+        let n = p.text.chars().count().min(t.raw.chars().count());
+        let max = max_typos(n);
+        if max > 0 {
+            let d = edit_distance(&p.text, &t.raw, max).min(edit_distance(&p.text, &t.lemma, max));
+            if d <= max {
+                best = best.max(0.85 - 0.07 * (d as f32 - 1.0));
+            }
+        }
+    }
+    if let Some(c) = &p.corrected {
+        if *c == t.lemma {
+            best = best.max(0.85);
+        } else {
+            best = best.max(0.9 * relation(&p.corrected_ancestors, c));
+        }
+    }
+    best
+}
+
+/// The phrase of an object: head word and modifiers.
+#[derive(Debug)]
+struct ObjectPhrase {
+    head: Option<Probe>,
+    modifiers: Vec<Probe>,
+}
+
+fn object_phrase(
+    lex: &Lexicon,
+    phrase: &str,
+    cache: &mut HashMap<String, Option<String>>,
+) -> ObjectPhrase {
+    let cs = chunks(lex, phrase);
+    let mut head = None;
+    let mut modifiers = Vec::new();
+    for (k, chunk) in cs.into_iter().enumerate() {
+        let chunk: Vec<String> = chunk.into_iter().filter(|x| !x.starts_with('@')).collect();
+        let chunk = compounds(lex, chunk, Pos::Noun);
+        let mut ws: Vec<&String> = chunk.iter().collect();
+        if k == 0
+            && head.is_none()
+            && let Some(last) = ws.last().copied()
+        {
+            let generic = lex.has_class(last, WordClass::Generic);
+            let position = lex.has_class(last, WordClass::Position);
+            if generic || position || is_modifier_only(lex, last) {
+                if generic {
+                    ws.pop();
+                }
+            } else {
+                head = Some(probe(lex, last, Pos::Noun, cache));
+                ws.pop();
+            }
+        }
+        for w in ws {
+            if !lex.has_class(w, WordClass::Generic) {
+                modifiers.push(probe(lex, w, Pos::Adjective, cache));
+            }
+        }
+    }
+    ObjectPhrase { head, modifiers }
+}
+
+fn score_object(lex: &Lexicon, p: &ObjectPhrase, v: &View) -> f32 {
+    let mut score = match &p.head {
+        Some(h) => {
+            // A candidate whose own kind is a known, different noun (a thermos, for "mug") is
+            // not rescued by a general type among its descriptions ("container").
+            let mut own_known = false;
+            let mut own_best = 0.0f32;
+            let mut best = 0.0f32;
+            for t in &v.heads {
+                let s = word_score(lex, h, t, Pos::Noun);
+                if t.primary {
+                    own_known |= lex.is_noun(&t.lemma);
+                    own_best = own_best.max(s);
+                }
+                best = best.max(s * t.weight);
+            }
+            if own_known && own_best < THRESHOLD {
+                0.0
+            } else {
+                best
+            }
+        }
+        None => 0.6,
+    };
+    if score < THRESHOLD {
+        return 0.0;
+    }
+    for m in &p.modifiers {
+        if let Some(pm) = m.modifier {
+            let same_dim: Vec<&Modifier> = v
+                .modifiers
+                .iter()
+                .filter(|cm| cm.dimension == pm.dimension)
+                .collect();
+            if same_dim.is_empty() {
+                score += if v.words.iter().any(|t| t.lemma == m.lemma) {
+                    0.08
+                } else {
+                    -0.04
+                };
+            } else if same_dim.iter().any(|cm| cm.value == pm.value) {
+                let exact = v
+                    .words
+                    .iter()
+                    .any(|t| t.raw == m.text || t.lemma == m.lemma);
+                score += if exact { 0.12 } else { 0.1 };
+            } else if lex.is_colour_dimension(pm.dimension) {
+                return 0.0;
+            } else {
+                score -= 0.3;
+            }
+        } else {
+            let best = v
+                .words
+                .iter()
+                .map(|t| word_score(lex, m, t, Pos::Noun))
+                .fold(0.0, f32::max);
+            score += if best >= 0.85 { 0.1 } else { -0.04 };
+        }
+    }
+    score
+}
+
+fn action_phrase(
+    lex: &Lexicon,
+    phrase: &str,
+    cache: &mut HashMap<String, Option<String>>,
+) -> (Option<Probe>, Vec<String>, Vec<String>) {
+    let ws: Vec<String> = chunks(lex, phrase).into_iter().flatten().collect();
+    let ws: Vec<String> = ws
+        .into_iter()
+        .map(|w| w.trim_start_matches('@').to_string())
+        .collect();
+    let ws = compounds(lex, ws, Pos::Verb);
+    let mut head = None;
+    let mut preps = Vec::new();
+    let mut nouns = Vec::new();
+    for w in &ws {
+        let is_prep = lex.has_class(w, WordClass::Prep) || lex.has_class(w, WordClass::Particle);
+        if head.is_none() && !is_prep {
+            head = Some(probe(lex, w, Pos::Verb, cache));
+        } else if is_prep {
+            preps.push(w.clone());
+        } else {
+            nouns.push(lex.lemma(w));
+        }
+    }
+    (head, preps, nouns)
+}
+
+fn score_action(lex: &Lexicon, head: &Probe, preps: &[String], nouns: &[String], v: &View) -> f32 {
+    let mut score = v
+        .heads
+        .iter()
+        .map(|t| word_score(lex, head, t, Pos::Verb) * t.weight)
+        .fold(0.0, f32::max);
+    if score < THRESHOLD {
+        return 0.0;
+    }
+    for p in &v.preps {
+        if preps.contains(p) {
+            score += 0.05;
+        } else if !preps.is_empty() {
+            score -= 0.1;
+        }
+    }
+    for n in &v.nouns {
+        if nouns.contains(n) {
+            score += 0.05;
+        } else {
+            score -= 0.02;
+        }
+    }
+    for n in nouns {
+        if !v.nouns.contains(n) && !v.words.iter().any(|t| &t.lemma == n) {
+            score -= 0.01;
+        }
+    }
+    score
+}
+
+/// Chooses which candidates `phrase` means.
+pub(crate) fn choose(
+    lex: &Lexicon,
+    kind: MatchKind,
+    phrase: &str,
+    candidates: &[Candidate],
+    cache: &mut HashMap<String, Option<String>>,
+) -> Choice {
+    let scores: Vec<f32> = if kind == MatchKind::Action {
+        let (head, preps, nouns) = action_phrase(lex, phrase, cache);
+        let Some(head) = head else {
+            return Choice::NoMatch;
+        };
+        candidates
+            .iter()
+            .map(|c| score_action(lex, &head, &preps, &nouns, &view(lex, kind, c)))
+            .collect()
+    } else {
+        let p = object_phrase(lex, phrase, cache);
+        if p.head.is_none() && p.modifiers.is_empty() {
+            return Choice::NoMatch;
+        }
+        candidates
+            .iter()
+            .map(|c| score_object(lex, &p, &view(lex, kind, c)))
+            .collect()
+    };
+    decide(&scores)
+}
+
+/// One clear best, a tie, or nothing above the threshold.
+pub(crate) fn decide(scores: &[f32]) -> Choice {
+    let best = scores.iter().copied().fold(f32::NEG_INFINITY, f32::max);
+    if best.is_nan() || best < THRESHOLD {
+        return Choice::NoMatch;
+    }
+    let top: Vec<usize> = (0..scores.len())
+        .filter(|&i| scores[i] >= best - EPSILON)
+        .collect();
+    if top.len() > 1 {
+        return Choice::Several(top);
+    }
+    let second = scores
+        .iter()
+        .enumerate()
+        .filter(|(i, _)| Some(i) != top.first())
+        .map(|(_, s)| *s)
+        .fold(0.0f32, f32::max)
+        .max(0.0);
+    let margin = (best - second).clamp(0.0, 1.0);
+    let confidence = best.min(1.0) * (0.6 + 0.4 * (margin / 0.3).min(1.0));
+    match top.first() {
+        Some(&index) => Choice::One {
+            index,
+            confidence: confidence.clamp(0.0, 1.0),
+        },
+        None => Choice::NoMatch,
+    }
+}
