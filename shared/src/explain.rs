@@ -15,7 +15,7 @@ use crate::graph::{Assessment, GroundAction, ObjectId};
 use crate::lexical::LexicalOracle;
 use crate::naming::{Namer, capitalise, join_and};
 use crate::oracle::{Candidate, Choice, MatchKind, ObjectPhrase, Oracle, OracleError};
-use crate::plan::{changes_nothing, enabling_actions};
+use crate::plan::{already_done, enabling_actions};
 use crate::scene::Scene;
 use crate::wire::{Divergence, Explanation, TraceStep};
 use thiserror::Error;
@@ -322,6 +322,10 @@ impl<'a> Pipeline<'a> {
 
         // Which skill the action phrase means.
         let Some(action_phrase) = action_phrase else {
+            // Nothing to ask about an object the robot has not seen: say so first.
+            if let Some(unseen) = self.not_observed(&mut out, &objects) {
+                return Ok(unseen);
+            }
             return Ok(self.ask_for_action(out, &objects));
         };
         let action_candidates = self.action_candidates();
@@ -399,34 +403,8 @@ impl<'a> Pipeline<'a> {
         self.note(2, "action_graph.available", "no matching action is available".into());
 
         // Step 3: the world model.
-        if let Some(object) = objects.iter().find(|o| match &o.class {
-            Class::Known(c) => !self.has_instances(c),
-            Class::Ambiguous { observed: false, .. } => true,
-            _ => false,
-        }) {
-            out.divergence = Some(Divergence::SpecificObject);
-            match &object.class {
-                Class::Known(c) => {
-                    out.object_class = Some(c.clone());
-                    let name = self.namer.class(c);
-                    self.note(3, "world_model", format!("no instance of {c}"));
-                    out.explanation = format!(
-                        "I know what {} is, but I don't see one: there is no {name} in my world model. If there is one, tell me and I will look again.",
-                        with_indefinite_article(&name)
-                    );
-                }
-                Class::Ambiguous { classes, .. } => {
-                    out.object_class = None;
-                    let names: Vec<String> = classes.iter().map(|c| self.namer.class(c)).collect();
-                    self.note(3, "world_model", format!("no instance of {}", classes.join(" or ")));
-                    out.explanation = format!(
-                        "I know {}, but I don't see any of them: none is in my world model.",
-                        join_and(&names.iter().map(|n| with_indefinite_article(n)).collect::<Vec<_>>())
-                    );
-                }
-                Class::Unknown => {}
-            }
-            return Ok(self.finish(out));
+        if let Some(unseen) = self.not_observed(&mut out, &objects) {
+            return Ok(unseen);
         }
         if let (Some(class), Some(instances)) = (&primary_class, &primary_instances) {
             self.note(3, "world_model", format!("{} instance(s) of {class}", instances.len()));
@@ -491,14 +469,25 @@ impl<'a> Pipeline<'a> {
             .map(|u| match &u.literal {
                 // The robot believes the opposite of what the action needs.
                 Some((atom, needed)) => self.namer.literal(atom, !needed),
-                None => format!("the condition {} does not hold", u.text),
+                // A disjunction: every alternative is the other way round.
+                None if !u.alternatives.is_empty() => join_and(
+                    &u.alternatives.iter().map(|(atom, needed)| self.namer.literal(atom, !needed)).collect::<Vec<_>>(),
+                ),
+                None => "a condition of it does not hold".to_owned(),
             })
             .collect();
         let mut explanation =
             format!("I can't {} because I believe {}.", self.say_action(&best.action), join_and(&reasons));
-        if changes_nothing(grounder, state, &best.action) {
-            explanation.push_str(" So there is nothing to do: it is already done as far as I know.");
-            self.note(4, "action_graph.blocked", "the action would change nothing".into());
+        if already_done(grounder, state, &best.action) {
+            let names: Vec<&str> = best.action.args.iter().map(|&a| grounder.object_name(a)).collect();
+            let (adds, _) = grounder.effects(state, &best.action);
+            let done: Vec<String> = adds
+                .iter()
+                .filter(|a| a.args.iter().any(|x| names.contains(&x.as_str())))
+                .map(|a| self.namer.literal(a, true))
+                .collect();
+            explanation.push_str(&format!(" As far as I know it is already done: {}.", join_and(&done)));
+            self.note(4, "action_graph.blocked", "its effects already hold: nothing to do".into());
         } else if let Some(plan) = enabling_actions(grounder, state, &best.action, self.options.max_enabling_steps)
             && !plan.is_empty()
         {
@@ -512,6 +501,38 @@ impl<'a> Pipeline<'a> {
         }
         out.explanation = explanation;
         Ok(self.finish(out))
+    }
+
+    /// Step 3: `D_SO` when a named object's class has no instance in the world model.
+    fn not_observed(&mut self, out: &mut Explanation, objects: &[Object]) -> Option<Explanation> {
+        let object = objects.iter().find(|o| match &o.class {
+            Class::Known(c) => !self.has_instances(c),
+            Class::Ambiguous { observed: false, .. } => true,
+            _ => false,
+        })?;
+        let mut out = out.clone();
+        out.divergence = Some(Divergence::SpecificObject);
+        match &object.class {
+            Class::Known(c) => {
+                out.object_class = Some(c.clone());
+                let name = self.namer.class(c);
+                self.note(3, "world_model", format!("no instance of {c}"));
+                out.explanation = format!(
+                    "I know what {} is, but I don't see one: there is no {name} in my world model. If there is one, tell me and I will look again.",
+                    with_indefinite_article(&name)
+                );
+            }
+            Class::Ambiguous { classes, .. } => {
+                out.object_class = None;
+                let names: Vec<String> =
+                    classes.iter().map(|c| with_indefinite_article(&self.namer.class(c))).collect();
+                self.note(3, "world_model", format!("no instance of {}", classes.join(" or ")));
+                out.explanation =
+                    format!("I know {}, but I don't see any of them: none is in my world model.", join_and(&names));
+            }
+            Class::Unknown => {}
+        }
+        Some(self.finish(out))
     }
 
     /// Parameter bindings to search for one schema: each primary instance in each position it

@@ -40,6 +40,8 @@ impl Assessment {
 pub struct UnmetCondition {
     pub text: String,
     pub literal: Option<(Atom, bool)>,
+    /// For a disjunction of literals, `(or A (not B))`: the literals, any one of which would do.
+    pub alternatives: Vec<(Atom, bool)>,
 }
 
 /// The whole action graph, rendered: what `reconcile actions` and `GET /api/actions` answer.
@@ -849,17 +851,29 @@ impl Grounder {
             .iter()
             .zip(rendered)
             .map(|(&c, text)| {
-                let literal = match &schema.conjuncts[c] {
-                    Cond::Atom(p, args) => Some((self.ground_atom(*p, args, &binding), true)),
-                    Cond::Not(inner) => match inner.as_ref() {
-                        Cond::Atom(p, args) => Some((self.ground_atom(*p, args, &binding), false)),
-                        _ => None,
-                    },
-                    _ => None,
+                let literal = self.literal_of(&schema.conjuncts[c], &binding);
+                let alternatives = match &schema.conjuncts[c] {
+                    Cond::Or(parts) => parts
+                        .iter()
+                        .map(|p| self.literal_of(p, &binding))
+                        .collect::<Option<Vec<_>>>()
+                        .unwrap_or_default(),
+                    _ => Vec::new(),
                 };
-                UnmetCondition { text, literal }
+                UnmetCondition { text, literal, alternatives }
             })
             .collect()
+    }
+
+    fn literal_of(&self, cond: &Cond, binding: &[ObjectId]) -> Option<(Atom, bool)> {
+        match cond {
+            Cond::Atom(p, args) => Some((self.ground_atom(*p, args, binding), true)),
+            Cond::Not(inner) => match inner.as_ref() {
+                Cond::Atom(p, args) => Some((self.ground_atom(*p, args, binding), false)),
+                _ => None,
+            },
+            _ => None,
+        }
     }
 
     fn ground_atom(&self, predicate: u32, args: &[T], binding: &[ObjectId]) -> Atom {

@@ -35,11 +35,13 @@ fn search(
         return None;
     }
     let unmet = grounder.unmet_conditions(&assessment);
-    // A disjunction or a quantified condition has no single achiever to chain on.
-    let goals: Vec<_> = unmet.iter().filter_map(|u| u.literal.clone()).collect();
-    if goals.len() < unmet.len() {
+    // Each unmet condition must be a literal, or a disjunction of literals (any one will do); a
+    // quantified condition has no single achiever to chain on.
+    if unmet.iter().any(|u| u.literal.is_none() && u.alternatives.is_empty()) {
         return None;
     }
+    let goals: Vec<(crate::pddl::Atom, bool)> =
+        unmet.iter().flat_map(|u| u.literal.clone().into_iter().chain(u.alternatives.iter().cloned())).collect();
     pursuing.push(target.clone());
     let mut found = None;
     'goals: for (atom, positive) in &goals {
@@ -74,10 +76,15 @@ fn search(
     found
 }
 
-/// Whether doing `action` now would change nothing (its additions already hold and its
-/// deletions are already false): then there is nothing to enable.
-pub fn changes_nothing(grounder: &Grounder, state: &State, action: &GroundAction) -> bool {
+/// Whether the action is already done as far as the robot knows: its effects on its own
+/// objects (not shared ones such as an empty hand) already hold, so there is nothing to enable.
+/// An action with no effect on its objects (handing over, wiping) is never "already done".
+pub fn already_done(grounder: &Grounder, state: &State, action: &GroundAction) -> bool {
+    let names: Vec<&str> = action.args.iter().map(|&a| grounder.object_name(a)).collect();
+    let own = |atom: &crate::pddl::Atom| atom.args.iter().any(|a| names.contains(&a.as_str()));
     let (adds, dels) = grounder.effects(state, action);
-    adds.iter().all(|a| grounder.holds_atom(state, a))
-        && dels.iter().all(|d| !grounder.holds_atom(state, d) || adds.contains(d))
+    let adds: Vec<_> = adds.into_iter().filter(|a| own(a)).collect();
+    !adds.is_empty()
+        && adds.iter().all(|a| grounder.holds_atom(state, a))
+        && dels.iter().filter(|d| own(d) && !adds.contains(d)).all(|d| !grounder.holds_atom(state, d))
 }

@@ -9,6 +9,9 @@ use crate::oracle::{Candidate, Choice, MatchKind};
 
 /// Scores below this are no match.
 pub(crate) const THRESHOLD: f32 = 0.5;
+/// A skill must be named by a word of its action concept or a synonym: a verb merely in the same
+/// WordNet group or one hop up (throw ~ put, 0.75) would make the robot claim skills it lacks.
+pub(crate) const ACTION_THRESHOLD: f32 = 0.8;
 /// Scores within this of the best tie.
 pub(crate) const EPSILON: f32 = 0.03;
 /// Weights of a candidate's descriptions, most specific first.
@@ -445,7 +448,7 @@ fn action_phrase(
 
 fn score_action(lex: &Lexicon, head: &Probe, preps: &[String], nouns: &[String], v: &View) -> f32 {
     let mut score = v.heads.iter().map(|t| word_score(lex, head, t, Pos::Verb) * t.weight).fold(0.0, f32::max);
-    if score < THRESHOLD {
+    if score < ACTION_THRESHOLD {
         return 0.0;
     }
     for p in &v.preps {

@@ -226,5 +226,25 @@ pub(crate) fn read(lex: &Lexicon, query: &str) -> QueryParts {
         prev = t.cls;
     }
     r.flush(lex);
-    QueryParts { action: r.action, objects: r.objects }
+    let mut objects = r.objects;
+    // "pour some coffee into my cup": a drink or a liquid is what the action moves, not an object
+    // the robot must know, when another object is named.
+    if objects.len() > 1 {
+        let is_stuff = |p: &ObjectPhrase| {
+            p.text.split_whitespace().last().is_some_and(|head| {
+                let head = lex.lemma(head);
+                STUFF.iter().any(|kind| head != *kind && lex.noun_similarity(&head, kind) >= STUFF_SIMILARITY)
+                    || STUFF.contains(&head.as_str())
+            })
+        };
+        if objects.iter().any(|p| !is_stuff(p)) {
+            objects.retain(|p| !is_stuff(p));
+        }
+    }
+    QueryParts { action: r.action, objects }
 }
+
+/// Kinds of stuff (mass nouns) that a query may name as the contents of an action.
+const STUFF: &[&str] = &["beverage", "liquid", "fluid"];
+/// How close a head noun must be to a kind of stuff: a hyponym a few levels down.
+const STUFF_SIMILARITY: f32 = 0.7;
