@@ -9,6 +9,7 @@
 
 use crate::pddl::{Atom, Condition, Domain, EffectItem, OBJECT_TYPE, Term, TypedName};
 use std::collections::{HashMap, HashSet};
+use std::sync::Arc;
 use thiserror::Error;
 
 /// An object of the world: an instance id or a domain constant, by index.
@@ -116,18 +117,17 @@ struct Schema {
 /// An atom's key: the predicate id, then the argument objects.
 type AtomKey = Box<[u32]>;
 
-/// The true atoms of a world, indexed for lookups and for finding the objects that support a
-/// precondition. Build one with [`Grounder::state`].
+/// True atoms indexed for lookups and for finding the objects that support a precondition.
 #[derive(Debug, Clone, Default)]
-pub struct State {
+struct Index {
     atoms: HashSet<AtomKey>,
     /// (predicate, argument position, object) -> atoms with that object there.
     by_argument: HashMap<(u32, u32, ObjectId), Vec<AtomKey>>,
     by_predicate: HashMap<u32, Vec<AtomKey>>,
 }
 
-impl State {
-    fn insert(&mut self, key: Box<[u32]>) {
+impl Index {
+    fn insert(&mut self, key: AtomKey) {
         if self.atoms.contains(&key) {
             return;
         }
@@ -139,17 +139,84 @@ impl State {
         self.atoms.insert(key);
     }
 
+    fn remove(&mut self, key: &[u32]) {
+        if !self.atoms.remove(key) {
+            return;
+        }
+        let predicate = key[0];
+        for (position, &object) in key[1..].iter().enumerate() {
+            if let Some(list) = self.by_argument.get_mut(&(predicate, position as u32, object)) {
+                list.retain(|k| &k[..] != key);
+            }
+        }
+        if let Some(list) = self.by_predicate.get_mut(&predicate) {
+            list.retain(|k| &k[..] != key);
+        }
+    }
+}
+
+/// The true atoms of a world. Build one with [`Grounder::state`]; [`Grounder::apply`] makes
+/// successors cheaply: they share the original atoms and record only what changed, so planning
+/// on a world of thousands of atoms does not copy them at every step.
+#[derive(Debug, Clone, Default)]
+pub struct State {
+    base: Arc<Index>,
+    /// Atoms true here but not in `base`.
+    added: Index,
+    /// Atoms of `base` that are false here.
+    deleted: HashSet<AtomKey>,
+}
+
+impl State {
+    fn from_index(index: Index) -> Self {
+        State { base: Arc::new(index), added: Index::default(), deleted: HashSet::new() }
+    }
+
     fn contains(&self, key: &[u32]) -> bool {
-        self.atoms.contains(key)
+        !self.deleted.contains(key) && (self.added.atoms.contains(key) || self.base.atoms.contains(key))
+    }
+
+    fn make_true(&mut self, key: AtomKey) {
+        if !self.deleted.remove(&key) && !self.base.atoms.contains(&key) {
+            self.added.insert(key);
+        }
+    }
+
+    fn make_false(&mut self, key: &[u32]) {
+        if self.added.atoms.contains(key) {
+            self.added.remove(key);
+        } else if self.base.atoms.contains(key) {
+            self.deleted.insert(key.into());
+        }
+    }
+
+    fn keys(&self) -> impl Iterator<Item = &AtomKey> {
+        self.base.atoms.iter().filter(|k| !self.deleted.contains(*k)).chain(self.added.atoms.iter())
+    }
+
+    fn visible<'a>(&'a self, list: Option<&'a Vec<AtomKey>>) -> impl Iterator<Item = &'a AtomKey> + 'a {
+        list.into_iter().flatten().filter(|k| !self.deleted.contains(*k))
+    }
+
+    /// The true atoms with `object` at argument `position` of `predicate`.
+    fn with_argument(&self, predicate: u32, position: u32, object: ObjectId) -> impl Iterator<Item = &AtomKey> {
+        let key = (predicate, position, object);
+        self.visible(self.base.by_argument.get(&key)).chain(self.added.by_argument.get(&key).into_iter().flatten())
+    }
+
+    /// The true atoms of `predicate`.
+    fn with_predicate(&self, predicate: u32) -> impl Iterator<Item = &AtomKey> {
+        self.visible(self.base.by_predicate.get(&predicate))
+            .chain(self.added.by_predicate.get(&predicate).into_iter().flatten())
     }
 
     /// How many atoms are true.
     pub fn len(&self) -> usize {
-        self.atoms.len()
+        self.base.atoms.len() - self.deleted.len() + self.added.atoms.len()
     }
 
     pub fn is_empty(&self) -> bool {
-        self.atoms.is_empty()
+        self.len() == 0
     }
 }
 
@@ -459,11 +526,11 @@ impl Grounder {
 
     /// Builds a state from true ground atoms, checking predicates, arity, objects and types.
     pub fn state<'a>(&self, atoms: impl IntoIterator<Item = &'a Atom>) -> Result<State, GroundError> {
-        let mut state = State::default();
+        let mut index = Index::default();
         for atom in atoms {
-            state.insert(self.atom_key(atom)?);
+            index.insert(self.atom_key(atom)?);
         }
-        Ok(state)
+        Ok(State::from_index(index))
     }
 
     /// Checks one ground atom against the domain and the world, and returns its key.
@@ -512,7 +579,7 @@ impl Grounder {
 
     /// The true atoms of a state, rendered and sorted.
     pub fn atoms(&self, state: &State) -> Vec<Atom> {
-        let mut atoms: Vec<Atom> = state.atoms.iter().map(|k| self.key_atom(k)).collect();
+        let mut atoms: Vec<Atom> = state.keys().map(|k| self.key_atom(k)).collect();
         atoms.sort();
         atoms
     }
@@ -731,15 +798,14 @@ impl Grounder {
         for effect in &schema.effects {
             self.collect_effect(effect, state, &mut binding, &mut adds, &mut dels);
         }
-        let dels: HashSet<Box<[u32]>> = dels.into_iter().collect();
-        let mut next = State::default();
-        for key in &state.atoms {
-            if !dels.contains(key) {
-                next.insert(key.clone());
+        let mut next = state.clone();
+        for key in &dels {
+            if !adds.contains(key) {
+                next.make_false(key);
             }
         }
         for key in adds {
-            next.insert(key);
+            next.make_true(key);
         }
         next
     }
@@ -1009,32 +1075,59 @@ impl Search<'_> {
             .filter(|&c| matches!(&self.schema.conjuncts[c], Cond::Atom(_, args) if args.iter().any(|a| matches!(a, T::Var(v) if *v == param))))
             .collect();
         let alternatives = &self.schema.params[param];
-        // How many support conjuncts each supported value makes true; a value that makes k of
-        // them true leaves at least `support.len() - k` unmet.
-        let mut support_counts: HashMap<ObjectId, usize> = HashMap::new();
-        for &c in &support {
-            let Cond::Atom(p, args) = &self.schema.conjuncts[c] else { continue };
-            let mut values = self.supporting_values(*p, args, param);
-            values.sort_unstable();
-            values.dedup();
-            for value in values {
-                if self.grounder.fits(value, alternatives) {
-                    *support_counts.entry(value).or_default() += 1;
+        let sets: Vec<Vec<ObjectId>> = support
+            .iter()
+            .map(|&c| match &self.schema.conjuncts[c] {
+                Cond::Atom(p, args) => self.supporting_values(*p, args, param),
+                _ => Vec::new(),
+            })
+            .collect();
+        let mut tried: HashSet<ObjectId> = HashSet::new();
+        if let Some(smallest) = (0..sets.len()).min_by_key(|&i| sets[i].len()) {
+            // Values that make every support conjunct true: they leave none of them unmet.
+            let mut partial: Vec<ObjectId> = Vec::new();
+            for &value in &sets[smallest] {
+                if count >= self.bound {
+                    return;
+                }
+                if !self.grounder.fits(value, alternatives) || tried.contains(&value) {
+                    continue;
+                }
+                if self.supported_by(param, value, &support) == support.len() {
+                    tried.insert(value);
+                    self.try_value(depth, param, value, count, due);
+                } else {
+                    partial.push(value);
+                }
+            }
+            // Values that make only some true leave at least one unmet. With two support
+            // conjuncts each of them leaves exactly one, so they are tried as they come, and
+            // the first one that completes ends the tier; with more, they are ranked first.
+            if support.len() > 1 && count + 1 < self.bound {
+                let mut ranked: Vec<(ObjectId, usize)> = Vec::new();
+                let others = sets.iter().enumerate().filter(|(i, _)| *i != smallest).flat_map(|(_, set)| set.iter());
+                for &value in partial.iter().chain(others) {
+                    if count + 1 >= self.bound {
+                        break;
+                    }
+                    if !self.grounder.fits(value, alternatives) || !tried.insert(value) {
+                        continue;
+                    }
+                    if support.len() == 2 {
+                        self.try_value(depth, param, value, count, due);
+                    } else {
+                        ranked.push((value, self.supported_by(param, value, &support)));
+                    }
+                }
+                ranked.sort_by(|a, b| b.1.cmp(&a.1));
+                for (value, supported_by) in ranked {
+                    if count + (support.len() - supported_by) >= self.bound {
+                        break;
+                    }
+                    self.try_value(depth, param, value, count, due);
                 }
             }
         }
-        let mut ranked: Vec<(ObjectId, usize)> = support_counts.into_iter().collect();
-        // Most support first, then object order, for determinism.
-        ranked.sort_unstable_by(|a, b| b.1.cmp(&a.1).then(a.0.cmp(&b.0)));
-        for &(value, supported_by) in &ranked {
-            if count + (support.len() - supported_by) >= self.bound {
-                // Sorted by support: no later value can do better.
-                break;
-            }
-            self.try_value(depth, param, value, count, due);
-        }
-        let mut supported: Vec<ObjectId> = ranked.iter().map(|(v, _)| *v).collect();
-        supported.sort_unstable();
         // Unsupported values: each leaves every support conjunct unmet.
         let floor = count + support.len();
         if floor >= self.bound {
@@ -1044,11 +1137,20 @@ impl Search<'_> {
             if floor >= self.bound {
                 return;
             }
-            if supported.binary_search(&value).is_ok() {
+            if tried.contains(&value) || (!support.is_empty() && self.supported_by(param, value, &support) > 0) {
                 continue;
             }
             self.try_value(depth, param, value, count, due);
         }
+    }
+
+    /// How many of the `support` conjuncts hold with `value` in `param`.
+    fn supported_by(&mut self, param: usize, value: ObjectId, support: &[usize]) -> usize {
+        self.binding[param] = value;
+        support
+            .iter()
+            .filter(|&&c| self.grounder.holds(&self.schema.conjuncts[c], self.state, &mut self.binding, &mut self.key))
+            .count()
     }
 
     fn try_value(&mut self, depth: usize, param: usize, value: ObjectId, count: usize, due: &[usize]) {
@@ -1078,12 +1180,12 @@ impl Search<'_> {
             T::Var(v) if *v != param && self.is_bound(*v) => Some((i, self.binding[*v])),
             _ => None,
         });
-        let atoms = match bound_position {
-            Some((i, o)) => self.state.by_argument.get(&(predicate, i as u32, o)),
-            None => self.state.by_predicate.get(&predicate),
+        let atoms: Box<dyn Iterator<Item = &AtomKey>> = match bound_position {
+            Some((i, o)) => Box::new(self.state.with_argument(predicate, i as u32, o)),
+            None => Box::new(self.state.with_predicate(predicate)),
         };
         let mut values = Vec::new();
-        for key in atoms.into_iter().flatten() {
+        for key in atoms {
             let mut value = None;
             let matches = args.iter().enumerate().all(|(i, a)| {
                 let actual = key[i + 1];

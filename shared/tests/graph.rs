@@ -63,7 +63,25 @@ fn applicable_actions_match_the_hand_checked_lists() {
 fn best_agrees_with_brute_force() {
     for (domain, problem, _) in fixtures() {
         let (grounder, state) = load(&domain, &problem);
-        let graph = grounder.full_graph(&state);
+        check_best(&grounder, &state, &problem.display().to_string());
+    }
+    for name in ["kitchen", "living_room"] {
+        let scene = common::scene(name);
+        check_best(&scene.grounder, &scene.state, name);
+    }
+    let scene = reconcile_core::scene::build_scene(
+        "generated.json",
+        reconcile_core::synth::kitchen_world(60),
+        &mut |f: &str| Err(f.to_owned()),
+    )
+    .unwrap();
+    check_best(&scene.grounder, &scene.state, "generated");
+}
+
+fn check_best(grounder: &Grounder, state: &State, label: &str) {
+    {
+        let problem = std::path::Path::new(label);
+        let graph = grounder.full_graph(state);
         let unmet_of = |action: &str| -> usize {
             if graph.available.iter().any(|a| a == action) {
                 return 0;
@@ -80,7 +98,7 @@ fn best_agrees_with_brute_force() {
                 .collect();
             // Unconstrained.
             let brute = groundings.iter().map(|a| unmet_of(a)).min();
-            let found = grounder.best(&state, schema, &[], usize::MAX).map(|a| a.unmet.len());
+            let found = grounder.best(state, schema, &[], usize::MAX).map(|a| a.unmet.len());
             assert_eq!(found, brute, "{} {name}", problem.display());
             // With each object fixed in each position.
             for object in 0..grounder.object_count() as u32 {
@@ -95,7 +113,7 @@ fn best_agrees_with_brute_force() {
                         .min();
                     let mut fixed = vec![None; position + 1];
                     fixed[position] = Some(object);
-                    let found = grounder.best(&state, schema, &fixed, usize::MAX);
+                    let found = grounder.best(state, schema, &fixed, usize::MAX);
                     assert_eq!(
                         found.as_ref().map(|a| a.unmet.len()),
                         brute,
@@ -107,11 +125,11 @@ fn best_agrees_with_brute_force() {
                         assert_eq!(unmet_of(&rendered), found.unmet.len(), "{rendered}");
                         assert_eq!(
                             grounder.render_unmet(&found),
-                            grounder.render_unmet(&grounder.assess(&state, &found.action))
+                            grounder.render_unmet(&grounder.assess(state, &found.action))
                         );
                     }
                     // Available only when brute force has one with nothing unmet.
-                    let available = grounder.best(&state, schema, &fixed, 0).is_some();
+                    let available = grounder.best(state, schema, &fixed, 0).is_some();
                     assert_eq!(available, brute == Some(0), "{} {name} {object_name}@{position}", problem.display());
                 }
             }
@@ -137,5 +155,35 @@ fn effects_apply_deletions_before_additions() {
     }
     for d in dels.iter().filter(|d| !adds.contains(d)) {
         assert!(!grounder.holds_atom(&next, d), "{d} should not hold after {first}");
+    }
+}
+
+/// States made by `apply` (which share atoms with their predecessor) answer exactly as states
+/// built from scratch, along a walk of available actions in every fixture.
+#[test]
+fn applied_states_equal_fresh_ones() {
+    for (domain, problem, _) in fixtures() {
+        let (grounder, mut state) = load(&domain, &problem);
+        for step in 0..12 {
+            let available = grounder.available_actions(&state);
+            let Some(chosen) = available.get((step * 7) % available.len().max(1)) else { break };
+            let words: Vec<&str> = chosen.trim_matches(['(', ')']).split(' ').collect();
+            let schema = grounder.schema(words[0]).unwrap();
+            let action = grounder.ground(schema, &words[1..]).unwrap();
+            state = grounder.apply(&state, &action);
+            let fresh = grounder.state(&grounder.atoms(&state)).unwrap();
+            assert_eq!(state.len(), fresh.len(), "{} after {chosen}", problem.display());
+            assert_eq!(
+                grounder.full_graph(&state),
+                grounder.full_graph(&fresh),
+                "{} after {chosen}",
+                problem.display()
+            );
+            for s in 0..grounder.schema_count() {
+                let a = grounder.best(&state, s, &[], usize::MAX).map(|a| a.unmet.len());
+                let b = grounder.best(&fresh, s, &[], usize::MAX).map(|a| a.unmet.len());
+                assert_eq!(a, b, "{} after {chosen}", problem.display());
+            }
+        }
     }
 }
