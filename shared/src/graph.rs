@@ -1119,7 +1119,7 @@ impl Search<'_> {
                         ranked.push((value, self.supported_by(param, value, &support)));
                     }
                 }
-                ranked.sort_by(|a, b| b.1.cmp(&a.1));
+                ranked.sort_by_key(|r| std::cmp::Reverse(r.1));
                 for (value, supported_by) in ranked {
                     if count + (support.len() - supported_by) >= self.bound {
                         break;
