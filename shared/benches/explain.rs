@@ -27,18 +27,32 @@ const QUERIES: &[(&str, &str)] = &[
     ("D_GA", "Why can't you cut the apple?"),
 ];
 
+/// A long-lived oracle, as the server keeps one: candidate analyses are cached across queries.
 fn explain_by_size(c: &mut Criterion) {
     let mut group = c.benchmark_group("explain");
     for size in [10, 200, 2000, 10000] {
         let scene = world(size);
         for (divergence, query) in QUERIES {
+            let mut oracle = LexicalOracle::new();
             group.bench_with_input(BenchmarkId::new(*divergence, size), &scene, |b, scene| {
-                b.iter(|| {
-                    let mut oracle = LexicalOracle::new();
-                    black_box(explain(scene, black_box(query), &mut oracle, ExplainOptions::default()))
-                })
+                b.iter(|| black_box(explain(scene, black_box(query), &mut oracle, ExplainOptions::default())))
             });
         }
+    }
+    group.finish();
+}
+
+/// A fresh oracle for every query, as one `reconcile explain` process has.
+fn explain_cold(c: &mut Criterion) {
+    let mut group = c.benchmark_group("explain_cold");
+    for size in [10, 2000] {
+        let scene = world(size);
+        group.bench_with_input(BenchmarkId::new("D_SA", size), &scene, |b, scene| {
+            b.iter(|| {
+                let mut oracle = LexicalOracle::new();
+                black_box(explain(scene, black_box(QUERIES[0].1), &mut oracle, ExplainOptions::default()))
+            })
+        });
     }
     group.finish();
 }
@@ -59,6 +73,6 @@ fn loading(c: &mut Criterion) {
 criterion_group! {
     name = benches;
     config = Criterion::default().sample_size(30).warm_up_time(std::time::Duration::from_millis(500)).measurement_time(std::time::Duration::from_secs(2));
-    targets = explain_by_size, full_graph, loading
+    targets = explain_by_size, explain_cold, full_graph, loading
 }
 criterion_main!(benches);

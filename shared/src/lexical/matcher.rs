@@ -473,6 +473,25 @@ fn score_action(lex: &Lexicon, head: &Probe, preps: &[String], nouns: &[String],
     score
 }
 
+/// Candidate analyses remembered across calls: a robot offers the same classes and skills to
+/// every query, so each is read once.
+#[derive(Debug, Default)]
+pub(crate) struct ViewCache {
+    views: HashMap<(MatchKind, String, Vec<String>), View>,
+}
+
+/// How many candidate analyses a cache keeps before it starts over.
+const MAX_VIEWS: usize = 4096;
+
+impl ViewCache {
+    fn get(&mut self, lex: &Lexicon, kind: MatchKind, c: &Candidate) -> &View {
+        if self.views.len() >= MAX_VIEWS {
+            self.views.clear();
+        }
+        self.views.entry((kind, c.symbol.clone(), c.descriptions.clone())).or_insert_with(|| view(lex, kind, c))
+    }
+}
+
 /// Chooses which candidates `phrase` means.
 pub(crate) fn choose(
     lex: &Lexicon,
@@ -480,20 +499,26 @@ pub(crate) fn choose(
     phrase: &str,
     candidates: &[Candidate],
     cache: &mut HashMap<String, Option<String>>,
+    views: &mut ViewCache,
 ) -> Choice {
-    let scores: Vec<f32> = if kind == MatchKind::Action {
+    let mut scores: Vec<f32> = Vec::with_capacity(candidates.len());
+    if kind == MatchKind::Action {
         let (head, preps, nouns) = action_phrase(lex, phrase, cache);
         let Some(head) = head else {
             return Choice::NoMatch;
         };
-        candidates.iter().map(|c| score_action(lex, &head, &preps, &nouns, &view(lex, kind, c))).collect()
+        for c in candidates {
+            scores.push(score_action(lex, &head, &preps, &nouns, views.get(lex, kind, c)));
+        }
     } else {
         let p = object_phrase(lex, phrase, cache);
         if p.head.is_none() && p.modifiers.is_empty() {
             return Choice::NoMatch;
         }
-        candidates.iter().map(|c| score_object(lex, &p, &view(lex, kind, c))).collect()
-    };
+        for c in candidates {
+            scores.push(score_object(lex, &p, views.get(lex, kind, c)));
+        }
+    }
     decide(&scores)
 }
 

@@ -28,6 +28,7 @@ const MAX_CACHE: usize = 4096;
 #[derive(Debug, Default)]
 pub struct LexicalOracle {
     corrections: HashMap<String, Option<String>>,
+    views: matcher::ViewCache,
 }
 
 impl LexicalOracle {
@@ -52,6 +53,6 @@ impl Oracle for LexicalOracle {
         if self.corrections.len() > MAX_CACHE {
             self.corrections.clear();
         }
-        Ok(matcher::choose(Lexicon::embedded(), kind, phrase, candidates, &mut self.corrections))
+        Ok(matcher::choose(Lexicon::embedded(), kind, phrase, candidates, &mut self.corrections, &mut self.views))
     }
 }
