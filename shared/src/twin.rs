@@ -1,1 +1,0 @@
-//! The digital twin: simulated perception and viewpoint search (in progress).
