@@ -6,7 +6,7 @@ use clap::{Args, Parser, Subcommand, ValueEnum};
 use reconcile_core::explain::{ExplainOptions, explain};
 use reconcile_core::graph::Grounder;
 use reconcile_core::lexical::LexicalOracle;
-use reconcile_core::oracle::{Candidate, Choice, MatchKind, Oracle, OracleError, QueryParts};
+use reconcile_core::oracle::{Candidate, Choice, MatchKind, Oracle, OracleError, QueryParts, RebuttalParts};
 use reconcile_core::pddl::{parse_domain, parse_problem};
 use reconcile_core::wire::{ActionsReport, Explanation};
 use std::io::Write;
@@ -153,6 +153,10 @@ impl Oracle for MissingLlm {
     }
 
     fn choose(&mut self, _kind: MatchKind, _phrase: &str, _candidates: &[Candidate]) -> Result<Choice, OracleError> {
+        Err(self.reason())
+    }
+
+    fn read_rebuttal(&mut self, _rebuttal: &str) -> Result<RebuttalParts, OracleError> {
         Err(self.reason())
     }
 }

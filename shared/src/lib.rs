@@ -12,6 +12,7 @@ pub mod naming;
 pub mod oracle;
 pub mod pddl;
 pub mod plan;
+pub mod recover;
 pub mod scene;
 pub mod sexpr;
 pub mod synth;

@@ -34,6 +34,9 @@ pub enum MatchKind {
     Action,
     /// Step 3: instances of the world model.
     Instance,
+    /// Recovery: which state (predicate and polarity) a phrase of a rebuttal asserts. Candidates
+    /// are `predicate` (true) or `not predicate` (false), described in words ("is open").
+    State,
 }
 
 /// One symbol the phrase may mean, with the English the robot has for it.
@@ -55,6 +58,30 @@ impl Candidate {
         self.descriptions.push(description.into());
         self
     }
+}
+
+/// One thing a rebuttal asserts: "the microwave is open", "the mug isn't empty", "you are holding
+/// the thermos" (subject: the thermos, state: "holding").
+#[derive(Debug, Clone, PartialEq, Eq, Default)]
+pub struct Claim {
+    /// The object whose state is asserted; `None` for the robot itself ("your hand is empty")
+    /// or when the rebuttal names none ("but it is open!").
+    pub subject: Option<ObjectPhrase>,
+    /// The state as written, without the negation: "open", "holding", "empty", "in".
+    pub state: String,
+    /// Whether the person denies the state ("isn't closed", "is not there").
+    pub negated: bool,
+    /// A second object the state relates the subject to: "the mug is in *the microwave*".
+    pub other: Option<ObjectPhrase>,
+}
+
+/// What an oracle read from a rebuttal.
+#[derive(Debug, Clone, PartialEq, Eq, Default)]
+pub struct RebuttalParts {
+    /// The states asserted, in order.
+    pub claims: Vec<Claim>,
+    /// Every object phrase of the rebuttal ("the greenish cup is right there!").
+    pub objects: Vec<ObjectPhrase>,
 }
 
 /// The oracle's answer to "which of these does the phrase mean?".
@@ -88,4 +115,7 @@ pub trait Oracle {
 
     /// Chooses which candidates `phrase` means. `candidates` is never empty.
     fn choose(&mut self, kind: MatchKind, phrase: &str, candidates: &[Candidate]) -> Result<Choice, OracleError>;
+
+    /// Reads the claims and object phrases of a rebuttal.
+    fn read_rebuttal(&mut self, rebuttal: &str) -> Result<RebuttalParts, OracleError>;
 }

@@ -118,3 +118,74 @@ pub struct WorldInstance {
 pub struct ErrorBody {
     pub error: String,
 }
+
+/// Which recovery applies (CONTRACT section 3, `recover`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum RecoveryCase {
+    /// `D_SA`: the person's rebuttal overwrites the symbolic state.
+    StateOverwrite,
+    /// `D_SO` (and `FD` where the person insists): find the object the robot failed to see.
+    ObjectLocalization,
+    /// `D_GO` and `D_GA`: new knowledge or a new skill is needed, from an expert.
+    None,
+}
+
+/// Whether a literal is added to or deleted from the state.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum ChangeOp {
+    Add,
+    Del,
+}
+
+/// One change of the symbolic state.
+#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
+pub struct StateChange {
+    pub op: ChangeOp,
+    pub literal: String,
+    /// Why this literal changes: `asserted` (the person said so) or `implied` (it contradicts
+    /// what was asserted, by the domain's own effects).
+    #[serde(default = "asserted")]
+    pub reason: String,
+}
+
+fn asserted() -> String {
+    "asserted".into()
+}
+
+/// A wheelchair movement that should give the camera a clear view.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct MovementSuggestion {
+    /// `[dx, dy, dyaw_degrees]` in the robot's frame at its current pose: dx forward, dy to the
+    /// left, dyaw counter-clockwise.
+    pub base_delta: [f64; 3],
+    pub text: String,
+    /// The twin re-perceived the scene from the suggested pose and detected the object.
+    pub verified: bool,
+}
+
+/// The recovery half of `reconcile recover` and `POST /api/recover`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Recovery {
+    pub case: RecoveryCase,
+    pub state_changes: Vec<StateChange>,
+    pub added_instances: Vec<String>,
+    pub movement_suggestion: Option<MovementSuggestion>,
+    /// Ground actions available after the change that were not before.
+    pub now_available: Vec<String>,
+    pub explanation: String,
+    /// Whether the robot's model changed.
+    #[serde(default)]
+    pub accepted: bool,
+    /// When the rebuttal was refused: why, for a person.
+    #[serde(default)]
+    pub refusal: Option<String>,
+}
+
+/// The answer of `reconcile recover` and `POST /api/recover`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct RecoverReport {
+    pub explanation: Explanation,
+    pub recovery: Recovery,
+}

@@ -5,7 +5,9 @@
 mod common;
 
 use reconcile_core::explain::{ExplainOptions, QueryError, explain};
-use reconcile_core::oracle::{Candidate, Choice, MatchKind, ObjectPhrase, Oracle, OracleError, QueryParts};
+use reconcile_core::oracle::{
+    Candidate, Choice, MatchKind, ObjectPhrase, Oracle, OracleError, QueryParts, RebuttalParts,
+};
 use reconcile_core::wire::{Divergence, Explanation};
 use std::collections::HashMap;
 
@@ -58,6 +60,10 @@ impl Oracle for Scripted {
             [one] => Choice::One { index: *one, confidence: 1.0 },
             _ => Choice::Several(found),
         })
+    }
+
+    fn read_rebuttal(&mut self, _rebuttal: &str) -> Result<RebuttalParts, OracleError> {
+        Ok(RebuttalParts::default())
     }
 }
 

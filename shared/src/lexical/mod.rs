@@ -19,7 +19,7 @@ use std::collections::HashMap;
 pub use lexicon::{Lexicon, Modifier, Pos};
 pub use tokens::tokens;
 
-use crate::oracle::{Candidate, Choice, MatchKind, Oracle, OracleError, QueryParts};
+use crate::oracle::{Candidate, Choice, MatchKind, Oracle, OracleError, QueryParts, RebuttalParts};
 
 /// Typo corrections remembered by an oracle are capped at this many words.
 const MAX_CACHE: usize = 4096;
@@ -54,5 +54,9 @@ impl Oracle for LexicalOracle {
             self.corrections.clear();
         }
         Ok(matcher::choose(Lexicon::embedded(), kind, phrase, candidates, &mut self.corrections, &mut self.views))
+    }
+
+    fn read_rebuttal(&mut self, _rebuttal: &str) -> Result<RebuttalParts, OracleError> {
+        Ok(RebuttalParts::default())
     }
 }
