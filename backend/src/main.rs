@@ -5,6 +5,7 @@
 
 mod cli;
 mod files;
+mod oracles;
 
 use std::process::ExitCode;
 
