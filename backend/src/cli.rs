@@ -1,13 +1,14 @@
 //! Command-line parsing and the subcommands.
 
-use crate::files::{read_scene, read_text};
+use crate::files::{read_scene, read_text, write_scene};
 use crate::oracles::{OracleKind, choose_oracle};
 use anyhow::{Context, Result, anyhow};
 use clap::{Args, Parser, Subcommand, ValueEnum};
 use reconcile_core::explain::{ExplainOptions, explain};
 use reconcile_core::graph::Grounder;
 use reconcile_core::pddl::{parse_domain, parse_problem};
-use reconcile_core::wire::{ActionsReport, Explanation};
+use reconcile_core::recover::{RecoverOptions, recover};
+use reconcile_core::wire::{ActionsReport, ChangeOp, Explanation, RecoveryCase};
 use std::io::Write;
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -25,6 +26,32 @@ enum Command {
     Explain(ExplainArgs),
     /// Print the action graph: available and blocked ground actions.
     Actions(ActionsArgs),
+    /// Explain a query, then recover from the person's rebuttal.
+    Recover(RecoverArgs),
+}
+
+#[derive(Debug, Args)]
+struct RecoverArgs {
+    /// The scene file (`reconcile-scene/1`).
+    #[arg(long)]
+    scene: PathBuf,
+    /// The person's question, in plain words.
+    #[arg(long)]
+    query: String,
+    /// What the person answers to the explanation ("but the microwave is open!").
+    #[arg(long)]
+    rebuttal: String,
+    /// Write the scene as the robot now believes it to this file.
+    #[arg(long)]
+    scene_out: Option<PathBuf>,
+    /// The semantic matcher: `llm` when RECONCILE_LLM_URL is set, else `lexical`.
+    #[arg(long, value_enum)]
+    oracle: Option<OracleKind>,
+    /// Do not use the scene's dictionary of uncommon symbols.
+    #[arg(long)]
+    no_dictionary: bool,
+    #[command(flatten)]
+    common: Common,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
@@ -91,6 +118,7 @@ pub fn main() -> ExitCode {
     let result = match cli.command {
         Command::Explain(args) => run_explain(args),
         Command::Actions(args) => run_actions(args),
+        Command::Recover(args) => run_recover(args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
@@ -152,6 +180,59 @@ fn print_explanation(e: &Explanation) -> Result<()> {
         )?;
     }
     Ok(())
+}
+
+fn run_recover(args: RecoverArgs) -> Result<()> {
+    let scene = read_scene(&args.scene)?;
+    let mut oracle = choose_oracle(args.oracle);
+    let options = RecoverOptions {
+        explain: ExplainOptions { use_dictionary: !args.no_dictionary, ..ExplainOptions::default() },
+        ..RecoverOptions::default()
+    };
+    let recovered =
+        recover(&scene, &args.query, &args.rebuttal, oracle.as_mut(), &options).map_err(|e| anyhow!("{e}"))?;
+    if let Some(out) = &args.scene_out {
+        let next = recovered.scene.as_ref().unwrap_or(&scene);
+        write_scene(&next.file, &args.scene, out)?;
+    }
+    let report = &recovered.report;
+    match args.common.format {
+        Format::Json => print_json(report),
+        Format::Text => {
+            print_explanation(&report.explanation)?;
+            let r = &report.recovery;
+            let mut out = std::io::stdout().lock();
+            writeln!(out, "\n{}", r.explanation)?;
+            let case = match r.case {
+                RecoveryCase::StateOverwrite => "state overwrite",
+                RecoveryCase::ObjectLocalization => "object localization",
+                RecoveryCase::None => "none",
+            };
+            writeln!(out, "\n  recovery:   {case}{}", if r.accepted { "" } else { " (the model is unchanged)" })?;
+            for c in &r.state_changes {
+                let op = if c.op == ChangeOp::Add { "+" } else { "-" };
+                writeln!(out, "  {op} {} ({})", c.literal, c.reason)?;
+            }
+            if !r.added_instances.is_empty() {
+                writeln!(out, "  added:      {}", r.added_instances.join(", "))?;
+            }
+            if let Some(m) = &r.movement_suggestion {
+                writeln!(
+                    out,
+                    "  movement:   {} [{:.2} m, {:.2} m, {:.0} deg]{}",
+                    m.text,
+                    m.base_delta[0],
+                    m.base_delta[1],
+                    m.base_delta[2],
+                    if m.verified { ", verified in the twin" } else { "" }
+                )?;
+            }
+            if !r.now_available.is_empty() {
+                writeln!(out, "  now available: {}", r.now_available.join(", "))?;
+            }
+            Ok(())
+        }
+    }
 }
 
 fn run_actions(args: ActionsArgs) -> Result<()> {

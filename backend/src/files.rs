@@ -1,7 +1,7 @@
 //! Reading scene, domain and problem files for the core, which does no I/O itself.
 
 use anyhow::{Context, Result, bail};
-use reconcile_core::scene::{Scene, load_scene};
+use reconcile_core::scene::{Scene, SceneFile, load_scene};
 use std::path::{Path, PathBuf};
 
 /// Files larger than this are refused before they are read: no scene needs more.
@@ -27,4 +27,30 @@ pub fn read_scene(path: &Path) -> Result<Scene> {
     let mut read_relative =
         |name: &str| -> Result<String, String> { read_text(&folder.join(name)).map_err(|e| format!("{e:#}")) };
     Ok(load_scene(&path.display().to_string(), &text, &mut read_relative)?)
+}
+
+/// Writes a scene file as JSON. The files it names stay reachable: a domain path relative to the
+/// scene it came from is rewritten relative to the new file's folder when that differs.
+pub fn write_scene(file: &SceneFile, from: &Path, to: &Path) -> Result<()> {
+    let mut file = file.clone();
+    let inline = file.domain.to_lowercase().contains("(define");
+    if !inline {
+        let source_folder = from.parent().map(Path::to_path_buf).unwrap_or_default();
+        let target_folder = to.parent().map(Path::to_path_buf).unwrap_or_default();
+        let domain = source_folder.join(&file.domain);
+        let same = |a: &Path, b: &Path| match (a.canonicalize(), b.canonicalize()) {
+            (Ok(a), Ok(b)) => a == b,
+            _ => a == b,
+        };
+        if !same(&source_folder, &target_folder) {
+            let absolute = domain.canonicalize().unwrap_or(domain);
+            file.domain = absolute.display().to_string();
+        }
+    }
+    let text = serde_json::to_string_pretty(&file)?;
+    // Written beside the target and renamed, so a failure never leaves half a scene behind.
+    let partial = to.with_extension("json.partial");
+    std::fs::write(&partial, format!("{text}\n")).with_context(|| format!("cannot write `{}`", partial.display()))?;
+    std::fs::rename(&partial, to).with_context(|| format!("cannot write `{}`", to.display()))?;
+    Ok(())
 }

@@ -188,25 +188,7 @@ impl<'a> Pipeline<'a> {
     }
 
     fn class_candidates(&self) -> Vec<Candidate> {
-        self.scene
-            .classes
-            .iter()
-            .map(|c| {
-                let mut candidate = Candidate::new(&c.class);
-                if self.options.use_dictionary
-                    && let Some(plain) = self.scene.dictionary.get(&c.class)
-                {
-                    candidate = candidate.described(plain);
-                }
-                if let Some(d) = &c.description {
-                    candidate = candidate.described(d);
-                }
-                if c.ty != c.class {
-                    candidate = candidate.described(c.ty.replace(['_', '-'], " "));
-                }
-                candidate
-            })
-            .collect()
+        class_candidates(self.scene, self.options.use_dictionary)
     }
 
     fn action_candidates(&self) -> Vec<Candidate> {
@@ -668,6 +650,28 @@ impl<'a> Pipeline<'a> {
         out.trace = std::mem::take(&mut self.trace);
         out
     }
+}
+
+/// The object database as candidates for an oracle: each class with its dictionary entry (unless
+/// left out), its description and its PDDL type.
+pub(crate) fn class_candidates(scene: &Scene, use_dictionary: bool) -> Vec<Candidate> {
+    scene
+        .classes
+        .iter()
+        .map(|c| {
+            let mut candidate = Candidate::new(&c.class);
+            if use_dictionary && let Some(plain) = scene.dictionary.get(&c.class) {
+                candidate = candidate.described(plain);
+            }
+            if let Some(d) = &c.description {
+                candidate = candidate.described(d);
+            }
+            if c.ty != c.class {
+                candidate = candidate.described(c.ty.replace(['_', '-'], " "));
+            }
+            candidate
+        })
+        .collect()
 }
 
 /// "a mug", "an apple".

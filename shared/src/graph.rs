@@ -761,14 +761,45 @@ impl Grounder {
         available
     }
 
+    /// The available ground actions that have one of `objects` as an argument, sorted. Cheaper
+    /// than [`Grounder::available_actions`] when a change touched a few objects.
+    pub fn available_involving(&self, state: &State, objects: &[ObjectId]) -> Vec<String> {
+        let mut available = Vec::new();
+        for schema in 0..self.schemas.len() {
+            for &object in objects {
+                for position in self.parameters_accepting(schema, object) {
+                    let domains: Vec<Vec<ObjectId>> = self.schemas[schema]
+                        .params
+                        .iter()
+                        .enumerate()
+                        .map(|(i, p)| if i == position { vec![object] } else { self.candidates(p) })
+                        .collect();
+                    self.for_each_in(schema, &domains, &mut |g: &Grounder, action: GroundAction| {
+                        if g.assess(state, &action).is_available() {
+                            available.push(g.render_action(&action));
+                        }
+                    });
+                }
+            }
+        }
+        available.sort();
+        available.dedup();
+        available
+    }
+
     fn for_each_grounding(&self, schema: usize, f: &mut dyn FnMut(&Grounder, GroundAction)) {
         let domains: Vec<Vec<ObjectId>> = self.schemas[schema].params.iter().map(|p| self.candidates(p)).collect();
+        self.for_each_in(schema, &domains, f);
+    }
+
+    /// Calls `f` for every grounding of `schema` with parameter `i` ranging over `domains[i]`.
+    fn for_each_in(&self, schema: usize, domains: &[Vec<ObjectId>], f: &mut dyn FnMut(&Grounder, GroundAction)) {
         if domains.iter().any(Vec::is_empty) {
             return;
         }
         let mut index = vec![0usize; domains.len()];
         loop {
-            let args = index.iter().zip(&domains).map(|(&i, d)| d[i]).collect();
+            let args = index.iter().zip(domains).map(|(&i, d)| d[i]).collect();
             f(self, GroundAction { schema, args });
             // Odometer increment, last parameter fastest.
             let mut position = domains.len();

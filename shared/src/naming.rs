@@ -154,6 +154,21 @@ impl<'a> Namer<'a> {
         phrase.join(" ")
     }
 
+    /// What a predicate says of its subject, in words without the objects: `(open, true)` ->
+    /// "is open", and the opposite when English has a word for it (`open` false -> "is closed";
+    /// `None` for "is not grasped yet"). For matching a person's words onto predicates.
+    pub fn state_phrases(&self, predicate: &str) -> (String, Option<String>) {
+        let strip = |t: &str| {
+            t.split_whitespace().filter(|w| !(w.starts_with('{') && w.ends_with('}'))).collect::<Vec<_>>().join(" ")
+        };
+        if let Some((positive, negative)) = predicate_templates().get(predicate) {
+            let negative = strip(negative);
+            let distinct = !negative.split_whitespace().any(|w| w == "not");
+            return (strip(positive), distinct.then_some(negative));
+        }
+        (format!("is {}", self.symbol_words(predicate)), None)
+    }
+
     /// A ground literal as a clause: `(grasped thermos$3)` true -> "the thermos is grasped",
     /// false -> "the thermos is not grasped yet".
     pub fn literal(&self, atom: &Atom, truth: bool) -> String {

@@ -73,6 +73,8 @@ pub struct Claim {
     pub negated: bool,
     /// A second object the state relates the subject to: "the mug is in *the microwave*".
     pub other: Option<ObjectPhrase>,
+    /// The claim is about the robot itself: "*your hand* is empty", "*you* are stuck".
+    pub robot: bool,
 }
 
 /// What an oracle read from a rebuttal.

@@ -261,6 +261,20 @@ pub fn build_scene(
     };
     let domain = pddl::parse_domain(&domain_text)
         .map_err(|e| error(&format!("{domain_place}, {}", place_of(&e)), e.message.clone()))?;
+    build_with_domain(file_name, file, domain)
+}
+
+impl Scene {
+    /// The scene with its world model (or any other part of the file) replaced by `file`'s,
+    /// validated again from scratch; the parsed domain is reused, so nothing is read.
+    pub fn rebuilt(&self, file: SceneFile) -> Result<Scene, SceneError> {
+        build_with_domain(&self.file_name, file, self.domain.clone())
+    }
+}
+
+fn build_with_domain(file_name: &str, file: SceneFile, domain: Domain) -> Result<Scene, SceneError> {
+    let error =
+        |place: &str, reason: String| SceneError { file: file_name.to_owned(), place: place.to_owned(), reason };
 
     // The object database.
     let mut classes: Vec<ObjectClass> = Vec::new();

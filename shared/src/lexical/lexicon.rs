@@ -55,6 +55,12 @@ pub(crate) struct Entry {
 /// Word classes of the query reader, from `household.tsv`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub(crate) enum WordClass {
+    /// Linking verbs of a rebuttal: "the microwave *is* open".
+    Copula,
+    /// Words that only add emphasis to a rebuttal: "actually", "already".
+    Filler,
+    /// Words by which a person means the robot or its gripper: "you", "your hand".
+    SelfRef,
     Frame,
     Det,
     Prep,
@@ -197,6 +203,9 @@ impl Lexicon {
                 kind => {
                     let class = match kind {
                         "frame" => WordClass::Frame,
+                        "copula" => WordClass::Copula,
+                        "filler" => WordClass::Filler,
+                        "self" => WordClass::SelfRef,
                         "det" => WordClass::Det,
                         "prep" => WordClass::Prep,
                         "particle" => WordClass::Particle,

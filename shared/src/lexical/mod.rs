@@ -9,6 +9,7 @@
 mod lexicon;
 mod matcher;
 mod query;
+mod rebuttal;
 mod tokens;
 
 #[cfg(test)]
@@ -50,13 +51,16 @@ impl Oracle for LexicalOracle {
         if candidates.is_empty() {
             return Ok(Choice::NoMatch);
         }
+        if kind == MatchKind::State {
+            return Ok(rebuttal::choose_state(Lexicon::embedded(), phrase, candidates));
+        }
         if self.corrections.len() > MAX_CACHE {
             self.corrections.clear();
         }
         Ok(matcher::choose(Lexicon::embedded(), kind, phrase, candidates, &mut self.corrections, &mut self.views))
     }
 
-    fn read_rebuttal(&mut self, _rebuttal: &str) -> Result<RebuttalParts, OracleError> {
-        Ok(RebuttalParts::default())
+    fn read_rebuttal(&mut self, rebuttal: &str) -> Result<RebuttalParts, OracleError> {
+        Ok(rebuttal::read(Lexicon::embedded(), rebuttal))
     }
 }

@@ -149,13 +149,25 @@ fn expand(w: &str) -> Vec<String> {
         out.push("not".to_string());
         return out;
     }
-    for suffix in ["'s", "'re", "'ll", "'ve", "'d", "'"] {
+    for suffix in ["'s", "'re", "'ll", "'ve", "'m", "'d", "'"] {
         if let Some(stem) = w.strip_suffix(suffix) {
             let keep_is = suffix == "'s" && matches!(stem, "what" | "it" | "that" | "there" | "where" | "who" | "how");
             w = stem.to_string();
             if keep_is {
                 out.extend(expand_hyphens(&w));
                 out.push("is".to_string());
+                return out;
+            }
+            // "you're holding it", "we've got it": the verb is what a rebuttal turns on.
+            let verb = match suffix {
+                "'re" => Some("are"),
+                "'ve" => Some("have"),
+                "'m" => Some("am"),
+                _ => None,
+            };
+            if let Some(verb) = verb {
+                out.extend(expand_hyphens(&w));
+                out.push(verb.to_string());
                 return out;
             }
             break;

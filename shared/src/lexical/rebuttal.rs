@@ -1,0 +1,250 @@
+//! Reading a rebuttal ("but the microwave is open!", "you are holding the thermos", "the mug
+//! isn't empty", "the greenish cup is right there") into claims, and matching a claimed state
+//! onto the domain's predicates.
+//!
+//! The reader is shallow on purpose: a clause is a subject, a linking verb (or a verb of
+//! holding), an optional negation and a state, optionally related to a second object. What it
+//! cannot read becomes no claim; the recovery then changes nothing and says why.
+
+use super::lexicon::{Lexicon, Pos, WordClass};
+use super::matcher::decide;
+use super::tokens::{Piece, words};
+use crate::oracle::{Candidate, Choice, Claim, ObjectPhrase, RebuttalParts};
+
+/// Words that deny what follows.
+const NEGATIONS: &[&str] = &["not", "never", "no", "nothing"];
+/// Words that make a clause say where something is rather than what state it is in.
+const PLACE_WORDS: &[&str] = &["there", "here", "visible", "present", "around", "nearby"];
+
+fn clauses(lex: &Lexicon, text: &str) -> Vec<Vec<String>> {
+    let mut out: Vec<Vec<String>> = vec![Vec::new()];
+    for piece in words(text) {
+        match piece {
+            Piece::Break => out.push(Vec::new()),
+            Piece::Word(w) if lex.has_class(&w, WordClass::Conj) => out.push(Vec::new()),
+            Piece::Word(w) => {
+                if let Some(last) = out.last_mut() {
+                    last.push(w);
+                }
+            }
+        }
+    }
+    out.retain(|c| !c.is_empty());
+    out
+}
+
+/// The words of an object phrase, without articles, emphasis and query-frame words.
+fn noun_phrase(lex: &Lexicon, ws: &[String]) -> Option<ObjectPhrase> {
+    let kept: Vec<&str> = ws
+        .iter()
+        .map(String::as_str)
+        .filter(|w| {
+            !lex.has_class(w, WordClass::Det)
+                && !lex.has_class(w, WordClass::Filler)
+                && !NEGATIONS.contains(w)
+                && (!lex.has_class(w, WordClass::Frame) || lex.is_noun(&lex.lemma(w)))
+        })
+        .collect();
+    if kept.is_empty() { None } else { Some(ObjectPhrase { text: kept.join(" "), role: None }) }
+}
+
+fn is_self(lex: &Lexicon, ws: &[String]) -> bool {
+    let content: Vec<&String> =
+        ws.iter().filter(|w| !lex.has_class(w, WordClass::Det) && !lex.has_class(w, WordClass::Filler)).collect();
+    !content.is_empty() && content.iter().all(|w| lex.has_class(w, WordClass::SelfRef))
+}
+
+/// Reads the claims and object phrases of a rebuttal.
+pub(crate) fn read(lex: &Lexicon, text: &str) -> RebuttalParts {
+    let mut parts = RebuttalParts::default();
+    for clause in clauses(lex, text) {
+        read_clause(lex, &clause, &mut parts);
+    }
+    parts
+}
+
+fn read_clause(lex: &Lexicon, ws: &[String], parts: &mut RebuttalParts) {
+    let negated = ws.iter().filter(|w| NEGATIONS.contains(&w.as_str())).count() % 2 == 1;
+    let content = |w: &String| !lex.has_class(w, WordClass::Filler) && !NEGATIONS.contains(&w.as_str());
+    let copula = ws.iter().position(|w| lex.has_class(w, WordClass::Copula));
+    let Some(c) = copula else {
+        read_verb_clause(lex, ws, negated, parts);
+        return;
+    };
+    let subject: Vec<String> = ws[..c].iter().filter(|w| content(w)).cloned().collect();
+    let rest: Vec<String> = ws[c + 1..].iter().filter(|w| content(w)).cloned().collect();
+    let Some(first) = rest.first() else { return };
+    let existential = subject.iter().all(|w| matches!(w.as_str(), "there" | "here" | "it" | "this" | "that"));
+    if !subject.is_empty()
+        && is_self(lex, &subject)
+        && lex.base_form(first, Pos::Verb).is_some()
+        && !lex.is_modifier(first)
+    {
+        // "you are holding the thermos": the state is the object's.
+        let object = noun_phrase(lex, &rest[1..]);
+        if let Some(o) = &object {
+            parts.objects.push(o.clone());
+        }
+        parts.claims.push(Claim { subject: object, state: first.clone(), negated, other: None, robot: false });
+        return;
+    }
+    if existential && (subject.first().is_some_and(|w| w == "there" || w == "here")) {
+        // "there is a green cup behind the fridge".
+        let until = rest.iter().position(|w| lex.has_class(w, WordClass::Prep)).unwrap_or(rest.len());
+        if let Some(o) = noun_phrase(lex, &rest[..until]) {
+            parts.objects.push(o);
+        }
+        return;
+    }
+    let robot = is_self(lex, &subject);
+    let subject_phrase = if robot || existential { None } else { noun_phrase(lex, &subject) };
+    if let Some(s) = &subject_phrase {
+        parts.objects.push(s.clone());
+    }
+    if rest.iter().all(|w| PLACE_WORDS.contains(&w.as_str())) {
+        // "the greenish cup is right there": a claim of presence, no state.
+        return;
+    }
+    // "in the microwave", "on the table": a relation to a second object.
+    let prep_at = rest.iter().position(|w| lex.has_class(w, WordClass::Prep) && !lex.is_modifier(w));
+    let (state, other) = match prep_at {
+        Some(0) => {
+            let other = noun_phrase(lex, &rest[1..]);
+            (rest[0].clone(), other)
+        }
+        Some(i) => (rest[..i].join(" "), noun_phrase(lex, &rest[i + 1..])),
+        None => (rest.join(" "), None),
+    };
+    if let Some(o) = &other {
+        parts.objects.push(o.clone());
+    }
+    parts.claims.push(Claim { subject: subject_phrase, state, negated, other, robot });
+}
+
+/// A clause without a linking verb: "you have the thermos", "you already grasped it", or
+/// "the microwave's open" (the possessive `'s` is dropped by the tokeniser).
+fn read_verb_clause(lex: &Lexicon, ws: &[String], negated: bool, parts: &mut RebuttalParts) {
+    let content: Vec<&String> = ws
+        .iter()
+        .filter(|w| {
+            !lex.has_class(w, WordClass::Filler)
+                && !NEGATIONS.contains(&w.as_str())
+                && !lex.has_class(w, WordClass::Det)
+        })
+        .collect();
+    let Some(first) = content.first() else { return };
+    if lex.has_class(first, WordClass::SelfRef) || matches!(first.as_str(), "i" | "we") {
+        // The first verb after the pronoun, then its object.
+        let Some(v) = content.iter().skip(1).position(|w| lex.base_form(w, Pos::Verb).is_some()) else { return };
+        let verb = content[v + 1].clone();
+        let rest: Vec<String> = content[v + 2..].iter().map(|w| (*w).clone()).collect();
+        let (verb, rest) = match rest.first() {
+            Some(p) if lex.has_class(p, WordClass::Particle) => (format!("{verb} {p}"), rest[1..].to_vec()),
+            _ => (verb, rest),
+        };
+        let object = noun_phrase(lex, &rest);
+        if let Some(o) = &object {
+            parts.objects.push(o.clone());
+        }
+        if object.is_some() {
+            parts.claims.push(Claim { subject: object, state: verb, negated, other: None, robot: false });
+        }
+        return;
+    }
+    // "the microwave open": a noun phrase ending in a state word.
+    if let Some(last) = content.last().filter(|w| lex.is_modifier(w)) {
+        let subject: Vec<String> = content[..content.len() - 1].iter().map(|w| (*w).clone()).collect();
+        let subject = noun_phrase(lex, &subject);
+        if let Some(s) = &subject {
+            parts.objects.push(s.clone());
+        }
+        parts.claims.push(Claim { subject, state: (*last).clone(), negated, other: None, robot: false });
+        return;
+    }
+    let all: Vec<String> = content.iter().map(|w| (*w).clone()).collect();
+    if let Some(o) = noun_phrase(lex, &all) {
+        parts.objects.push(o);
+    }
+}
+
+/// Words of a state description that carry no state: "is", "my", "I", "am".
+fn state_words(lex: &Lexicon, text: &str) -> Vec<String> {
+    words(text)
+        .into_iter()
+        .filter_map(|p| match p {
+            Piece::Word(w) => Some(w),
+            Piece::Break => None,
+        })
+        .filter(|w| {
+            !lex.has_class(w, WordClass::Copula)
+                && !lex.has_class(w, WordClass::Det)
+                && !lex.has_class(w, WordClass::SelfRef)
+                && !matches!(w.as_str(), "i" | "am" | "yet" | "it" | "something" | "nothing" | "the")
+        })
+        .collect()
+}
+
+/// How well a state word of the person's fits a word of a description, in `-1..=1`: `-1` when
+/// the two are different values of one modifier dimension (open and closed).
+fn word_fit(lex: &Lexicon, said: &str, described: &str) -> f32 {
+    if said == described || lex.lemma(said) == lex.lemma(described) {
+        return 1.0;
+    }
+    if let (Some(a), Some(b)) = (lex.modifier(said), lex.modifier(described)) {
+        let (dimension_a, value_a) = lex.modifier_name(a);
+        let (dimension_b, value_b) = lex.modifier_name(b);
+        if dimension_a == dimension_b {
+            return if value_a == value_b { 0.95 } else { -1.0 };
+        }
+    }
+    let verb = match (lex.base_form(said, Pos::Verb), lex.base_form(described, Pos::Verb)) {
+        (Some(a), Some(b)) => lex.verb_similarity(&a, &b),
+        _ => 0.0,
+    };
+    verb.max(lex.similarity(said, described) * 0.9)
+}
+
+/// Chooses the state (candidates `predicate` / `not predicate`, described in words) that a
+/// person's state phrase means.
+pub(crate) fn choose_state(lex: &Lexicon, phrase: &str, candidates: &[Candidate]) -> Choice {
+    let said = state_words(lex, phrase);
+    // "switched on" is one state: also try the words joined.
+    let mut said_forms = said.clone();
+    if said.len() > 1 {
+        said_forms.push(said.join("_"));
+    }
+    if said.is_empty() {
+        return Choice::NoMatch;
+    }
+    let scores: Vec<f32> = candidates
+        .iter()
+        .map(|c| {
+            let mut best = 0.0f32;
+            let mut vetoed = false;
+            let texts = std::iter::once(c.symbol.trim_start_matches("not ").replace(['_', '-'], " "))
+                .filter(|_| !c.symbol.starts_with("not "))
+                .chain(c.descriptions.iter().cloned());
+            for text in texts {
+                let described = state_words(lex, &text);
+                if described.iter().any(|w| NEGATIONS.contains(&w.as_str())) {
+                    continue;
+                }
+                let mut forms = described.clone();
+                if described.len() > 1 {
+                    forms.push(described.join("_"));
+                }
+                for s in &said_forms {
+                    for d in &forms {
+                        let fit = word_fit(lex, s, d);
+                        if fit < 0.0 {
+                            vetoed = true;
+                        }
+                        best = best.max(fit);
+                    }
+                }
+            }
+            if vetoed && best < 0.95 { 0.0 } else { best }
+        })
+        .collect();
+    decide(&scores)
+}

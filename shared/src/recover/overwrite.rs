@@ -1,0 +1,278 @@
+//! Recovery case 2 (`D_SA`): the person says a state is different ("but the microwave is
+//! open!"); the claim is grounded in the domain's predicates and the world model's ids only,
+//! its contradictions are resolved by the domain's own structure, and the state is overwritten.
+
+use super::{Exclusions, Outcome, RecoverOptions};
+use crate::explain::class_candidates;
+use crate::naming::{Namer, join_and};
+use crate::oracle::{Candidate, Choice, Claim, MatchKind, ObjectPhrase, Oracle, OracleError};
+use crate::pddl::Atom;
+use crate::scene::Scene;
+use crate::sexpr::parse_literal;
+use crate::wire::{ChangeOp, Explanation, RecoveryCase, StateChange};
+
+/// At most this many claims of one rebuttal are read.
+const MAX_CLAIMS: usize = 8;
+
+pub(crate) fn overwrite(
+    scene: &Scene,
+    explanation: &Explanation,
+    rebuttal: &str,
+    oracle: &mut dyn Oracle,
+    options: &RecoverOptions,
+) -> Result<Outcome, OracleError> {
+    let case = RecoveryCase::StateOverwrite;
+    let parts = oracle.read_rebuttal(rebuttal)?;
+    if parts.claims.is_empty() {
+        return Ok(Outcome::refused(
+            case,
+            "I did not understand which state is different; you could say, for example, \"the microwave is open\""
+                .into(),
+        ));
+    }
+    let context = Context::new(scene, explanation);
+    let namer = Namer::new(scene, options.explain.use_dictionary);
+    let mut asserted: Vec<(Atom, bool)> = Vec::new();
+    let mut problems: Vec<String> = Vec::new();
+    for claim in parts.claims.iter().take(MAX_CLAIMS) {
+        match ground_claim(scene, &context, claim, oracle, options, &namer)? {
+            Ok(literal) => {
+                if !asserted.contains(&literal) {
+                    asserted.push(literal);
+                }
+            }
+            Err(problem) => problems.push(problem),
+        }
+    }
+    if asserted.is_empty() {
+        return Ok(Outcome::refused(case, format!("I left my model as it was: {}", join_and(&problems))));
+    }
+
+    let exclusions = Exclusions::new(&scene.domain, &scene.grounder, &scene.state);
+    let mut atoms = scene.grounder.atoms(&scene.state);
+    let mut changes: Vec<StateChange> = Vec::new();
+    let mut said: Vec<String> = Vec::new();
+    let mut implied: Vec<String> = Vec::new();
+    let mut agreed: Vec<String> = Vec::new();
+    let change =
+        |op, atom: &Atom, reason: &str| StateChange { op, literal: atom.to_string(), reason: reason.to_owned() };
+    for (atom, truth) in &asserted {
+        let holds = atoms.contains(atom);
+        if holds == *truth {
+            agreed.push(namer.literal(atom, *truth));
+            continue;
+        }
+        said.push(namer.literal(atom, *truth));
+        if *truth {
+            changes.push(change(ChangeOp::Add, atom, "asserted"));
+            atoms.push(atom.clone());
+            for conflict in exclusions.conflicts(atom, &atoms) {
+                changes.push(change(ChangeOp::Del, &conflict, "implied"));
+                let sentence = namer.literal(&conflict, false);
+                if !said.contains(&sentence) && !implied.contains(&sentence) {
+                    implied.push(sentence);
+                }
+                atoms.retain(|a| *a != conflict);
+            }
+        } else {
+            let complement = exclusions.complement(atom, &atoms);
+            changes.push(change(ChangeOp::Del, atom, "asserted"));
+            atoms.retain(|a| a != atom);
+            if let Some(other) = complement.filter(|c| !atoms.contains(c)) {
+                changes.push(change(ChangeOp::Add, &other, "implied"));
+                let sentence = namer.literal(&other, true);
+                if !said.contains(&sentence) && !implied.contains(&sentence) {
+                    implied.push(sentence);
+                }
+                atoms.push(other);
+            }
+        }
+    }
+    let mut text = String::new();
+    if !said.is_empty() {
+        text.push_str(&format!("Thanks, I have updated my model: {}", join_and(&said)));
+        if !implied.is_empty() {
+            text.push_str(&format!(", so {}", join_and(&implied)));
+        }
+        text.push('.');
+    }
+    if !agreed.is_empty() {
+        text.push_str(&format!(" I already believed that {}.", join_and(&agreed)));
+    }
+    if !problems.is_empty() {
+        text.push_str(&format!(" I did not change anything else: {}.", join_and(&problems)));
+    }
+    Ok(Outcome {
+        case,
+        state_changes: changes,
+        added_instances: Vec::new(),
+        movement_suggestion: None,
+        explanation: text.trim().to_owned(),
+        refusal: None,
+        wanted: explanation.blocked_action.clone(),
+    })
+}
+
+/// What the explanation already said: the likeliest subjects of a rebuttal.
+struct Context {
+    /// The unmet preconditions, as (atom, needed truth).
+    unmet: Vec<(Atom, bool)>,
+    /// The arguments of the blocked action.
+    blocked_args: Vec<String>,
+}
+
+impl Context {
+    fn new(scene: &Scene, explanation: &Explanation) -> Self {
+        let unmet = explanation
+            .unmet_preconditions
+            .iter()
+            .filter_map(|u| parse_literal(u).ok())
+            .map(|l| (l.atom, l.positive))
+            .filter(|(a, _)| scene.grounder.check_atom(a).is_ok())
+            .collect();
+        let blocked_args = explanation
+            .blocked_action
+            .as_deref()
+            .map(|b| b.trim_matches(['(', ')']).split_whitespace().skip(1).map(str::to_owned).collect())
+            .unwrap_or_default();
+        Context { unmet, blocked_args }
+    }
+
+    fn mentions(&self, atom: &Atom) -> bool {
+        self.unmet.iter().any(|(a, _)| a == atom)
+    }
+}
+
+/// The world-model instances a phrase may mean.
+fn instances(
+    scene: &Scene,
+    phrase: &ObjectPhrase,
+    oracle: &mut dyn Oracle,
+    options: &RecoverOptions,
+) -> Result<Result<Vec<String>, String>, OracleError> {
+    let candidates = class_candidates(scene, options.explain.use_dictionary);
+    if candidates.is_empty() {
+        return Ok(Err(format!("I know no objects, so not {}", phrase.text)));
+    }
+    let chosen = match oracle.choose(MatchKind::ObjectClass, &phrase.text, &candidates)? {
+        Choice::One { index, .. } => vec![index],
+        Choice::Several(indices) => indices,
+        Choice::NoMatch => Vec::new(),
+    };
+    if chosen.iter().any(|&i| i >= candidates.len()) {
+        return Err(OracleError::InvalidAnswer("chose a class that was not offered".into()));
+    }
+    let ids: Vec<String> = chosen
+        .iter()
+        .flat_map(|&i| scene.instances_of(&candidates[i].symbol).map(|inst| inst.id.clone()).collect::<Vec<_>>())
+        .collect();
+    if ids.is_empty() {
+        return Ok(Err(format!("I don't know of any {} here", phrase.text)));
+    }
+    Ok(Ok(ids))
+}
+
+/// One claim as a literal over the scene's predicates and ids, or why it cannot be.
+fn ground_claim(
+    scene: &Scene,
+    context: &Context,
+    claim: &Claim,
+    oracle: &mut dyn Oracle,
+    options: &RecoverOptions,
+    namer: &Namer<'_>,
+) -> Result<Result<(Atom, bool), String>, OracleError> {
+    let grounder = &scene.grounder;
+    let subjects = match &claim.subject {
+        Some(phrase) => match instances(scene, phrase, oracle, options)? {
+            Ok(ids) => ids,
+            Err(problem) => return Ok(Err(problem)),
+        },
+        None => Vec::new(),
+    };
+    let others = match &claim.other {
+        Some(phrase) => match instances(scene, phrase, oracle, options)? {
+            Ok(ids) => ids,
+            Err(problem) => return Ok(Err(problem)),
+        },
+        None => Vec::new(),
+    };
+    // Every literal the claim could be: predicates whose arguments the subject (and the other
+    // object) fill by type. Without a subject ("but it is open", "your hand is empty"): the
+    // predicates without arguments, and those over the blocked action's objects.
+    let mut literals: Vec<Atom> = Vec::new();
+    let fits = |atom: &Atom| grounder.check_atom(atom).is_ok();
+    for predicate in &scene.domain.predicates {
+        let arity = predicate.parameters.len();
+        let mut push = |args: Vec<String>| {
+            let atom = Atom { predicate: predicate.name.clone(), args };
+            if fits(&atom) && !literals.contains(&atom) {
+                literals.push(atom);
+            }
+        };
+        match (arity, claim.subject.is_some(), claim.other.is_some()) {
+            (0, false, false) => push(Vec::new()),
+            (1, true, false) => subjects.iter().for_each(|s| push(vec![s.clone()])),
+            // "your hand is empty" is about the robot, not about the objects.
+            (1, false, false) if !claim.robot => context.blocked_args.iter().for_each(|s| push(vec![s.clone()])),
+            (2, true, true) => {
+                for s in &subjects {
+                    for o in &others {
+                        push(vec![s.clone(), o.clone()]);
+                    }
+                }
+            }
+            _ => {}
+        }
+    }
+    let about = claim.subject.as_ref().map_or("it".to_owned(), |p| format!("the {}", p.text));
+    if literals.is_empty() {
+        return Ok(Err(format!("nothing I know of can be \"{}\" about {about}", claim.state)));
+    }
+    // The states those literals can be in, as the oracle's candidates.
+    let mut predicates: Vec<&str> = literals.iter().map(|a| a.predicate.as_str()).collect();
+    predicates.sort_unstable();
+    predicates.dedup();
+    let mut candidates: Vec<(Candidate, String, bool)> = Vec::new();
+    for predicate in predicates {
+        let (positive, negative) = namer.state_phrases(predicate);
+        candidates.push((Candidate::new(predicate).described(positive), predicate.to_owned(), true));
+        if let Some(negative) = negative {
+            candidates.push((
+                Candidate::new(format!("not {predicate}")).described(negative),
+                predicate.to_owned(),
+                false,
+            ));
+        }
+    }
+    let offered: Vec<Candidate> = candidates.iter().map(|(c, _, _)| c.clone()).collect();
+    let chosen = match oracle.choose(MatchKind::State, &claim.state, &offered)? {
+        Choice::One { index, .. } => vec![index],
+        Choice::Several(indices) => indices,
+        Choice::NoMatch => Vec::new(),
+    };
+    if chosen.iter().any(|&i| i >= candidates.len()) {
+        return Err(OracleError::InvalidAnswer("chose a state that was not offered".into()));
+    }
+    if chosen.is_empty() {
+        return Ok(Err(format!("I know no state \"{}\" for {about}", claim.state)));
+    }
+    // Each chosen state with the literals it fits; the explanation's unmet preconditions first.
+    let mut options_found: Vec<(Atom, bool)> = Vec::new();
+    for &i in &chosen {
+        let (_, predicate, truth) = &candidates[i];
+        let truth = *truth != claim.negated;
+        for atom in literals.iter().filter(|a| a.predicate == *predicate) {
+            options_found.push((atom.clone(), truth));
+        }
+    }
+    let preferred: Vec<(Atom, bool)> = options_found.iter().filter(|(a, _)| context.mentions(a)).cloned().collect();
+    let pick = if preferred.len() == 1 { preferred } else { options_found };
+    match pick.as_slice() {
+        [one] => Ok(Ok(one.clone())),
+        [] => Ok(Err(format!("I know no state \"{}\" for {about}", claim.state))),
+        several => {
+            let described: Vec<String> = several.iter().map(|(a, t)| namer.literal(a, *t)).collect();
+            Ok(Err(format!("I am not sure whether you mean that {}", described.join(" or that "))))
+        }
+    }
+}
