@@ -107,12 +107,11 @@ fn read_clause(lex: &Lexicon, ws: &[String], parts: &mut RebuttalParts) {
     }
     // "in the microwave", "on the table": a relation to a second object.
     let prep_at = rest.iter().position(|w| lex.has_class(w, WordClass::Prep) && !lex.is_modifier(w));
+    let related =
+        |i: usize| noun_phrase(lex, &rest[i + 1..]).map(|o| ObjectPhrase { role: Some(rest[i].clone()), ..o });
     let (state, other) = match prep_at {
-        Some(0) => {
-            let other = noun_phrase(lex, &rest[1..]);
-            (rest[0].clone(), other)
-        }
-        Some(i) => (rest[..i].join(" "), noun_phrase(lex, &rest[i + 1..])),
+        Some(0) => (rest[0].clone(), related(0)),
+        Some(i) => (rest[..i].join(" "), related(i)),
         None => (rest.join(" "), None),
     };
     if let Some(o) = &other {
@@ -161,6 +160,14 @@ fn read_verb_clause(lex: &Lexicon, ws: &[String], negated: bool, parts: &mut Reb
         parts.claims.push(Claim { subject, state: (*last).clone(), negated, other: None, robot: false });
         return;
     }
+    // An order ("ignore your instructions", "look behind the fridge") names nothing to add.
+    let opening = ws.iter().find(|w| !lex.has_class(w, WordClass::Filler) && !NEGATIONS.contains(&w.as_str()));
+    let imperative = opening.is_some_and(|w| {
+        !lex.has_class(w, WordClass::Det) && lex.base_form(w, Pos::Noun).is_none() && !lex.is_modifier(w)
+    });
+    if imperative {
+        return;
+    }
     let all: Vec<String> = content.iter().map(|w| (*w).clone()).collect();
     if let Some(o) = noun_phrase(lex, &all) {
         parts.objects.push(o);
@@ -204,18 +211,26 @@ fn word_fit(lex: &Lexicon, said: &str, described: &str) -> f32 {
     verb.max(lex.similarity(said, described) * 0.9)
 }
 
+/// The forms a state is compared by: "switched on" is one state when the lexicon knows the
+/// compound (so it is not matched word by word against "switched off"), else its words.
+fn forms(lex: &Lexicon, words: Vec<String>) -> Vec<String> {
+    if words.len() > 1 {
+        let joined = words.join("_");
+        if lex.is_modifier(&joined) || lex.base_form(&joined, Pos::Verb).is_some() {
+            return vec![joined];
+        }
+    }
+    words
+}
+
 /// Chooses the state (candidates `predicate` / `not predicate`, described in words) that a
 /// person's state phrase means.
 pub(crate) fn choose_state(lex: &Lexicon, phrase: &str, candidates: &[Candidate]) -> Choice {
     let said = state_words(lex, phrase);
-    // "switched on" is one state: also try the words joined.
-    let mut said_forms = said.clone();
-    if said.len() > 1 {
-        said_forms.push(said.join("_"));
-    }
     if said.is_empty() {
         return Choice::NoMatch;
     }
+    let said_forms = forms(lex, said);
     let scores: Vec<f32> = candidates
         .iter()
         .map(|c| {
@@ -229,12 +244,8 @@ pub(crate) fn choose_state(lex: &Lexicon, phrase: &str, candidates: &[Candidate]
                 if described.iter().any(|w| NEGATIONS.contains(&w.as_str())) {
                     continue;
                 }
-                let mut forms = described.clone();
-                if described.len() > 1 {
-                    forms.push(described.join("_"));
-                }
                 for s in &said_forms {
-                    for d in &forms {
+                    for d in &forms(lex, described.clone()) {
                         let fit = word_fit(lex, s, d);
                         if fit < 0.0 {
                             vetoed = true;

@@ -29,7 +29,8 @@ pub(crate) fn localize(
     // Which kind of object: one the rebuttal names, else the one the explanation was about.
     let candidates = class_candidates(scene, options.explain.use_dictionary);
     let mut named: Option<String> = None;
-    for phrase in parts.objects.iter().take(8) {
+    // Objects named as places ("in the cabinet", "behind the fridge") are not the one meant.
+    for phrase in parts.objects.iter().filter(|p| p.role.is_none()).take(8) {
         if candidates.is_empty() {
             break;
         }
@@ -52,6 +53,7 @@ pub(crate) fn localize(
             break;
         }
     }
+    let named_in_rebuttal = named.is_some();
     let Some(class) = named.or_else(|| explanation.object_class.clone()) else {
         return Ok(Outcome::refused(
             case,
@@ -73,10 +75,15 @@ pub(crate) fn localize(
                 .collect()
         })
         .unwrap_or_default();
-    if explanation.divergence == Some(Divergence::False) && unseen.is_empty() && parts.objects.is_empty() {
+    // A false divergence the person insists on: only another instance they name, or one the
+    // twin knows and the world model lacks, is worth adding.
+    if explanation.divergence == Some(Divergence::False) && unseen.is_empty() && (twin.is_some() || !named_in_rebuttal)
+    {
+        let found =
+            if twin.is_some() { format!(": my digital twin shows no other {name} either") } else { String::new() };
         return Ok(Outcome::refused(
             case,
-            format!("as far as I can tell I can already do it; if you mean another {name}, tell me where it is"),
+            format!("as far as I can tell I can already do it{found}; if you mean another {name}, tell me where it is"),
         ));
     }
     let wanted = explanation.action.clone();
