@@ -14,7 +14,7 @@
 use crate::graph::{Assessment, GroundAction, ObjectId};
 use crate::lexical::LexicalOracle;
 use crate::naming::{Namer, capitalise, join_and};
-use crate::oracle::{Candidate, Choice, MatchKind, ObjectPhrase, Oracle, OracleError};
+use crate::oracle::{Candidate, MatchKind, ObjectPhrase, Oracle, OracleError, choose_checked};
 use crate::plan::{already_done, enabling_actions};
 use crate::scene::Scene;
 use crate::wire::{Divergence, Explanation, TraceStep};
@@ -164,27 +164,8 @@ impl<'a> Pipeline<'a> {
     }
 
     fn choose(&mut self, kind: MatchKind, phrase: &str, candidates: &[Candidate]) -> Result<Vec<usize>, OracleError> {
-        if candidates.is_empty() {
-            return Ok(Vec::new());
-        }
         let phrase: String = phrase.chars().take(MAX_PHRASE_CHARS).collect();
-        let valid = |i: usize| {
-            if i < candidates.len() {
-                Ok(i)
-            } else {
-                Err(OracleError::InvalidAnswer(format!("chose candidate {i} of {}", candidates.len())))
-            }
-        };
-        Ok(match self.oracle.choose(kind, &phrase, candidates)? {
-            Choice::One { index, .. } => vec![valid(index)?],
-            Choice::Several(indices) => {
-                let mut checked = indices.into_iter().map(valid).collect::<Result<Vec<_>, _>>()?;
-                checked.sort_unstable();
-                checked.dedup();
-                checked
-            }
-            Choice::NoMatch => Vec::new(),
-        })
+        choose_checked(self.oracle, kind, &phrase, candidates)
     }
 
     fn class_candidates(&self) -> Vec<Candidate> {

@@ -121,3 +121,34 @@ pub trait Oracle {
     /// Reads the claims and object phrases of a rebuttal.
     fn read_rebuttal(&mut self, rebuttal: &str) -> Result<RebuttalParts, OracleError>;
 }
+
+/// Asks `oracle` which candidates `phrase` means and checks the answer: the indices chosen,
+/// sorted (empty for no match), or `InvalidAnswer` when an index names no candidate offered.
+/// Every caller in the core asks through this, so no unchecked answer is ever used.
+pub fn choose_checked(
+    oracle: &mut dyn Oracle,
+    kind: MatchKind,
+    phrase: &str,
+    candidates: &[Candidate],
+) -> Result<Vec<usize>, OracleError> {
+    if candidates.is_empty() {
+        return Ok(Vec::new());
+    }
+    let valid = |i: usize| {
+        if i < candidates.len() {
+            Ok(i)
+        } else {
+            Err(OracleError::InvalidAnswer(format!("chose candidate {i} of {}", candidates.len())))
+        }
+    };
+    Ok(match oracle.choose(kind, phrase, candidates)? {
+        Choice::One { index, .. } => vec![valid(index)?],
+        Choice::Several(indices) => {
+            let mut checked = indices.into_iter().map(valid).collect::<Result<Vec<_>, _>>()?;
+            checked.sort_unstable();
+            checked.dedup();
+            checked
+        }
+        Choice::NoMatch => Vec::new(),
+    })
+}

@@ -8,7 +8,7 @@
 use super::{Outcome, RecoverOptions};
 use crate::explain::{class_candidates, with_indefinite_article};
 use crate::naming::Namer;
-use crate::oracle::{Choice, MatchKind, Oracle, OracleError};
+use crate::oracle::{MatchKind, Oracle, OracleError, choose_checked};
 use crate::scene::{InstanceEntry, Scene};
 use crate::sexpr::parse_atom;
 use crate::twin::{Pose, Twin, ViewpointSearch};
@@ -34,14 +34,7 @@ pub(crate) fn localize(
         if candidates.is_empty() {
             break;
         }
-        let chosen = match oracle.choose(MatchKind::ObjectClass, &phrase.text, &candidates)? {
-            Choice::One { index, .. } => vec![index],
-            Choice::Several(indices) => indices,
-            Choice::NoMatch => Vec::new(),
-        };
-        if chosen.iter().any(|&i| i >= candidates.len()) {
-            return Err(OracleError::InvalidAnswer("chose a class that was not offered".into()));
-        }
+        let chosen = choose_checked(oracle, MatchKind::ObjectClass, &phrase.text, &candidates)?;
         let classes: Vec<&str> = chosen.iter().map(|&i| candidates[i].symbol.as_str()).collect();
         // Among equally good classes, the one the explanation was about.
         named = match (classes.as_slice(), explanation.object_class.as_deref()) {

@@ -5,7 +5,7 @@
 use super::{Exclusions, Outcome, RecoverOptions};
 use crate::explain::class_candidates;
 use crate::naming::{Namer, join_and};
-use crate::oracle::{Candidate, Choice, Claim, MatchKind, ObjectPhrase, Oracle, OracleError};
+use crate::oracle::{Candidate, Claim, MatchKind, ObjectPhrase, Oracle, OracleError, choose_checked};
 use crate::pddl::Atom;
 use crate::scene::Scene;
 use crate::sexpr::parse_literal;
@@ -154,14 +154,7 @@ fn instances(
     if candidates.is_empty() {
         return Ok(Err(format!("I know no objects, so not {}", phrase.text)));
     }
-    let chosen = match oracle.choose(MatchKind::ObjectClass, &phrase.text, &candidates)? {
-        Choice::One { index, .. } => vec![index],
-        Choice::Several(indices) => indices,
-        Choice::NoMatch => Vec::new(),
-    };
-    if chosen.iter().any(|&i| i >= candidates.len()) {
-        return Err(OracleError::InvalidAnswer("chose a class that was not offered".into()));
-    }
+    let chosen = choose_checked(oracle, MatchKind::ObjectClass, &phrase.text, &candidates)?;
     let ids: Vec<String> = chosen
         .iter()
         .flat_map(|&i| scene.instances_of(&candidates[i].symbol).map(|inst| inst.id.clone()).collect::<Vec<_>>())
@@ -245,14 +238,7 @@ fn ground_claim(
         }
     }
     let offered: Vec<Candidate> = candidates.iter().map(|(c, _, _)| c.clone()).collect();
-    let chosen = match oracle.choose(MatchKind::State, &claim.state, &offered)? {
-        Choice::One { index, .. } => vec![index],
-        Choice::Several(indices) => indices,
-        Choice::NoMatch => Vec::new(),
-    };
-    if chosen.iter().any(|&i| i >= candidates.len()) {
-        return Err(OracleError::InvalidAnswer("chose a state that was not offered".into()));
-    }
+    let chosen = choose_checked(oracle, MatchKind::State, &claim.state, &offered)?;
     if chosen.is_empty() {
         return Ok(Err(format!("I know no state \"{}\" for {about}", claim.state)));
     }
