@@ -212,3 +212,100 @@ fn huge_and_junk_queries_get_an_answer_or_a_clear_refusal() {
     }
     assert!(explain(&scene, &"x".repeat(200_000), &mut LexicalOracle::new(), ExplainOptions::default()).is_err());
 }
+
+/// Queries made of random everyday words never break the pipeline, and every answer is
+/// consistent with its divergence.
+#[test]
+fn random_queries_give_consistent_answers() {
+    use reconcile_core::wire::Divergence;
+    let words = [
+        "why",
+        "can't",
+        "you",
+        "grasp",
+        "pick",
+        "up",
+        "the",
+        "a",
+        "green",
+        "greenish",
+        "red",
+        "purple",
+        "mug",
+        "cup",
+        "apple",
+        "thermos",
+        "pour",
+        "into",
+        "from",
+        "open",
+        "drawer",
+        "microwave",
+        "kitchen",
+        "cabinet",
+        "cut",
+        "fly",
+        "pineapple",
+        "banana",
+        "put",
+        "in",
+        "on",
+        "table",
+        "hand",
+        "me",
+        "?",
+        "!",
+        ",",
+        "please",
+        "robot",
+        "not",
+        "thremos",
+        "bottle",
+        "water",
+        "switch",
+        "close",
+        "wipe",
+        "sponge",
+        "bread",
+        "slice",
+        "ikea",
+        "bagganas",
+    ];
+    let scene = common::scene("kitchen");
+    let mut seed: u64 = 0x2545_f491_4f6c_dd1d;
+    let mut next = || {
+        seed ^= seed << 13;
+        seed ^= seed >> 7;
+        seed ^= seed << 17;
+        seed
+    };
+    let mut oracle = LexicalOracle::new();
+    for _ in 0..400 {
+        let length = 1 + (next() % 9) as usize;
+        let query: Vec<&str> = (0..length).map(|_| words[(next() % words.len() as u64) as usize]).collect();
+        let query = query.join(" ");
+        let e = explain(&scene, &query, &mut oracle, ExplainOptions::default()).unwrap();
+        assert!(!e.explanation.is_empty() && !e.explanation.contains('$'), "{query}: {}", e.explanation);
+        match e.divergence {
+            Some(Divergence::SpecificAction) => {
+                assert!(e.blocked_action.is_some() && !e.unmet_preconditions.is_empty(), "{query}: {e:?}");
+                assert!(e.available_action.is_none());
+            }
+            Some(Divergence::False) => assert!(e.available_action.is_some() && e.blocked_action.is_none(), "{query}"),
+            Some(Divergence::SpecificObject) => {
+                assert!(e.object_instance.is_none() && e.blocked_action.is_none(), "{query}: {e:?}")
+            }
+            Some(Divergence::GeneralObject) => {
+                assert!(e.object_class.is_none() && e.object_instance.is_none(), "{query}: {e:?}")
+            }
+            Some(Divergence::GeneralAction) => assert!(e.blocked_action.is_none() && e.available_action.is_none()),
+            None => assert!(
+                !e.candidates.is_empty() || e.explanation.ends_with('?') || e.explanation.contains('?'),
+                "{query}: {e:?}"
+            ),
+        }
+        if let Some(instance) = &e.object_instance {
+            assert!(scene.instance(instance).is_some(), "{query}: {instance}");
+        }
+    }
+}
