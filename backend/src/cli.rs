@@ -25,6 +25,8 @@ enum Command {
     Explain(ExplainArgs),
     /// Print the action graph: available and blocked ground actions.
     Actions(ActionsArgs),
+    /// Serve the live robot model over HTTP and the web app (CONTRACT section 5).
+    Serve(crate::server::cli::ServeArgs),
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
@@ -91,6 +93,7 @@ pub fn main() -> ExitCode {
     let result = match cli.command {
         Command::Explain(args) => run_explain(args),
         Command::Actions(args) => run_actions(args),
+        Command::Serve(args) => crate::server::cli::run(args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

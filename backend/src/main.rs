@@ -1,4 +1,5 @@
-//! The `reconcile` command-line tool: `explain` and `actions` (CONTRACT section 3).
+//! The `reconcile` command-line tool: `explain` and `actions` (CONTRACT section 3), and `serve`,
+//! the server of section 5.
 //!
 //! This is an imperative shell: it reads files and the environment, calls the pure core, and
 //! prints. Exit code 0 on an answer, 2 on bad input with the reason on stderr.
@@ -6,6 +7,7 @@
 mod cli;
 mod files;
 mod oracles;
+mod server;
 
 use std::process::ExitCode;
 

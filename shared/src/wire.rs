@@ -189,3 +189,193 @@ pub struct RecoverReport {
     pub explanation: Explanation,
     pub recovery: Recovery,
 }
+
+/// The body of `POST /api/explain`.
+#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
+pub struct ExplainRequest {
+    pub query: String,
+}
+
+/// The body of `POST /api/recover`.
+#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
+pub struct RecoverRequest {
+    pub query: String,
+    pub rebuttal: String,
+}
+
+/// The state of the server's link to the robot (`robot_link` of `GET /healthz` and of the
+/// `robot_link` event).
+#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
+pub struct RobotLinkStatus {
+    /// `twin` (the scene's digital twin) or `rosbridge`.
+    pub kind: String,
+    /// Whether the robot is reachable now. When it is not, the server answers from the last
+    /// known world model.
+    pub connected: bool,
+    /// For a person: what the link is doing ("connected to ws://...", "reconnecting in 2 s; answering
+    /// from the last known model").
+    pub detail: String,
+    /// When the robot's world model was last received (RFC 3339), if it ever was.
+    #[serde(default)]
+    pub last_model_at: Option<String>,
+}
+
+/// The answer of `GET /healthz`: `{"status": "ok"}` and, beyond the contract, the robot link and
+/// the live model's version (the number of changes applied since the scene was loaded).
+#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
+pub struct HealthReport {
+    pub status: String,
+    #[serde(default)]
+    pub robot_link: Option<RobotLinkStatus>,
+    #[serde(default)]
+    pub model_version: u64,
+}
+
+/// Why the world model changed.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum ChangeKind {
+    /// A rebuttal was accepted (`POST /api/recover`).
+    Recovery,
+    /// An operator undid an earlier change (`POST /api/undo`).
+    Undo,
+    /// The robot sent a world model that differs from the live one (the ROS bridge).
+    Robot,
+}
+
+impl ChangeKind {
+    /// The snake-case name, as stored and sent.
+    pub fn code(self) -> &'static str {
+        match self {
+            ChangeKind::Recovery => "recovery",
+            ChangeKind::Undo => "undo",
+            ChangeKind::Robot => "robot",
+        }
+    }
+}
+
+/// One accepted change of the live world model (`GET /api/history`, the `change` event).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct HistoryEntry {
+    /// The change's number: changes are applied in this order.
+    pub id: i64,
+    pub kind: ChangeKind,
+    /// The role and token name that made it (`operator`, `viewer`, `local` without tokens,
+    /// `robot` for the robot link).
+    pub who: String,
+    /// Wall-clock time of the server when it was accepted, RFC 3339 UTC.
+    pub at: String,
+    #[serde(default)]
+    pub query: Option<String>,
+    #[serde(default)]
+    pub rebuttal: Option<String>,
+    #[serde(default)]
+    pub case: Option<RecoveryCase>,
+    /// What changed in the state, deletions first: only literals that really changed.
+    pub state_changes: Vec<StateChange>,
+    pub added_instances: Vec<WorldInstance>,
+    #[serde(default)]
+    pub removed_instances: Vec<WorldInstance>,
+    /// The whole state before and after the change.
+    pub state_before: Vec<String>,
+    pub state_after: Vec<String>,
+    /// For an undo: the change it reverts.
+    #[serde(default)]
+    pub undoes: Option<i64>,
+    /// For a change that was undone: the undo that reverted it.
+    #[serde(default)]
+    pub undone_by: Option<i64>,
+}
+
+/// Which request a conversation turn answered.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum TurnKind {
+    Explain,
+    Recover,
+}
+
+/// One turn of the conversation log: a question (and rebuttal) and the robot's answer.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct ConversationTurn {
+    pub id: i64,
+    pub kind: TurnKind,
+    pub who: String,
+    pub at: String,
+    pub query: String,
+    #[serde(default)]
+    pub rebuttal: Option<String>,
+    pub explanation: Explanation,
+    #[serde(default)]
+    pub recovery: Option<Recovery>,
+    /// The change the turn led to, if the model changed.
+    #[serde(default)]
+    pub change_id: Option<i64>,
+}
+
+/// The answer of `GET /api/history`: every change in order, and the latest conversation turns.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct HistoryReport {
+    pub changes: Vec<HistoryEntry>,
+    pub turns: Vec<ConversationTurn>,
+}
+
+/// The answer of `POST /api/undo`: the undo recorded, and the world model after it.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct UndoReport {
+    pub undo: HistoryEntry,
+    pub world: WorldReport,
+}
+
+/// The body of `POST /api/robot/move`: a base movement in the robot's frame, as in
+/// [`MovementSuggestion::base_delta`].
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct MoveRequest {
+    pub base_delta: [f64; 3],
+}
+
+/// The robot as the server knows it (`GET /api/robot`, `POST /api/robot/move`, the `robot`
+/// event).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct RobotReport {
+    pub link: RobotLinkStatus,
+    /// The base pose `[x, y, yaw_degrees]`, when known.
+    #[serde(default)]
+    pub base: Option<[f64; 3]>,
+    /// The instance ids the camera sees from there (the twin's perception), when known.
+    #[serde(default)]
+    pub visible: Vec<String>,
+    /// The number of camera frames received; the latest is at `GET /api/robot/camera`.
+    #[serde(default)]
+    pub camera_frames: u64,
+}
+
+/// The world-model message a robot publishes to the server (ROS bridge: the `data` of a
+/// `std_msgs/String` on the world-model topic), format `reconcile-world/1`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct RobotWorldMessage {
+    pub format: String,
+    pub instances: Vec<WorldInstance>,
+    pub state: Vec<String>,
+    /// The base pose `[x, y, yaw_degrees]` in the scene's frame, if the robot knows it.
+    #[serde(default)]
+    pub base: Option<[f64; 3]>,
+}
+
+/// The format tag of [`RobotWorldMessage`].
+pub const ROBOT_WORLD_FORMAT: &str = "reconcile-world/1";
+
+/// What the server pushes to every browser on `GET /api/events` (server-sent events; the SSE
+/// event name is the `type`).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "type", rename_all = "snake_case")]
+pub enum ServerEvent {
+    /// The live world model changed (a recovery, an undo, the robot).
+    Change { model_version: u64, change: HistoryEntry, world: WorldReport },
+    /// A question was answered.
+    Turn { turn: ConversationTurn },
+    /// The robot link connected, dropped, or is reconnecting.
+    RobotLink { status: RobotLinkStatus },
+    /// The robot moved or perceived.
+    Robot { robot: RobotReport },
+}

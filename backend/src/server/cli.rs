@@ -1,0 +1,93 @@
+//! The arguments of `reconcile serve`.
+
+use super::auth::Tokens;
+use super::robot::rosbridge::RosbridgeConfig;
+use super::{RobotChoice, ServeOptions, serve};
+use crate::oracles::OracleKind;
+use anyhow::{Result, bail};
+use clap::{Args, ValueEnum};
+use std::path::PathBuf;
+use std::time::Duration;
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum RobotKind {
+    /// The scene's digital twin.
+    Twin,
+    /// A ROS robot over rosbridge v2 (`--rosbridge-url`).
+    Rosbridge,
+}
+
+#[derive(Debug, Args)]
+pub struct ServeArgs {
+    /// The scene file (`reconcile-scene/1`) of the robot being served.
+    #[arg(long)]
+    scene: PathBuf,
+    /// The address to listen on. Without tokens, only a loopback address is accepted.
+    #[arg(long, default_value = "127.0.0.1:8080")]
+    addr: String,
+    /// The SQLite file of the model's changes and the conversation log.
+    #[arg(long, default_value = "reconcile.db")]
+    db: PathBuf,
+    /// The token that may change the model (recover, undo, move).
+    #[arg(long, env = "RECONCILE_OPERATOR_TOKEN", hide_env_values = true)]
+    operator_token: Option<String>,
+    /// The token that may read and explain.
+    #[arg(long, env = "RECONCILE_VIEWER_TOKEN", hide_env_values = true)]
+    viewer_token: Option<String>,
+    /// The built web app served at `/`.
+    #[arg(long, default_value = "dist")]
+    web_dir: PathBuf,
+    /// The semantic matcher: `llm` when RECONCILE_LLM_URL is set, else `lexical`.
+    #[arg(long, value_enum)]
+    oracle: Option<OracleKind>,
+    /// The robot link.
+    #[arg(long, value_enum, default_value_t = RobotKind::Twin)]
+    robot: RobotKind,
+    /// The rosbridge server (with `--robot rosbridge`), e.g. ws://robot.local:9090.
+    #[arg(long)]
+    rosbridge_url: Option<String>,
+    /// The robot's world-model topic (std_msgs/String holding reconcile-world/1 JSON).
+    #[arg(long, default_value = "/reconcile/world_model")]
+    ros_world_topic: String,
+    /// The robot's camera topic (sensor_msgs/CompressedImage).
+    #[arg(long, default_value = "/camera/image/compressed")]
+    ros_camera_topic: String,
+    /// The topic the suggested base movements are published on (geometry_msgs/Pose2D).
+    #[arg(long, default_value = "/reconcile/base_move")]
+    ros_move_topic: String,
+    /// The longest wait between reconnection attempts, in milliseconds.
+    #[arg(long, default_value_t = 10_000)]
+    rosbridge_max_backoff_ms: u64,
+    /// Pipeline threads, each with its own long-lived oracle (default: 2 per core, at least 4).
+    #[arg(long)]
+    workers: Option<usize>,
+}
+
+/// Runs `reconcile serve`.
+pub fn run(args: ServeArgs) -> Result<()> {
+    let robot = match (args.robot, args.rosbridge_url) {
+        (RobotKind::Twin, _) => RobotChoice::Twin,
+        (RobotKind::Rosbridge, None) => bail!("--robot rosbridge needs --rosbridge-url ws://HOST:PORT"),
+        (RobotKind::Rosbridge, Some(url)) => {
+            let mut config = RosbridgeConfig::new(url);
+            config.world_topic = args.ros_world_topic;
+            config.camera_topic = args.ros_camera_topic;
+            config.move_topic = args.ros_move_topic;
+            config.max_backoff = Duration::from_millis(args.rosbridge_max_backoff_ms.max(1));
+            config.initial_backoff = config.initial_backoff.min(config.max_backoff);
+            RobotChoice::Rosbridge(config)
+        }
+    };
+    let non_empty = |token: Option<String>| token.filter(|t| !t.trim().is_empty());
+    let cores = std::thread::available_parallelism().map_or(2, |n| n.get());
+    serve(ServeOptions {
+        scene: args.scene,
+        addr: args.addr,
+        db: args.db,
+        tokens: Tokens { operator: non_empty(args.operator_token), viewer: non_empty(args.viewer_token) },
+        web_dir: args.web_dir,
+        robot,
+        oracle: args.oracle,
+        workers: args.workers.unwrap_or((2 * cores).max(4)),
+    })
+}

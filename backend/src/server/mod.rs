@@ -1,0 +1,210 @@
+//! `reconcile serve` (CONTRACT section 5): the robot's live model over HTTP, persisted in
+//! SQLite, with roles, an event stream for browsers and the link to the robot.
+//!
+//! - [`live`]: the single owner of the live world model (snapshots for readers, one writer at
+//!   a time, commit before publish);
+//! - [`store`]: the SQLite change log and conversation log;
+//! - [`workers`]: the threads that run the core pipeline, one long-lived oracle each;
+//! - [`robot`]: the robot link (the twin, or rosbridge);
+//! - [`routes`], [`auth`], [`error`]: the HTTP surface.
+
+pub mod auth;
+pub mod cli;
+pub mod delta;
+pub mod error;
+pub mod live;
+pub mod robot;
+pub mod routes;
+pub mod store;
+pub mod workers;
+
+#[cfg(test)]
+mod tests;
+
+use crate::files::{read_scene, read_text};
+use crate::oracles::OracleKind;
+use anyhow::{Context, Result, anyhow, bail};
+use auth::Tokens;
+use axum::Router;
+use axum::extract::DefaultBodyLimit;
+use axum::routing::{get, post};
+use live::LiveModel;
+use reconcile_core::scene::Scene;
+use reconcile_core::wire::ServerEvent;
+use robot::rosbridge::{RosbridgeConfig, RosbridgeLink};
+use robot::twin::TwinLink;
+use robot::{LinkUpdate, RobotLink};
+use std::net::{SocketAddr, ToSocketAddrs};
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
+use tokio::sync::mpsc;
+use tower_http::services::{ServeDir, ServeFile};
+use workers::Workers;
+
+/// The largest request body accepted.
+pub const MAX_BODY_BYTES: usize = 64 * 1024;
+
+/// Which robot link to use.
+#[derive(Debug, Clone)]
+pub enum RobotChoice {
+    /// The scene's digital twin.
+    Twin,
+    Rosbridge(RosbridgeConfig),
+}
+
+/// Everything `reconcile serve` is told.
+#[derive(Debug, Clone)]
+pub struct ServeOptions {
+    pub scene: PathBuf,
+    pub addr: String,
+    pub db: PathBuf,
+    pub tokens: Tokens,
+    pub web_dir: PathBuf,
+    pub robot: RobotChoice,
+    pub oracle: Option<OracleKind>,
+    /// Pipeline threads (each with its own oracle).
+    pub workers: usize,
+}
+
+/// The server's fixed settings.
+#[derive(Debug)]
+pub struct ServerConfig {
+    pub tokens: Tokens,
+    /// The built web app, if there is one (its `index.html` exists).
+    pub web_dir: Option<PathBuf>,
+}
+
+/// What every handler shares.
+#[derive(Debug, Clone)]
+pub struct AppState {
+    pub config: Arc<ServerConfig>,
+    pub live: Arc<LiveModel>,
+    pub workers: Workers,
+    pub robot: Arc<dyn RobotLink>,
+}
+
+/// The router: the API, the event stream and the web app.
+pub fn app(state: AppState) -> Router {
+    let api = Router::new()
+        .route("/healthz", get(routes::healthz))
+        .route("/api/explain", post(routes::explain))
+        .route("/api/recover", post(routes::recover))
+        .route("/api/world", get(routes::world))
+        .route("/api/actions", get(routes::actions))
+        .route("/api/undo", post(routes::undo))
+        .route("/api/history", get(routes::history))
+        .route("/api/events", get(routes::events))
+        .route("/api/robot", get(routes::robot))
+        .route("/api/robot/move", post(routes::robot_move))
+        .route("/api/robot/camera", get(routes::robot_camera))
+        .route("/api", get(routes::api_not_found))
+        .route("/api/{*rest}", get(routes::api_not_found).post(routes::api_not_found))
+        .method_not_allowed_fallback(routes::method_not_allowed);
+    let web = match &state.config.web_dir {
+        Some(dir) => {
+            Router::new().fallback_service(ServeDir::new(dir).fallback(ServeFile::new(dir.join("index.html"))))
+        }
+        None => Router::new().fallback(routes::web_not_built),
+    };
+    api.merge(web).layer(DefaultBodyLimit::max(MAX_BODY_BYTES)).with_state(state)
+}
+
+/// Whether every address `addr` names is a loopback address.
+fn loopback_only(addrs: &[SocketAddr]) -> bool {
+    !addrs.is_empty() && addrs.iter().all(|a| a.ip().is_loopback())
+}
+
+/// Reads the scene with its domain made inline, so that the live model can be rebuilt after
+/// each change without reading files.
+pub fn load_live_scene(path: &Path) -> Result<Scene> {
+    let scene = read_scene(path)?;
+    let mut file = scene.file.clone();
+    if !file.domain.to_lowercase().contains("(define") {
+        let folder = path.parent().map(Path::to_path_buf).unwrap_or_default();
+        file.domain = read_text(&folder.join(&file.domain))?;
+    }
+    live::rebuild(&scene.file_name, file).map_err(|e| anyhow!("{e}"))
+}
+
+/// Loads the scene, opens and replays the database, starts the workers and the robot link.
+/// Needs a tokio runtime (the robot link runs on it).
+pub fn prepare(options: &ServeOptions) -> Result<AppState> {
+    let scene = load_live_scene(&options.scene)?;
+    let (store, changes) =
+        store::open(&options.db).with_context(|| format!("cannot open the database `{}`", options.db.display()))?;
+    let replayed = changes.len();
+    let live = LiveModel::replay(scene, changes, store).map_err(|e| anyhow!("`{}`: {e}", options.db.display()))?;
+    let live = Arc::new(live);
+    if replayed > 0 {
+        tracing::info!(replayed, version = live.snapshot().version, "changes replayed from the database");
+    }
+    let workers = Workers::start(options.workers, 1024, options.oracle).context("cannot start the pipeline threads")?;
+    let (updates, queue) = mpsc::unbounded_channel();
+    let robot: Arc<dyn RobotLink> = match &options.robot {
+        RobotChoice::Twin => Arc::new(TwinLink::new(live.snapshot().scene.twin.as_ref(), updates)),
+        RobotChoice::Rosbridge(config) => Arc::new(RosbridgeLink::start(config.clone(), updates)),
+    };
+    tokio::spawn(follow_robot(Arc::clone(&live), queue));
+    let web_dir = Some(options.web_dir.clone()).filter(|dir| dir.join("index.html").is_file());
+    Ok(AppState { config: Arc::new(ServerConfig { tokens: options.tokens.clone(), web_dir }), live, workers, robot })
+}
+
+/// Turns what the robot link learns into changes of the live model and events.
+async fn follow_robot(live: Arc<LiveModel>, mut queue: mpsc::UnboundedReceiver<LinkUpdate>) {
+    while let Some(update) = queue.recv().await {
+        match update {
+            LinkUpdate::World(world) => match live.adopt_robot_world(world).await {
+                Ok(Some(change)) => tracing::info!(id = change.id, "the robot's world model was adopted"),
+                Ok(None) => {}
+                Err(reason) => tracing::warn!(%reason, "the robot's world model was refused"),
+            },
+            LinkUpdate::Status(status) => live.announce(ServerEvent::RobotLink { status }),
+            LinkUpdate::Robot(robot) => live.announce(ServerEvent::Robot { robot }),
+        }
+    }
+}
+
+/// Runs the server until Ctrl-C.
+pub fn serve(options: ServeOptions) -> Result<()> {
+    let addrs: Vec<SocketAddr> = options
+        .addr
+        .to_socket_addrs()
+        .with_context(|| format!("--addr `{}` is not an address to listen on (e.g. 127.0.0.1:8080)", options.addr))?
+        .collect();
+    if !options.tokens.any() && !loopback_only(&addrs) {
+        bail!(
+            "refusing to listen on `{}` without tokens: anyone on the network could change the robot's model. \
+             Give --operator-token (and --viewer-token), or RECONCILE_OPERATOR_TOKEN, or listen on 127.0.0.1",
+            options.addr
+        );
+    }
+    let _ = tracing_subscriber::fmt()
+        .with_writer(std::io::stderr)
+        .with_env_filter(
+            tracing_subscriber::EnvFilter::try_from_env("RECONCILE_LOG")
+                .unwrap_or_else(|_| tracing_subscriber::EnvFilter::new("info,tower_http=warn")),
+        )
+        .try_init();
+    let runtime =
+        tokio::runtime::Builder::new_multi_thread().enable_all().build().context("cannot start the runtime")?;
+    runtime.block_on(async {
+        let state = prepare(&options)?;
+        let version = state.live.snapshot().version;
+        let listener = tokio::net::TcpListener::bind(addrs.as_slice())
+            .await
+            .with_context(|| format!("cannot listen on `{}`", options.addr))?;
+        let local = listener.local_addr()?;
+        eprintln!(
+            "reconcile: serving `{}` on http://{local} (model version {version}, database `{}`, robot link: {})",
+            options.scene.display(),
+            options.db.display(),
+            state.robot.status().kind,
+        );
+        axum::serve(listener, app(state))
+            .with_graceful_shutdown(async {
+                let _ = tokio::signal::ctrl_c().await;
+            })
+            .await
+            .context("the server stopped")
+    })
+}

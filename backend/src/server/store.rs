@@ -1,0 +1,471 @@
+//! The SQLite file at `--db`: every accepted change of the world model and the conversation log.
+//!
+//! One thread owns the connection. Requests queue on a channel; the thread runs everything
+//! queued in one transaction and answers each request only after that transaction has
+//! committed (group commit), so an answer of 200 always follows a durable write, and many
+//! concurrent explains share one fsync instead of each paying for its own.
+//!
+//! Schema (version 1):
+//! - `changes(id, kind, who, at, scene, query, rebuttal, recovery_case, delta, state_before,
+//!   state_after, undoes)`: one row per accepted change, applied in `id` order. `delta` is the
+//!   JSON of [`WorldDelta`] (the literals that really changed, the instances added and removed);
+//!   `state_before`/`state_after` are JSON arrays of the whole state, for the record; `undoes` is
+//!   the change an undo reverts.
+//! - `turns(id, kind, who, at, query, rebuttal, explanation, recovery, change_id)`: the
+//!   conversation log, the answers as JSON.
+
+use super::delta::WorldDelta;
+use reconcile_core::wire::{
+    ChangeKind, ConversationTurn, Explanation, HistoryEntry, Recovery, RecoveryCase, TurnKind, WorldInstance,
+};
+use rusqlite::{Connection, OptionalExtension, Transaction, params};
+use std::path::Path;
+use std::sync::mpsc;
+use std::time::{SystemTime, UNIX_EPOCH};
+use tokio::sync::oneshot;
+
+const SCHEMA_VERSION: i64 = 1;
+/// The most requests committed in one transaction.
+const MAX_BATCH: usize = 512;
+
+/// A change of the world model, as stored and replayed.
+#[derive(Debug, Clone, PartialEq)]
+pub struct StoredChange {
+    pub id: i64,
+    pub kind: ChangeKind,
+    pub who: String,
+    pub at: String,
+    pub query: Option<String>,
+    pub rebuttal: Option<String>,
+    pub case: Option<RecoveryCase>,
+    pub delta: WorldDelta,
+    pub state_before: Vec<String>,
+    pub state_after: Vec<String>,
+    pub undoes: Option<i64>,
+}
+
+impl StoredChange {
+    /// As `GET /api/history` shows it.
+    pub fn entry(&self, undone_by: Option<i64>) -> HistoryEntry {
+        let instances = |list: &[reconcile_core::scene::InstanceEntry]| {
+            list.iter().map(|i| WorldInstance { id: i.id.clone(), class: i.class.clone() }).collect()
+        };
+        HistoryEntry {
+            id: self.id,
+            kind: self.kind,
+            who: self.who.clone(),
+            at: self.at.clone(),
+            query: self.query.clone(),
+            rebuttal: self.rebuttal.clone(),
+            case: self.case,
+            state_changes: self.delta.state_changes.clone(),
+            added_instances: instances(&self.delta.added_instances),
+            removed_instances: instances(&self.delta.removed_instances),
+            state_before: self.state_before.clone(),
+            state_after: self.state_after.clone(),
+            undoes: self.undoes,
+            undone_by,
+        }
+    }
+}
+
+/// A change to record; the store gives it its id and time.
+#[derive(Debug, Clone)]
+pub struct NewChange {
+    pub kind: ChangeKind,
+    pub who: String,
+    pub scene: String,
+    pub query: Option<String>,
+    pub rebuttal: Option<String>,
+    pub case: Option<RecoveryCase>,
+    pub delta: WorldDelta,
+    pub state_before: Vec<String>,
+    pub state_after: Vec<String>,
+    pub undoes: Option<i64>,
+}
+
+/// A conversation turn to record.
+#[derive(Debug, Clone)]
+pub struct NewTurn {
+    pub kind: TurnKind,
+    pub who: String,
+    pub query: String,
+    pub rebuttal: Option<String>,
+    pub explanation: Explanation,
+    pub recovery: Option<Recovery>,
+}
+
+/// Why the store failed (the detail goes to the log, not to the client).
+#[derive(Debug, thiserror::Error)]
+pub enum StoreError {
+    #[error("database: {0}")]
+    Sqlite(#[from] rusqlite::Error),
+    #[error("database: a stored value does not read back: {0}")]
+    Corrupt(String),
+    #[error("the database writer has stopped")]
+    Stopped,
+    #[error("{0}")]
+    Schema(String),
+}
+
+type Reply<T> = oneshot::Sender<Result<T, String>>;
+
+enum Job {
+    Turn(NewTurn, Reply<ConversationTurn>),
+    /// A change and, optionally, the turn that led to it, in the same transaction.
+    Change(NewChange, Option<NewTurn>, Reply<(StoredChange, Option<ConversationTurn>)>),
+    History(usize, Reply<(Vec<StoredChange>, Vec<ConversationTurn>)>),
+}
+
+/// The handle to the database thread; cheap to clone.
+#[derive(Debug, Clone)]
+pub struct Store {
+    jobs: mpsc::Sender<Job>,
+}
+
+impl std::fmt::Debug for Job {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(match self {
+            Job::Turn(..) => "Job::Turn",
+            Job::Change(..) => "Job::Change",
+            Job::History(..) => "Job::History",
+        })
+    }
+}
+
+/// Opens (creating if needed) the database and reads every stored change, in order.
+pub fn open(path: &Path) -> Result<(Store, Vec<StoredChange>), StoreError> {
+    let mut connection = Connection::open(path)?;
+    connection.busy_timeout(std::time::Duration::from_secs(5))?;
+    // WAL with FULL synchronisation: every commit is on disk before it returns.
+    connection.pragma_update(None, "journal_mode", "WAL")?;
+    connection.pragma_update(None, "synchronous", "FULL")?;
+    migrate(&mut connection)?;
+    let changes = read_changes(&connection)?;
+    let (jobs, queue) = mpsc::channel();
+    std::thread::Builder::new()
+        .name("reconcile-db".into())
+        .spawn(move || writer(connection, queue))
+        .map_err(|e| StoreError::Schema(format!("cannot start the database thread: {e}")))?;
+    Ok((Store { jobs }, changes))
+}
+
+fn migrate(connection: &mut Connection) -> Result<(), StoreError> {
+    let tx = connection.transaction()?;
+    tx.execute_batch(
+        "CREATE TABLE IF NOT EXISTS meta (key TEXT PRIMARY KEY, value TEXT NOT NULL);
+         CREATE TABLE IF NOT EXISTS changes (
+             id INTEGER PRIMARY KEY,
+             kind TEXT NOT NULL CHECK (kind IN ('recovery', 'undo', 'robot')),
+             who TEXT NOT NULL,
+             at TEXT NOT NULL,
+             scene TEXT NOT NULL,
+             query TEXT,
+             rebuttal TEXT,
+             recovery_case TEXT,
+             delta TEXT NOT NULL,
+             state_before TEXT NOT NULL,
+             state_after TEXT NOT NULL,
+             undoes INTEGER REFERENCES changes(id)
+         );
+         CREATE TABLE IF NOT EXISTS turns (
+             id INTEGER PRIMARY KEY,
+             kind TEXT NOT NULL CHECK (kind IN ('explain', 'recover')),
+             who TEXT NOT NULL,
+             at TEXT NOT NULL,
+             query TEXT NOT NULL,
+             rebuttal TEXT,
+             explanation TEXT NOT NULL,
+             recovery TEXT,
+             change_id INTEGER REFERENCES changes(id)
+         );",
+    )?;
+    let version: Option<String> =
+        tx.query_row("SELECT value FROM meta WHERE key = 'schema_version'", [], |row| row.get(0)).optional()?;
+    match version.as_deref().map(str::parse::<i64>) {
+        None => {
+            tx.execute("INSERT INTO meta (key, value) VALUES ('schema_version', ?1)", [SCHEMA_VERSION.to_string()])?;
+        }
+        Some(Ok(SCHEMA_VERSION)) => {}
+        Some(other) => {
+            return Err(StoreError::Schema(format!(
+                "the database has schema version {other:?}; this version of reconcile reads version {SCHEMA_VERSION}"
+            )));
+        }
+    }
+    tx.commit()?;
+    Ok(())
+}
+
+fn json<T: serde::de::DeserializeOwned>(text: &str) -> Result<T, StoreError> {
+    serde_json::from_str(text).map_err(|e| StoreError::Corrupt(e.to_string()))
+}
+
+fn to_json<T: serde::Serialize>(value: &T) -> String {
+    // Serialising these plain data types to a string cannot fail.
+    serde_json::to_string(value).unwrap_or_else(|_| "null".into())
+}
+
+fn kind_from(text: &str) -> Result<ChangeKind, StoreError> {
+    json(&format!("\"{text}\""))
+}
+
+fn read_changes(connection: &Connection) -> Result<Vec<StoredChange>, StoreError> {
+    let mut statement = connection.prepare(
+        "SELECT id, kind, who, at, query, rebuttal, recovery_case, delta, state_before, state_after, undoes
+         FROM changes ORDER BY id",
+    )?;
+    let rows = statement.query_map([], |row| {
+        Ok((
+            row.get::<_, i64>(0)?,
+            row.get::<_, String>(1)?,
+            row.get::<_, String>(2)?,
+            row.get::<_, String>(3)?,
+            row.get::<_, Option<String>>(4)?,
+            row.get::<_, Option<String>>(5)?,
+            row.get::<_, Option<String>>(6)?,
+            row.get::<_, String>(7)?,
+            row.get::<_, String>(8)?,
+            row.get::<_, String>(9)?,
+            row.get::<_, Option<i64>>(10)?,
+        ))
+    })?;
+    let mut changes = Vec::new();
+    for row in rows {
+        let (id, kind, who, at, query, rebuttal, case, delta, before, after, undoes) = row?;
+        changes.push(StoredChange {
+            id,
+            kind: kind_from(&kind)?,
+            who,
+            at,
+            query,
+            rebuttal,
+            case: case.map(|c| json(&format!("\"{c}\""))).transpose()?,
+            delta: json(&delta)?,
+            state_before: json(&before)?,
+            state_after: json(&after)?,
+            undoes,
+        });
+    }
+    Ok(changes)
+}
+
+fn read_turns(connection: &Connection, limit: usize) -> Result<Vec<ConversationTurn>, StoreError> {
+    let mut statement = connection.prepare(
+        "SELECT id, kind, who, at, query, rebuttal, explanation, recovery, change_id
+         FROM (SELECT * FROM turns ORDER BY id DESC LIMIT ?1) ORDER BY id",
+    )?;
+    let rows = statement.query_map([limit as i64], |row| {
+        Ok((
+            row.get::<_, i64>(0)?,
+            row.get::<_, String>(1)?,
+            row.get::<_, String>(2)?,
+            row.get::<_, String>(3)?,
+            row.get::<_, String>(4)?,
+            row.get::<_, Option<String>>(5)?,
+            row.get::<_, String>(6)?,
+            row.get::<_, Option<String>>(7)?,
+            row.get::<_, Option<i64>>(8)?,
+        ))
+    })?;
+    let mut turns = Vec::new();
+    for row in rows {
+        let (id, kind, who, at, query, rebuttal, explanation, recovery, change_id) = row?;
+        turns.push(ConversationTurn {
+            id,
+            kind: json(&format!("\"{kind}\""))?,
+            who,
+            at,
+            query,
+            rebuttal,
+            explanation: json(&explanation)?,
+            recovery: recovery.map(|r| json(&r)).transpose()?,
+            change_id,
+        });
+    }
+    Ok(turns)
+}
+
+fn insert_change(tx: &Transaction<'_>, change: NewChange, at: &str) -> Result<StoredChange, StoreError> {
+    let case = change.case.map(|c| to_json(&c).trim_matches('"').to_owned());
+    tx.execute(
+        "INSERT INTO changes (kind, who, at, scene, query, rebuttal, recovery_case, delta, state_before, state_after, undoes)
+         VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11)",
+        params![
+            change.kind.code(),
+            change.who,
+            at,
+            change.scene,
+            change.query,
+            change.rebuttal,
+            case,
+            to_json(&change.delta),
+            to_json(&change.state_before),
+            to_json(&change.state_after),
+            change.undoes,
+        ],
+    )?;
+    Ok(StoredChange {
+        id: tx.last_insert_rowid(),
+        kind: change.kind,
+        who: change.who,
+        at: at.to_owned(),
+        query: change.query,
+        rebuttal: change.rebuttal,
+        case: change.case,
+        delta: change.delta,
+        state_before: change.state_before,
+        state_after: change.state_after,
+        undoes: change.undoes,
+    })
+}
+
+fn insert_turn(
+    tx: &Transaction<'_>,
+    turn: NewTurn,
+    at: &str,
+    change_id: Option<i64>,
+) -> Result<ConversationTurn, StoreError> {
+    let kind = match turn.kind {
+        TurnKind::Explain => "explain",
+        TurnKind::Recover => "recover",
+    };
+    tx.execute(
+        "INSERT INTO turns (kind, who, at, query, rebuttal, explanation, recovery, change_id)
+         VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8)",
+        params![
+            kind,
+            turn.who,
+            at,
+            turn.query,
+            turn.rebuttal,
+            to_json(&turn.explanation),
+            turn.recovery.as_ref().map(to_json),
+            change_id,
+        ],
+    )?;
+    Ok(ConversationTurn {
+        id: tx.last_insert_rowid(),
+        kind: turn.kind,
+        who: turn.who,
+        at: at.to_owned(),
+        query: turn.query,
+        rebuttal: turn.rebuttal,
+        explanation: turn.explanation,
+        recovery: turn.recovery,
+        change_id,
+    })
+}
+
+/// The database thread: runs queued jobs in batches, one transaction each, and answers every
+/// job of a batch after its commit.
+fn writer(mut connection: Connection, queue: mpsc::Receiver<Job>) {
+    while let Ok(first) = queue.recv() {
+        let mut batch = vec![first];
+        while batch.len() < MAX_BATCH {
+            match queue.try_recv() {
+                Ok(job) => batch.push(job),
+                Err(_) => break,
+            }
+        }
+        let at = now_rfc3339();
+        let mut answers: Vec<Box<dyn FnOnce(Result<(), String>)>> = Vec::with_capacity(batch.len());
+        let outcome = (|| -> Result<(), StoreError> {
+            let tx = connection.transaction()?;
+            for job in batch {
+                match job {
+                    Job::Turn(turn, reply) => {
+                        let stored = insert_turn(&tx, turn, &at, None)?;
+                        answers.push(Box::new(move |r| {
+                            let _ = reply.send(r.map(|()| stored));
+                        }));
+                    }
+                    Job::Change(change, turn, reply) => {
+                        let stored = insert_change(&tx, change, &at)?;
+                        let turn = turn.map(|t| insert_turn(&tx, t, &at, Some(stored.id))).transpose()?;
+                        answers.push(Box::new(move |r| {
+                            let _ = reply.send(r.map(|()| (stored, turn)));
+                        }));
+                    }
+                    Job::History(limit, reply) => {
+                        let read = read_changes(&tx).and_then(|c| Ok((c, read_turns(&tx, limit)?)));
+                        answers.push(Box::new(move |r| {
+                            let _ = reply.send(r.and_then(|()| read.map_err(|e| e.to_string())));
+                        }));
+                    }
+                }
+            }
+            tx.commit()?;
+            Ok(())
+        })();
+        // When the transaction failed, every job of the batch fails: none of it was written.
+        // Jobs never reached (after the failing one) were dropped, and their callers see the
+        // closed reply channel as a failure too.
+        let outcome = outcome.map_err(|e| e.to_string());
+        for answer in answers {
+            answer(outcome.clone());
+        }
+    }
+}
+
+impl Store {
+    async fn ask<T>(&self, make: impl FnOnce(Reply<T>) -> Job) -> Result<T, StoreError> {
+        let (reply, answer) = oneshot::channel();
+        self.jobs.send(make(reply)).map_err(|_| StoreError::Stopped)?;
+        answer.await.map_err(|_| StoreError::Stopped)?.map_err(StoreError::Schema)
+    }
+
+    /// Records a conversation turn; returns after the commit.
+    pub async fn log_turn(&self, turn: NewTurn) -> Result<ConversationTurn, StoreError> {
+        self.ask(|reply| Job::Turn(turn, reply)).await
+    }
+
+    /// Records a change (and the turn that led to it) in one transaction; returns after the
+    /// commit.
+    pub async fn record_change(
+        &self,
+        change: NewChange,
+        turn: Option<NewTurn>,
+    ) -> Result<(StoredChange, Option<ConversationTurn>), StoreError> {
+        self.ask(|reply| Job::Change(change, turn, reply)).await
+    }
+
+    /// Every change, and the latest `turns` conversation turns.
+    pub async fn history(&self, turns: usize) -> Result<(Vec<StoredChange>, Vec<ConversationTurn>), StoreError> {
+        self.ask(|reply| Job::History(turns, reply)).await
+    }
+}
+
+/// The wall-clock time, RFC 3339 in UTC with milliseconds.
+pub fn now_rfc3339() -> String {
+    let since = SystemTime::now().duration_since(UNIX_EPOCH).unwrap_or_default();
+    rfc3339(since.as_secs() as i64, since.subsec_millis())
+}
+
+fn rfc3339(seconds: i64, millis: u32) -> String {
+    let days = seconds.div_euclid(86_400);
+    let rest = seconds.rem_euclid(86_400);
+    // Howard Hinnant's days-to-civil algorithm.
+    let z = days + 719_468;
+    let era = z.div_euclid(146_097);
+    let doe = z.rem_euclid(146_097);
+    let yoe = (doe - doe / 1460 + doe / 36_524 - doe / 146_096) / 365;
+    let doy = doe - (365 * yoe + yoe / 4 - yoe / 100);
+    let mp = (5 * doy + 2) / 153;
+    let day = doy - (153 * mp + 2) / 5 + 1;
+    let month = if mp < 10 { mp + 3 } else { mp - 9 };
+    let year = yoe + era * 400 + i64::from(month <= 2);
+    format!("{year:04}-{month:02}-{day:02}T{:02}:{:02}:{:02}.{millis:03}Z", rest / 3600, rest % 3600 / 60, rest % 60)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn times_are_rfc3339_utc() {
+        assert_eq!(rfc3339(0, 0), "1970-01-01T00:00:00.000Z");
+        assert_eq!(rfc3339(951_782_400, 5), "2000-02-29T00:00:00.005Z");
+        assert_eq!(rfc3339(1_780_000_000, 123), "2026-05-28T20:26:40.123Z");
+    }
+}

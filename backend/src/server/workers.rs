@@ -1,0 +1,108 @@
+//! The threads that run the core pipeline. Each keeps one long-lived oracle (the lexical
+//! oracle caches its analyses of candidate names across calls, and an oracle is not `Send`, so
+//! it is built on the thread that uses it and never moves). Async handlers queue a job and await
+//! its answer; the runtime's threads never block on the pipeline.
+
+use crate::oracles::{OracleKind, choose_oracle};
+use reconcile_core::explain::{ExplainOptions, QueryError, explain};
+use reconcile_core::recover::{RecoverOptions, Recovered, recover};
+use reconcile_core::scene::Scene;
+use reconcile_core::wire::Explanation;
+use std::sync::mpsc::{self, SyncSender, TrySendError};
+use std::sync::{Arc, Mutex};
+use tokio::sync::oneshot;
+
+/// Why a job did not run.
+#[derive(Debug, thiserror::Error)]
+pub enum WorkError {
+    #[error("{0}")]
+    Query(#[from] QueryError),
+    /// Every worker is busy and the queue is full.
+    #[error("all workers are busy")]
+    Busy,
+    /// The worker stopped (it panicked, or the pool is shutting down).
+    #[error("the worker stopped before answering")]
+    Stopped,
+}
+
+enum Job {
+    Explain {
+        scene: Arc<Scene>,
+        query: String,
+        reply: oneshot::Sender<Result<Explanation, QueryError>>,
+    },
+    Recover {
+        scene: Arc<Scene>,
+        query: String,
+        rebuttal: String,
+        reply: oneshot::Sender<Result<Recovered, QueryError>>,
+    },
+}
+
+/// The pool of pipeline threads.
+#[derive(Debug, Clone)]
+pub struct Workers {
+    jobs: SyncSender<Job>,
+}
+
+impl std::fmt::Debug for Job {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(match self {
+            Job::Explain { .. } => "Job::Explain",
+            Job::Recover { .. } => "Job::Recover",
+        })
+    }
+}
+
+impl Workers {
+    /// Starts `count` threads, each with its own oracle of `kind`; at most `queue` jobs wait.
+    pub fn start(count: usize, queue: usize, kind: Option<OracleKind>) -> std::io::Result<Workers> {
+        let (jobs, receiver) = mpsc::sync_channel::<Job>(queue);
+        let receiver = Arc::new(Mutex::new(receiver));
+        for n in 0..count.max(1) {
+            let receiver = Arc::clone(&receiver);
+            std::thread::Builder::new().name(format!("reconcile-worker-{n}")).spawn(move || {
+                let mut oracle = choose_oracle(kind);
+                loop {
+                    // The lock is held only while taking the next job.
+                    let job = match receiver.lock() {
+                        Ok(receiver) => receiver.recv(),
+                        Err(_) => return,
+                    };
+                    match job {
+                        Ok(Job::Explain { scene, query, reply }) => {
+                            let _ = reply.send(explain(&scene, &query, oracle.as_mut(), ExplainOptions::default()));
+                        }
+                        Ok(Job::Recover { scene, query, rebuttal, reply }) => {
+                            let options = RecoverOptions::default();
+                            let _ = reply.send(recover(&scene, &query, &rebuttal, oracle.as_mut(), &options));
+                        }
+                        Err(_) => return,
+                    }
+                }
+            })?;
+        }
+        Ok(Workers { jobs })
+    }
+
+    fn submit(&self, job: Job) -> Result<(), WorkError> {
+        self.jobs.try_send(job).map_err(|e| match e {
+            TrySendError::Full(_) => WorkError::Busy,
+            TrySendError::Disconnected(_) => WorkError::Stopped,
+        })
+    }
+
+    /// Explains `query` on `scene`.
+    pub async fn explain(&self, scene: Arc<Scene>, query: String) -> Result<Explanation, WorkError> {
+        let (reply, answer) = oneshot::channel();
+        self.submit(Job::Explain { scene, query, reply })?;
+        Ok(answer.await.map_err(|_| WorkError::Stopped)??)
+    }
+
+    /// Explains `query` on `scene`, then recovers from `rebuttal`.
+    pub async fn recover(&self, scene: Arc<Scene>, query: String, rebuttal: String) -> Result<Recovered, WorkError> {
+        let (reply, answer) = oneshot::channel();
+        self.submit(Job::Recover { scene, query, rebuttal, reply })?;
+        Ok(answer.await.map_err(|_| WorkError::Stopped)??)
+    }
+}
