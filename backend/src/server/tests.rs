@@ -1,1 +1,547 @@
-//! Router tests of the server.
+//! Router tests of the server: every route through `oneshot`, roles, malformed and oversize
+//! bodies, persistence across a restart, undo, and readers during writes.
+//!
+//! The recovery tests use the contract's kitchen example and pass once the core's recovery
+//! (issue 3) lands; until then `recover` answers an error.
+#![allow(clippy::unwrap_used, clippy::expect_used, reason = "tests fail loudly")]
+
+use super::auth::Tokens;
+use super::{AppState, RobotChoice, ServeOptions, app, prepare};
+use axum::Router;
+use axum::body::Body;
+use axum::http::{Request, StatusCode, header};
+use http_body_util::BodyExt;
+use reconcile_core::wire::{ROBOT_WORLD_FORMAT, RobotWorldMessage};
+use serde_json::{Value, json};
+use std::collections::BTreeSet;
+use std::path::{Path, PathBuf};
+use tower::ServiceExt;
+
+const MICROWAVE_QUERY: &str = "Why won't you put the green mug in the microwave?";
+const MICROWAVE_REBUTTAL: &str = "But the microwave is open!";
+const OPERATOR: &str = "operator-secret";
+const VIEWER: &str = "viewer-secret";
+
+fn scene_path(name: &str) -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../assets/scenes").join(name)
+}
+
+fn options(db: &Path, scene: &str, tokens: Tokens) -> ServeOptions {
+    ServeOptions {
+        scene: scene_path(scene),
+        addr: "127.0.0.1:0".into(),
+        db: db.to_path_buf(),
+        tokens,
+        web_dir: db.with_file_name("no-web-app"),
+        robot: RobotChoice::Twin,
+        oracle: Some(crate::oracles::OracleKind::Lexical),
+        workers: 2,
+    }
+}
+
+fn both_tokens() -> Tokens {
+    Tokens { operator: Some(OPERATOR.into()), viewer: Some(VIEWER.into()) }
+}
+
+/// A server on the kitchen scene with a fresh database (kept alive by the returned folder).
+fn kitchen(tokens: Tokens) -> (AppState, tempfile::TempDir) {
+    let dir = tempfile::tempdir().unwrap();
+    let state = prepare(&options(&dir.path().join("reconcile.db"), "kitchen.json", tokens)).unwrap();
+    (state, dir)
+}
+
+async fn call(
+    router: &Router,
+    method: &str,
+    uri: &str,
+    token: Option<&str>,
+    body: Option<Value>,
+) -> (StatusCode, Value) {
+    let body = body.map(|b| b.to_string());
+    call_raw(router, method, uri, token, body.as_deref(), Some("application/json")).await
+}
+
+async fn call_raw(
+    router: &Router,
+    method: &str,
+    uri: &str,
+    token: Option<&str>,
+    body: Option<&str>,
+    content_type: Option<&str>,
+) -> (StatusCode, Value) {
+    let mut request = Request::builder().method(method).uri(uri);
+    if let Some(token) = token {
+        request = request.header(header::AUTHORIZATION, format!("Bearer {token}"));
+    }
+    if let (Some(_), Some(content_type)) = (body, content_type) {
+        request = request.header(header::CONTENT_TYPE, content_type);
+    }
+    let request = request.body(body.map_or_else(Body::empty, |b| Body::from(b.to_owned()))).unwrap();
+    let response = router.clone().oneshot(request).await.unwrap();
+    let status = response.status();
+    let bytes = response.into_body().collect().await.unwrap().to_bytes();
+    let value =
+        serde_json::from_slice(&bytes).unwrap_or_else(|_| Value::String(String::from_utf8_lossy(&bytes).into()));
+    (status, value)
+}
+
+/// A refusal: the status, and an `{"error"}` body containing `reason`.
+fn refused((status, body): (StatusCode, Value), expected: StatusCode, reason: &str) {
+    assert_eq!(status, expected, "body: {body}");
+    let error = body["error"].as_str().unwrap_or_else(|| panic!("no error field in {body}"));
+    assert!(error.contains(reason), "error {error:?} should contain {reason:?}");
+}
+
+fn state_set(world: &Value) -> BTreeSet<String> {
+    world["state"].as_array().unwrap().iter().map(|l| l.as_str().unwrap().to_owned()).collect()
+}
+
+/// The kitchen world as the robot would send it, with some literals deleted and added.
+fn robot_world(state: &AppState, delete: &[&str], add: &[&str]) -> RobotWorldMessage {
+    let world = state.live.snapshot().world.clone();
+    let mut literals: Vec<String> = world.state.into_iter().filter(|l| !delete.contains(&l.as_str())).collect();
+    literals.extend(add.iter().map(|l| (*l).to_owned()));
+    RobotWorldMessage { format: ROBOT_WORLD_FORMAT.into(), instances: world.instances, state: literals, base: None }
+}
+
+#[tokio::test]
+async fn healthz_answers_ok_without_a_token() {
+    let (state, _dir) = kitchen(both_tokens());
+    let (status, body) = call(&app(state), "GET", "/healthz", None, None).await;
+    assert_eq!(status, StatusCode::OK);
+    assert_eq!(body["status"], "ok");
+    assert_eq!(body["robot_link"]["kind"], "twin");
+    assert_eq!(body["model_version"], 0);
+}
+
+#[tokio::test]
+async fn explain_answers_the_contract_object_and_logs_the_turn() {
+    let (state, _dir) = kitchen(Tokens::default());
+    let router = app(state);
+    let (status, body) = call(&router, "POST", "/api/explain", None, Some(json!({"query": MICROWAVE_QUERY}))).await;
+    assert_eq!(status, StatusCode::OK, "{body}");
+    assert_eq!(body["divergence"], "D_SA");
+    assert_eq!(body["blocked_action"], "(place_in mug_green$2 microwave$5)");
+    assert_eq!(body["unmet_preconditions"], json!(["(open microwave$5)"]));
+    assert_eq!(body["oracle"], "lexical");
+    for field in
+        ["query_action", "query_object", "action", "object_class", "object_instance", "explanation", "degraded"]
+    {
+        assert!(body.get(field).is_some(), "missing {field}");
+    }
+    let (status, history) = call(&router, "GET", "/api/history", None, None).await;
+    assert_eq!(status, StatusCode::OK);
+    assert_eq!(history["changes"], json!([]));
+    let turns = history["turns"].as_array().unwrap();
+    assert_eq!(turns.len(), 1);
+    assert_eq!(turns[0]["kind"], "explain");
+    assert_eq!(turns[0]["who"], "local");
+    assert_eq!(turns[0]["query"], MICROWAVE_QUERY);
+    assert_eq!(turns[0]["explanation"]["divergence"], "D_SA");
+}
+
+#[tokio::test]
+async fn world_and_actions_show_the_live_model() {
+    let (state, _dir) = kitchen(Tokens::default());
+    let router = app(state);
+    let (status, world) = call(&router, "GET", "/api/world", None, None).await;
+    assert_eq!(status, StatusCode::OK);
+    assert!(state_set(&world).contains("(closed microwave$5)"));
+    assert!(world["instances"].as_array().unwrap().contains(&json!({"id": "mug_green$2", "class": "mug_green"})));
+    let (status, actions) = call(&router, "GET", "/api/actions", None, None).await;
+    assert_eq!(status, StatusCode::OK);
+    assert!(actions["available"].as_array().unwrap().contains(&json!("(open microwave$5)")));
+    assert_eq!(actions["blocked"]["(place_in mug_green$2 microwave$5)"], json!(["(open microwave$5)"]));
+}
+
+#[tokio::test]
+async fn roles_decide_who_may_read_explain_and_change() {
+    let (state, _dir) = kitchen(both_tokens());
+    let router = app(state);
+    let explain = || Some(json!({"query": MICROWAVE_QUERY}));
+    let recover = || Some(json!({"query": MICROWAVE_QUERY, "rebuttal": MICROWAVE_REBUTTAL}));
+
+    // Without a valid token: 401 everywhere but the health check.
+    for (method, uri) in [
+        ("GET", "/api/world"),
+        ("GET", "/api/actions"),
+        ("GET", "/api/history"),
+        ("GET", "/api/events"),
+        ("GET", "/api/robot"),
+        ("POST", "/api/undo"),
+    ] {
+        refused(call(&router, method, uri, None, None).await, StatusCode::UNAUTHORIZED, "Bearer");
+        refused(call(&router, method, uri, Some("wrong"), None).await, StatusCode::UNAUTHORIZED, "Bearer");
+    }
+    refused(call(&router, "POST", "/api/explain", None, explain()).await, StatusCode::UNAUTHORIZED, "token");
+    refused(call(&router, "POST", "/api/recover", None, recover()).await, StatusCode::UNAUTHORIZED, "token");
+    refused(
+        call(&router, "POST", "/api/recover", Some(&format!("{OPERATOR}x")), recover()).await,
+        StatusCode::UNAUTHORIZED,
+        "token",
+    );
+
+    // A viewer reads and explains, and may not change the model.
+    assert_eq!(call(&router, "GET", "/api/world", Some(VIEWER), None).await.0, StatusCode::OK);
+    assert_eq!(call(&router, "GET", "/api/actions", Some(VIEWER), None).await.0, StatusCode::OK);
+    assert_eq!(call(&router, "GET", "/api/history", Some(VIEWER), None).await.0, StatusCode::OK);
+    assert_eq!(call(&router, "POST", "/api/explain", Some(VIEWER), explain()).await.0, StatusCode::OK);
+    refused(call(&router, "POST", "/api/recover", Some(VIEWER), recover()).await, StatusCode::FORBIDDEN, "operator");
+    refused(call(&router, "POST", "/api/undo", Some(VIEWER), None).await, StatusCode::FORBIDDEN, "operator");
+    refused(
+        call(&router, "POST", "/api/robot/move", Some(VIEWER), Some(json!({"base_delta": [0.0, 0.0, 90.0]}))).await,
+        StatusCode::FORBIDDEN,
+        "operator",
+    );
+    // A viewer is refused before its body is read: a malformed body still gets 403.
+    refused(
+        call_raw(&router, "POST", "/api/recover", Some(VIEWER), Some("{"), Some("application/json")).await,
+        StatusCode::FORBIDDEN,
+        "operator",
+    );
+
+    // The operator may: undo passes the role check (and finds nothing to undo).
+    refused(call(&router, "POST", "/api/undo", Some(OPERATOR), None).await, StatusCode::CONFLICT, "no change to undo");
+    assert_eq!(call(&router, "POST", "/api/explain", Some(OPERATOR), explain()).await.0, StatusCode::OK);
+    let (status, body) = call(&router, "POST", "/api/recover", Some(OPERATOR), recover()).await;
+    assert_eq!(status, StatusCode::OK, "{body}");
+    let (_, history) = call(&router, "GET", "/api/history", Some(VIEWER), None).await;
+    assert_eq!(history["changes"][0]["who"], "operator");
+}
+
+#[tokio::test]
+async fn malformed_bodies_get_clear_errors() {
+    let (state, _dir) = kitchen(Tokens::default());
+    let router = app(state);
+    let json_body =
+        |body: &'static str| call_raw(&router, "POST", "/api/explain", None, Some(body), Some("application/json"));
+    refused(json_body("{\"query\": ").await, StatusCode::BAD_REQUEST, "");
+    refused(json_body("not json").await, StatusCode::BAD_REQUEST, "");
+    refused(json_body("{\"query\": 42}").await, StatusCode::UNPROCESSABLE_ENTITY, "invalid type");
+    refused(json_body("{}").await, StatusCode::UNPROCESSABLE_ENTITY, "missing field `query`");
+    refused(json_body("[]").await, StatusCode::UNPROCESSABLE_ENTITY, "");
+    refused(
+        call_raw(&router, "POST", "/api/explain", None, Some("{\"query\": \"x\"}"), Some("text/plain")).await,
+        StatusCode::UNSUPPORTED_MEDIA_TYPE,
+        "application/json",
+    );
+    refused(
+        call_raw(&router, "POST", "/api/recover", None, Some("{\"query\": \"why?\"}"), Some("application/json")).await,
+        StatusCode::UNPROCESSABLE_ENTITY,
+        "missing field `rebuttal`",
+    );
+    refused(
+        call(&router, "POST", "/api/explain", None, Some(json!({"query": "   "}))).await,
+        StatusCode::BAD_REQUEST,
+        "empty",
+    );
+    refused(
+        call(&router, "POST", "/api/robot/move", None, Some(json!({"base_delta": [1.0, 2.0]}))).await,
+        StatusCode::UNPROCESSABLE_ENTITY,
+        "",
+    );
+    // The server keeps serving.
+    assert_eq!(
+        call(&router, "POST", "/api/explain", None, Some(json!({"query": MICROWAVE_QUERY}))).await.0,
+        StatusCode::OK
+    );
+}
+
+#[tokio::test]
+async fn oversize_bodies_and_over_long_queries_are_refused() {
+    let (state, _dir) = kitchen(Tokens::default());
+    let router = app(state);
+    let huge = json!({"query": "why ".repeat(20_000)});
+    refused(
+        call(&router, "POST", "/api/explain", None, Some(huge)).await,
+        StatusCode::PAYLOAD_TOO_LARGE,
+        "at most 65536 bytes",
+    );
+    let long = reconcile_core::explain::MAX_QUERY_CHARS + 1;
+    refused(
+        call(&router, "POST", "/api/explain", None, Some(json!({"query": "a".repeat(long)}))).await,
+        StatusCode::BAD_REQUEST,
+        &format!("query: the query is {long} characters long; at most 2000"),
+    );
+    refused(
+        call(
+            &router,
+            "POST",
+            "/api/recover",
+            None,
+            Some(json!({"query": MICROWAVE_QUERY, "rebuttal": "b".repeat(long)})),
+        )
+        .await,
+        StatusCode::BAD_REQUEST,
+        "rebuttal: ",
+    );
+}
+
+#[tokio::test]
+async fn unknown_routes_and_methods_answer_json() {
+    let (state, _dir) = kitchen(Tokens::default());
+    let router = app(state);
+    refused(call(&router, "GET", "/api/nothing", None, None).await, StatusCode::NOT_FOUND, "no such API route");
+    refused(call(&router, "POST", "/api/nothing/deeper", None, Some(json!({}))).await, StatusCode::NOT_FOUND, "");
+    refused(call(&router, "GET", "/api/explain", None, None).await, StatusCode::METHOD_NOT_ALLOWED, "method");
+}
+
+#[tokio::test]
+async fn the_web_app_is_served_when_built_and_explained_when_not() {
+    let (state, dir) = kitchen(Tokens::default());
+    let (status, page) = call(&app(state), "GET", "/", None, None).await;
+    assert_eq!(status, StatusCode::OK);
+    assert!(page.as_str().unwrap().contains("has not been built"), "{page}");
+
+    let web = dir.path().join("dist");
+    std::fs::create_dir_all(web.join("assets")).unwrap();
+    std::fs::write(web.join("index.html"), "<html>the app</html>").unwrap();
+    std::fs::write(web.join("assets/app.js"), "console.log(1)").unwrap();
+    let mut options = options(&dir.path().join("other.db"), "kitchen.json", Tokens::default());
+    options.web_dir = web;
+    let router = app(prepare(&options).unwrap());
+    assert_eq!(call(&router, "GET", "/", None, None).await.1, "<html>the app</html>");
+    assert_eq!(call(&router, "GET", "/assets/app.js", None, None).await.1, "console.log(1)");
+    // A client-side route falls back to the app; the API does not.
+    assert_eq!(call(&router, "GET", "/history/3", None, None).await.1, "<html>the app</html>");
+    refused(call(&router, "GET", "/api/nothing", None, None).await, StatusCode::NOT_FOUND, "no such API route");
+}
+
+#[tokio::test]
+async fn the_twin_moves_and_perceives() {
+    let (state, _dir) = kitchen(Tokens::default());
+    let router = app(state);
+    let (status, robot) = call(&router, "GET", "/api/robot", None, None).await;
+    assert_eq!(status, StatusCode::OK);
+    assert_eq!(robot["base"], json!([0.0, 0.0, 0.0]));
+    assert!(robot["visible"].as_array().unwrap().contains(&json!("mug_green$2")));
+    let (status, moved) =
+        call(&router, "POST", "/api/robot/move", None, Some(json!({"base_delta": [0.0, 0.0, 180.0]}))).await;
+    assert_eq!(status, StatusCode::OK, "{moved}");
+    assert_eq!(moved["base"], json!([0.0, 0.0, 180.0]));
+    assert!(!moved["visible"].as_array().unwrap().contains(&json!("mug_green$2")), "facing away: {moved}");
+    refused(call(&router, "GET", "/api/robot/camera", None, None).await, StatusCode::NOT_FOUND, "no camera frame");
+}
+
+#[tokio::test]
+async fn recover_updates_the_live_model_and_undo_reverts_it() {
+    let (state, _dir) = kitchen(Tokens::default());
+    let router = app(state.clone());
+    let mut events = state.live.subscribe();
+    let (status, body) = call(
+        &router,
+        "POST",
+        "/api/recover",
+        None,
+        Some(json!({"query": MICROWAVE_QUERY, "rebuttal": MICROWAVE_REBUTTAL})),
+    )
+    .await;
+    assert_eq!(status, StatusCode::OK, "{body}");
+    assert_eq!(body["explanation"]["divergence"], "D_SA");
+    let recovery = &body["recovery"];
+    assert_eq!(recovery["case"], "state_overwrite");
+    let changes: Vec<(&str, &str)> = recovery["state_changes"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|c| (c["op"].as_str().unwrap(), c["literal"].as_str().unwrap()))
+        .collect();
+    assert!(changes.contains(&("del", "(closed microwave$5)")), "{changes:?}");
+    assert!(changes.contains(&("add", "(open microwave$5)")), "{changes:?}");
+    assert!(recovery["now_available"].as_array().unwrap().contains(&json!("(place_in mug_green$2 microwave$5)")));
+
+    let (_, world) = call(&router, "GET", "/api/world", None, None).await;
+    assert!(state_set(&world).contains("(open microwave$5)"));
+    assert!(!state_set(&world).contains("(closed microwave$5)"));
+    let (_, explained) = call(&router, "POST", "/api/explain", None, Some(json!({"query": MICROWAVE_QUERY}))).await;
+    assert_eq!(explained["divergence"], "FD");
+    let (_, health) = call(&router, "GET", "/healthz", None, None).await;
+    assert_eq!(health["model_version"], 1);
+
+    // Every browser hears of the change.
+    let event = loop {
+        match events.recv().await.unwrap() {
+            reconcile_core::wire::ServerEvent::Change { change, .. } => break change,
+            _ => continue,
+        }
+    };
+    assert_eq!(event.id, 1);
+    assert_eq!(event.rebuttal.as_deref(), Some(MICROWAVE_REBUTTAL));
+
+    let (status, undone) = call(&router, "POST", "/api/undo", None, None).await;
+    assert_eq!(status, StatusCode::OK, "{undone}");
+    assert_eq!(undone["undo"]["undoes"], 1);
+    assert!(state_set(&undone["world"]).contains("(closed microwave$5)"));
+    let (_, history) = call(&router, "GET", "/api/history", None, None).await;
+    let changes = history["changes"].as_array().unwrap();
+    assert_eq!(changes.len(), 2);
+    assert_eq!(changes[0]["kind"], "recovery");
+    assert_eq!(changes[0]["who"], "local");
+    assert_eq!(changes[0]["rebuttal"], MICROWAVE_REBUTTAL);
+    assert_eq!(changes[0]["undone_by"], 2);
+    assert_eq!(changes[1]["kind"], "undo");
+    assert!(changes[0]["at"].as_str().unwrap().ends_with('Z'));
+    let turns = history["turns"].as_array().unwrap();
+    assert_eq!(turns[0]["kind"], "recover");
+    assert_eq!(turns[0]["change_id"], 1);
+    refused(call(&router, "POST", "/api/undo", None, None).await, StatusCode::CONFLICT, "no change to undo");
+}
+
+#[tokio::test]
+async fn a_restart_keeps_every_accepted_change_and_undo() {
+    let dir = tempfile::tempdir().unwrap();
+    let db = dir.path().join("reconcile.db");
+    let first = prepare(&options(&db, "kitchen.json", Tokens::default())).unwrap();
+    // Two robot changes, the second undone.
+    let open = robot_world(&first, &["(closed microwave$5)"], &["(open microwave$5)"]);
+    first.live.adopt_robot_world(open).await.unwrap().unwrap();
+    let closed_drawer = robot_world(&first, &["(open drawer$4)"], &["(closed drawer$4)"]);
+    first.live.adopt_robot_world(closed_drawer).await.unwrap().unwrap();
+    let undo = first.live.undo("operator").await.unwrap();
+    assert_eq!(undo.undoes, Some(2));
+    let before = first.live.snapshot().world.clone();
+    drop(first);
+
+    let second = prepare(&options(&db, "kitchen.json", Tokens::default())).unwrap();
+    let after = second.live.snapshot();
+    assert_eq!(after.world, before);
+    assert_eq!(after.version, 3);
+    let world_state: BTreeSet<&str> = after.world.state.iter().map(String::as_str).collect();
+    assert!(world_state.contains("(open microwave$5)") && world_state.contains("(open drawer$4)"));
+    let history = second.live.history().await;
+    assert_eq!(history.iter().map(|c| c.undone_by).collect::<Vec<_>>(), [None, Some(3), None]);
+    // The next undo after the restart reverts the first change, the last one not undone.
+    assert_eq!(second.live.undo("operator").await.unwrap().undoes, Some(1));
+    assert!(second.live.snapshot().world.state.contains(&"(closed microwave$5)".to_owned()));
+}
+
+#[tokio::test]
+async fn a_restart_keeps_a_recovery() {
+    let dir = tempfile::tempdir().unwrap();
+    let db = dir.path().join("reconcile.db");
+    let router = app(prepare(&options(&db, "kitchen.json", Tokens::default())).unwrap());
+    let (status, body) = call(
+        &router,
+        "POST",
+        "/api/recover",
+        None,
+        Some(json!({"query": MICROWAVE_QUERY, "rebuttal": MICROWAVE_REBUTTAL})),
+    )
+    .await;
+    assert_eq!(status, StatusCode::OK, "{body}");
+    drop(router);
+    let router = app(prepare(&options(&db, "kitchen.json", Tokens::default())).unwrap());
+    let (_, world) = call(&router, "GET", "/api/world", None, None).await;
+    assert!(state_set(&world).contains("(open microwave$5)"), "{world}");
+    let (_, history) = call(&router, "GET", "/api/history", None, None).await;
+    assert_eq!(history["changes"][0]["rebuttal"], MICROWAVE_REBUTTAL);
+    assert_eq!(history["turns"][0]["recovery"]["case"], "state_overwrite");
+}
+
+#[tokio::test]
+async fn a_database_of_another_scene_is_refused_with_the_reason() {
+    let dir = tempfile::tempdir().unwrap();
+    let db = dir.path().join("reconcile.db");
+    let kitchen = prepare(&options(&db, "kitchen.json", Tokens::default())).unwrap();
+    let open = robot_world(&kitchen, &["(closed microwave$5)"], &["(open microwave$5)"]);
+    kitchen.live.adopt_robot_world(open).await.unwrap().unwrap();
+    drop(kitchen);
+    let error = prepare(&options(&db, "living_room.json", Tokens::default())).unwrap_err();
+    let message = format!("{error:#}");
+    assert!(message.contains("stored change #1 (robot, by robot at"), "{message}");
+    assert!(message.contains("no longer applies to this scene"), "{message}");
+}
+
+#[tokio::test]
+async fn the_robot_cannot_make_the_model_invalid() {
+    let (state, _dir) = kitchen(Tokens::default());
+    let invalid = robot_world(&state, &[], &["(levitating mug_green$2)"]);
+    let reason = state.live.adopt_robot_world(invalid).await.unwrap_err();
+    assert!(reason.contains("levitating"), "{reason}");
+    assert_eq!(state.live.snapshot().version, 0);
+    // The same model again is no change.
+    let same = robot_world(&state, &[], &[]);
+    assert_eq!(state.live.adopt_robot_world(same).await.unwrap(), None);
+}
+
+/// Readers during writes: every answer sees the model before or after a change, never a mix.
+/// The change toggles two literals at once; a half-applied model would show one without the
+/// other.
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn concurrent_readers_never_see_a_half_applied_robot_change() {
+    let (state, _dir) = kitchen(Tokens::default());
+    let router = app(state.clone());
+    let closed: BTreeSet<String> = state.live.snapshot().world.state.iter().cloned().collect();
+    let to_open =
+        robot_world(&state, &["(closed microwave$5)", "(open drawer$4)"], &["(open microwave$5)", "(closed drawer$4)"]);
+    let opened: BTreeSet<String> = to_open.state.iter().cloned().collect();
+    let to_closed = robot_world(&state, &[], &[]);
+
+    let mut readers = Vec::new();
+    for i in 0..64 {
+        let router = router.clone();
+        readers.push(tokio::spawn(async move {
+            if i % 2 == 0 {
+                let (status, body) =
+                    call(&router, "POST", "/api/explain", None, Some(json!({"query": MICROWAVE_QUERY}))).await;
+                assert_eq!(status, StatusCode::OK);
+                body["divergence"].as_str().unwrap().to_owned()
+            } else {
+                let (_, world) = call(&router, "GET", "/api/world", None, None).await;
+                let (_, actions) = call(&router, "GET", "/api/actions", None, None).await;
+                assert!(actions["available"].is_array());
+                serde_json::to_string(&state_set(&world)).unwrap()
+            }
+        }));
+    }
+    for round in 0..10 {
+        let next = if round % 2 == 0 { to_open.clone() } else { to_closed.clone() };
+        state.live.adopt_robot_world(next).await.unwrap().unwrap();
+    }
+    for reader in readers {
+        let answer = reader.await.unwrap();
+        match answer.as_str() {
+            "D_SA" | "FD" => {}
+            world => {
+                let world: BTreeSet<String> = serde_json::from_str(world).unwrap();
+                assert!(world == closed || world == opened, "a mixed model: {world:?}");
+            }
+        }
+    }
+    assert_eq!(state.live.snapshot().version, 10);
+}
+
+/// Many explains while a recovery runs: each sees the old model (`D_SA`, the microwave is
+/// closed) or the new one (`FD`), and those after the recovery's answer see the new one.
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn concurrent_explains_during_a_recovery_see_the_old_or_the_new_model() {
+    let (state, _dir) = kitchen(Tokens::default());
+    let router = app(state);
+    let explain = |router: Router| async move {
+        let (status, body) = call(&router, "POST", "/api/explain", None, Some(json!({"query": MICROWAVE_QUERY}))).await;
+        assert_eq!(status, StatusCode::OK);
+        (body["divergence"].as_str().unwrap().to_owned(), body["unmet_preconditions"].clone())
+    };
+    let during: Vec<_> = (0..48).map(|_| tokio::spawn(explain(router.clone()))).collect();
+    let (status, body) = call(
+        &router,
+        "POST",
+        "/api/recover",
+        None,
+        Some(json!({"query": MICROWAVE_QUERY, "rebuttal": MICROWAVE_REBUTTAL})),
+    )
+    .await;
+    assert_eq!(status, StatusCode::OK, "{body}");
+    for answer in during {
+        let (divergence, unmet) = answer.await.unwrap();
+        match divergence.as_str() {
+            "D_SA" => assert_eq!(unmet, json!(["(open microwave$5)"])),
+            "FD" => assert_eq!(unmet, json!([])),
+            other => panic!("neither the old nor the new model: {other}"),
+        }
+    }
+    let after: Vec<_> = (0..8).map(|_| tokio::spawn(explain(router.clone()))).collect();
+    for answer in after {
+        assert_eq!(answer.await.unwrap().0, "FD");
+    }
+}
