@@ -1,0 +1,115 @@
+//! `reconcile serve` as a process over real TCP: tokens from the environment, the event
+//! stream, a restart on the same database, and the refusal to listen beyond loopback without
+//! tokens.
+//!
+//! The recovery test uses the contract's kitchen example and passes once the core's recovery
+//! (issue 3) lands.
+#![allow(clippy::unwrap_used, clippy::expect_used, reason = "tests fail loudly")]
+
+mod server_support;
+
+use serde_json::json;
+use server_support::{Events, Server, get, post, refused_start, scene};
+
+const QUERY: &str = "Why won't you put the green mug in the microwave?";
+const REBUTTAL: &str = "But the microwave is open!";
+const TOKENS: [(&str, &str); 2] = [("RECONCILE_OPERATOR_TOKEN", "op-token"), ("RECONCILE_VIEWER_TOKEN", "view-token")];
+
+#[tokio::test]
+async fn serve_answers_over_tcp_and_streams_turns_to_every_browser() {
+    let dir = tempfile::tempdir().unwrap();
+    let db = dir.path().join("r.db");
+    let scene = scene("kitchen.json");
+    let server = Server::start(&["--scene", scene.to_str().unwrap(), "--db", db.to_str().unwrap()], &TOKENS);
+
+    let (status, health) = get(&server.url("/healthz"), None).await;
+    assert_eq!((status, health["status"].as_str()), (200, Some("ok")));
+    assert_eq!(get(&server.url("/api/world"), None).await.0, 401);
+
+    // Two browsers: one with the header, one with the query parameter EventSource needs.
+    let mut first = Events::open(&server.url("/api/events"), Some("view-token")).await;
+    let mut second = Events::open(&server.url("/api/events?access_token=view-token"), None).await;
+    assert_eq!(first.next().await.0, "robot_link");
+    assert_eq!(second.next().await.0, "robot_link");
+    assert_eq!(get(&server.url("/api/events?access_token=wrong"), None).await.0, 401);
+
+    let (status, answer) = post(&server.url("/api/explain"), Some("view-token"), json!({"query": QUERY})).await;
+    assert_eq!(status, 200, "{answer}");
+    assert_eq!(answer["divergence"], "D_SA");
+    for events in [&mut first, &mut second] {
+        let turn = events.until("turn").await;
+        assert_eq!(turn["type"], "turn");
+        assert_eq!(turn["turn"]["who"], "viewer");
+        assert_eq!(turn["turn"]["explanation"]["divergence"], "D_SA");
+    }
+    assert_eq!(
+        post(&server.url("/api/recover"), Some("view-token"), json!({"query": QUERY, "rebuttal": REBUTTAL})).await.0,
+        403
+    );
+    let (status, body) = post(&server.url("/api/explain"), Some("view-token"), json!({"query": 7})).await;
+    assert_eq!(status, 422);
+    assert!(body["error"].as_str().unwrap().contains("invalid type"));
+}
+
+#[tokio::test]
+async fn a_recovery_streams_a_change_and_survives_a_restart() {
+    let dir = tempfile::tempdir().unwrap();
+    let db = dir.path().join("r.db");
+    let scene = scene("kitchen.json");
+    let args = ["--scene", scene.to_str().unwrap(), "--db", db.to_str().unwrap()];
+    {
+        let server = Server::start(&args, &[]);
+        let mut events = Events::open(&server.url("/api/events"), None).await;
+        let (status, body) =
+            post(&server.url("/api/recover"), None, json!({"query": QUERY, "rebuttal": REBUTTAL})).await;
+        assert_eq!(status, 200, "{body}");
+        assert_eq!(body["recovery"]["case"], "state_overwrite");
+        let change = events.until("change").await;
+        assert_eq!(change["change"]["kind"], "recovery");
+        assert_eq!(change["change"]["rebuttal"], REBUTTAL);
+        assert!(change["world"]["state"].as_array().unwrap().contains(&json!("(open microwave$5)")));
+    }
+    // The same database and scene: the change is back.
+    let server = Server::start(&args, &[]);
+    let (_, health) = get(&server.url("/healthz"), None).await;
+    assert_eq!(health["model_version"], 1);
+    let (_, world) = get(&server.url("/api/world"), None).await;
+    assert!(world["state"].as_array().unwrap().contains(&json!("(open microwave$5)")), "{world}");
+    let (_, answer) = post(&server.url("/api/explain"), None, json!({"query": QUERY})).await;
+    assert_eq!(answer["divergence"], "FD");
+    // Undo, restart again: the undo is replayed too.
+    assert_eq!(post(&server.url("/api/undo"), None, json!({})).await.0, 200);
+    drop(server);
+    let server = Server::start(&args, &[]);
+    let (_, world) = get(&server.url("/api/world"), None).await;
+    assert!(world["state"].as_array().unwrap().contains(&json!("(closed microwave$5)")), "{world}");
+    let (_, history) = get(&server.url("/api/history"), None).await;
+    assert_eq!(history["changes"].as_array().unwrap().len(), 2);
+}
+
+#[test]
+fn serve_refuses_to_listen_beyond_loopback_without_tokens() {
+    let dir = tempfile::tempdir().unwrap();
+    let db = dir.path().join("r.db");
+    let scene = scene("kitchen.json");
+    let (code, stderr) =
+        refused_start(&["--scene", scene.to_str().unwrap(), "--db", db.to_str().unwrap(), "--addr", "0.0.0.0:0"]);
+    assert_eq!(code, Some(2), "{stderr}");
+    assert!(stderr.contains("refusing to listen on `0.0.0.0:0` without tokens"), "{stderr}");
+    assert!(!db.exists(), "nothing is opened before the refusal");
+}
+
+#[test]
+fn serve_refuses_a_broken_scene_and_a_missing_rosbridge_url() {
+    let dir = tempfile::tempdir().unwrap();
+    let db = dir.path().join("r.db");
+    let broken = dir.path().join("broken.json");
+    std::fs::write(&broken, "{\"format\": \"reconcile-scene/1\"").unwrap();
+    let (code, stderr) = refused_start(&["--scene", broken.to_str().unwrap(), "--db", db.to_str().unwrap()]);
+    assert_eq!(code, Some(2), "{stderr}");
+    assert!(stderr.contains("broken.json"), "{stderr}");
+    let scene = scene("kitchen.json");
+    let (code, stderr) = refused_start(&["--scene", scene.to_str().unwrap(), "--robot", "rosbridge"]);
+    assert_eq!(code, Some(2), "{stderr}");
+    assert!(stderr.contains("--rosbridge-url"), "{stderr}");
+}
