@@ -371,9 +371,9 @@ pub const ROBOT_WORLD_FORMAT: &str = "reconcile-world/1";
 #[serde(tag = "type", rename_all = "snake_case")]
 pub enum ServerEvent {
     /// The live world model changed (a recovery, an undo, the robot).
-    Change { model_version: u64, change: HistoryEntry, world: WorldReport },
+    Change { model_version: u64, change: Box<HistoryEntry>, world: WorldReport },
     /// A question was answered.
-    Turn { turn: ConversationTurn },
+    Turn { turn: Box<ConversationTurn> },
     /// The robot link connected, dropped, or is reconnecting.
     RobotLink { status: RobotLinkStatus },
     /// The robot moved or perceived.

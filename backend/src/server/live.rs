@@ -163,7 +163,7 @@ impl LiveModel {
             recovery: None,
         };
         let turn = self.store.log_turn(turn).await.map_err(AppError::internal)?;
-        self.announce(ServerEvent::Turn { turn });
+        self.announce(ServerEvent::Turn { turn: Box::new(turn) });
         Ok(explanation)
     }
 
@@ -204,7 +204,7 @@ impl LiveModel {
         };
         let Some(model_change) = recovered.change else {
             let turn = self.store.log_turn(turn).await.map_err(AppError::internal)?;
-            self.announce(ServerEvent::Turn { turn });
+            self.announce(ServerEvent::Turn { turn: Box::new(turn) });
             return Ok(RecoverOutcome { report, change: None });
         };
         let mut file = before.scene.file.clone();
@@ -212,7 +212,7 @@ impl LiveModel {
         let delta = WorldDelta::between(&before.scene.file.world_model, &file.world_model, &model_change.state_changes);
         if delta.is_empty() {
             let turn = self.store.log_turn(turn).await.map_err(AppError::internal)?;
-            self.announce(ServerEvent::Turn { turn });
+            self.announce(ServerEvent::Turn { turn: Box::new(turn) });
             return Ok(RecoverOutcome { report, change: None });
         }
         let new_change = NewChange {
@@ -229,7 +229,7 @@ impl LiveModel {
         };
         let (entry, turn) = self.commit(&mut changes, &before, new_change, Some(turn)).await?;
         if let Some(turn) = turn {
-            self.announce(ServerEvent::Turn { turn });
+            self.announce(ServerEvent::Turn { turn: Box::new(turn) });
         }
         Ok(RecoverOutcome { report, change: Some(entry) })
     }
@@ -348,7 +348,7 @@ impl LiveModel {
         self.publish(snapshot);
         changes.push(stored.clone());
         let entry = stored.entry(None);
-        self.announce(ServerEvent::Change { model_version: version, change: entry.clone(), world });
+        self.announce(ServerEvent::Change { model_version: version, change: Box::new(entry.clone()), world });
         Ok((entry, turn))
     }
 }

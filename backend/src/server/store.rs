@@ -111,9 +111,9 @@ pub enum StoreError {
 type Reply<T> = oneshot::Sender<Result<T, String>>;
 
 enum Job {
-    Turn(NewTurn, Reply<ConversationTurn>),
+    Turn(Box<NewTurn>, Reply<ConversationTurn>),
     /// A change and, optionally, the turn that led to it, in the same transaction.
-    Change(NewChange, Option<NewTurn>, Reply<(StoredChange, Option<ConversationTurn>)>),
+    Change(Box<(NewChange, Option<NewTurn>)>, Reply<(StoredChange, Option<ConversationTurn>)>),
     History(usize, Reply<(Vec<StoredChange>, Vec<ConversationTurn>)>),
 }
 
@@ -357,6 +357,9 @@ fn insert_turn(
     })
 }
 
+/// Sends a job's answer once the batch's transaction has committed (or failed).
+type Answer = Box<dyn FnOnce(Result<(), String>)>;
+
 /// The database thread: runs queued jobs in batches, one transaction each, and answers every
 /// job of a batch after its commit.
 fn writer(mut connection: Connection, queue: mpsc::Receiver<Job>) {
@@ -369,18 +372,19 @@ fn writer(mut connection: Connection, queue: mpsc::Receiver<Job>) {
             }
         }
         let at = now_rfc3339();
-        let mut answers: Vec<Box<dyn FnOnce(Result<(), String>)>> = Vec::with_capacity(batch.len());
+        let mut answers: Vec<Answer> = Vec::with_capacity(batch.len());
         let outcome = (|| -> Result<(), StoreError> {
             let tx = connection.transaction()?;
             for job in batch {
                 match job {
                     Job::Turn(turn, reply) => {
-                        let stored = insert_turn(&tx, turn, &at, None)?;
+                        let stored = insert_turn(&tx, *turn, &at, None)?;
                         answers.push(Box::new(move |r| {
                             let _ = reply.send(r.map(|()| stored));
                         }));
                     }
-                    Job::Change(change, turn, reply) => {
+                    Job::Change(job, reply) => {
+                        let (change, turn) = *job;
                         let stored = insert_change(&tx, change, &at)?;
                         let turn = turn.map(|t| insert_turn(&tx, t, &at, Some(stored.id))).transpose()?;
                         answers.push(Box::new(move |r| {
@@ -417,7 +421,7 @@ impl Store {
 
     /// Records a conversation turn; returns after the commit.
     pub async fn log_turn(&self, turn: NewTurn) -> Result<ConversationTurn, StoreError> {
-        self.ask(|reply| Job::Turn(turn, reply)).await
+        self.ask(|reply| Job::Turn(Box::new(turn), reply)).await
     }
 
     /// Records a change (and the turn that led to it) in one transaction; returns after the
@@ -427,7 +431,7 @@ impl Store {
         change: NewChange,
         turn: Option<NewTurn>,
     ) -> Result<(StoredChange, Option<ConversationTurn>), StoreError> {
-        self.ask(|reply| Job::Change(change, turn, reply)).await
+        self.ask(|reply| Job::Change(Box::new((change, turn)), reply)).await
     }
 
     /// Every change, and the latest `turns` conversation turns.
