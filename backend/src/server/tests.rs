@@ -203,7 +203,14 @@ async fn roles_decide_who_may_read_explain_and_change() {
     // The operator may: undo passes the role check (and finds nothing to undo).
     refused(call(&router, "POST", "/api/undo", Some(OPERATOR), None).await, StatusCode::CONFLICT, "no change to undo");
     assert_eq!(call(&router, "POST", "/api/explain", Some(OPERATOR), explain()).await.0, StatusCode::OK);
-    let (status, body) = call(&router, "POST", "/api/recover", Some(OPERATOR), recover()).await;
+}
+
+#[tokio::test]
+async fn an_operators_recovery_is_recorded_as_the_operators() {
+    let (state, _dir) = kitchen(both_tokens());
+    let router = app(state);
+    let recover = Some(json!({"query": MICROWAVE_QUERY, "rebuttal": MICROWAVE_REBUTTAL}));
+    let (status, body) = call(&router, "POST", "/api/recover", Some(OPERATOR), recover).await;
     assert_eq!(status, StatusCode::OK, "{body}");
     let (_, history) = call(&router, "GET", "/api/history", Some(VIEWER), None).await;
     assert_eq!(history["changes"][0]["who"], "operator");
