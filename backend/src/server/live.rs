@@ -2,9 +2,9 @@
 //!
 //! Readers take a snapshot (an `Arc` of an immutable [`Snapshot`]) and run the pipeline on it
 //! without holding any lock. Writers (a recovery, an undo, the robot link) are serialized by
-//! one async mutex, which also guards the list of applied changes: a writer computes the new
-//! scene from the current one, commits the change to the database, and only then swaps the
-//! snapshot. A reader therefore sees the model before or after a change, never a mix, and a
+//! one async mutex: a writer computes the new scene from the current one, commits the change to
+//! the database, and only then swaps the snapshot (which carries the list of applied changes
+//! with the model, so the history and the model a reader sees always agree). A reader therefore sees the model before or after a change, never a mix, and a
 //! change answered 200 is on disk. The write runs in its own task, so a client that hangs up
 //! cannot cancel it between the commit and the swap.
 
@@ -28,11 +28,14 @@ pub struct Snapshot {
     /// The id of the last change applied (0: the scene as loaded).
     pub version: u64,
     pub world: WorldReport,
+    /// Every change applied to reach this version, in order.
+    pub changes: Arc<Vec<StoredChange>>,
     actions: OnceLock<ActionsReport>,
 }
 
 impl Snapshot {
-    fn new(scene: Scene, version: u64) -> Snapshot {
+    fn new(scene: Scene, changes: Arc<Vec<StoredChange>>) -> Snapshot {
+        let version = changes.last().map_or(0, |c| c.id as u64);
         let world = WorldReport {
             instances: scene
                 .instances
@@ -41,7 +44,7 @@ impl Snapshot {
                 .collect(),
             state: scene.atoms.iter().map(ToString::to_string).collect(),
         };
-        Snapshot { scene: Arc::new(scene), version, world, actions: OnceLock::new() }
+        Snapshot { scene: Arc::new(scene), version, world, changes, actions: OnceLock::new() }
     }
 
     /// The whole action graph of this version, computed once on first use.
@@ -65,8 +68,8 @@ pub fn rebuild(file_name: &str, file: SceneFile) -> Result<Scene, String> {
 #[derive(Debug)]
 pub struct LiveModel {
     current: RwLock<Arc<Snapshot>>,
-    /// Held by every writer for the whole change; guards the applied changes, in order.
-    changes: Mutex<Vec<StoredChange>>,
+    /// Held by every writer for the whole change.
+    writer: Mutex<()>,
     store: Store,
     events: broadcast::Sender<ServerEvent>,
 }
@@ -103,11 +106,10 @@ impl LiveModel {
                 Err(_) => return Err(first_invalid(&scene, &changes)),
             }
         };
-        let version = changes.last().map_or(0, |c| c.id as u64);
         let (events, _) = broadcast::channel(256);
         Ok(LiveModel {
-            current: RwLock::new(Arc::new(Snapshot::new(scene, version))),
-            changes: Mutex::new(changes),
+            current: RwLock::new(Arc::new(Snapshot::new(scene, Arc::new(changes)))),
+            writer: Mutex::new(()),
             store,
             events,
         })
@@ -145,8 +147,8 @@ impl LiveModel {
     }
 
     /// Every applied change, as `GET /api/history` lists them.
-    pub async fn history(&self) -> Vec<HistoryEntry> {
-        let changes = self.changes.lock().await;
+    pub fn history(&self) -> Vec<HistoryEntry> {
+        let changes = Arc::clone(&self.snapshot().changes);
         changes.iter().map(|c| c.entry(undone_by(&changes, c.id))).collect()
     }
 
@@ -189,7 +191,7 @@ impl LiveModel {
         query: String,
         rebuttal: String,
     ) -> AppResult<RecoverOutcome> {
-        let mut changes = self.changes.lock().await;
+        let _writer = self.writer.lock().await;
         let before = self.snapshot();
         let recovered =
             workers.recover(Arc::clone(&before.scene), query.clone(), rebuttal.clone()).await.map_err(work_error)?;
@@ -227,7 +229,7 @@ impl LiveModel {
             state_after: Vec::new(),
             undoes: None,
         };
-        let (entry, turn) = self.commit(&mut changes, &before, new_change, Some(turn)).await?;
+        let (entry, turn) = self.commit(&before, new_change, Some(turn)).await?;
         if let Some(turn) = turn {
             self.announce(ServerEvent::Turn { turn: Box::new(turn) });
         }
@@ -241,14 +243,15 @@ impl LiveModel {
     }
 
     async fn undo_now(&self, who: String) -> AppResult<HistoryEntry> {
-        let mut changes = self.changes.lock().await;
+        let _writer = self.writer.lock().await;
+        let before = self.snapshot();
+        let changes = &before.changes;
         let target = changes
             .iter()
             .rev()
-            .find(|c| c.kind != ChangeKind::Undo && undone_by(&changes, c.id).is_none())
+            .find(|c| c.kind != ChangeKind::Undo && undone_by(changes, c.id).is_none())
             .cloned()
             .ok_or_else(|| AppError::client(StatusCode::CONFLICT, "there is no change to undo"))?;
-        let before = self.snapshot();
         let new_change = NewChange {
             kind: ChangeKind::Undo,
             who,
@@ -261,7 +264,7 @@ impl LiveModel {
             state_after: Vec::new(),
             undoes: Some(target.id),
         };
-        let (entry, _) = self.commit(&mut changes, &before, new_change, None).await?;
+        let (entry, _) = self.commit(&before, new_change, None).await?;
         Ok(entry)
     }
 
@@ -279,7 +282,7 @@ impl LiveModel {
     }
 
     async fn adopt_now(&self, message: RobotWorldMessage) -> Result<Option<HistoryEntry>, String> {
-        let mut changes = self.changes.lock().await;
+        let _writer = self.writer.lock().await;
         let before = self.snapshot();
         let mut robot_model = before.scene.file.world_model.clone();
         robot_model.instances = message
@@ -314,17 +317,16 @@ impl LiveModel {
             state_after: Vec::new(),
             undoes: None,
         };
-        match self.commit(&mut changes, &before, new_change, None).await {
+        match self.commit(&before, new_change, None).await {
             Ok((entry, _)) => Ok(Some(entry)),
             Err(e) => Err(e.detail.unwrap_or(e.message)),
         }
     }
 
     /// Applies `change` to `before`, commits it, then publishes the new snapshot and announces
-    /// it. The caller holds the writers' lock (`changes`).
+    /// it. The caller holds the writers' lock.
     async fn commit(
         &self,
-        changes: &mut Vec<StoredChange>,
         before: &Snapshot,
         mut change: NewChange,
         turn: Option<NewTurn>,
@@ -342,11 +344,12 @@ impl LiveModel {
         })?;
         change.state_after = world_of(&scene);
         let (stored, turn) = self.store.record_change(change, turn).await.map_err(AppError::internal)?;
-        let snapshot = Snapshot::new(scene, stored.id as u64);
+        let mut changes = Vec::clone(&before.changes);
+        changes.push(stored.clone());
+        let snapshot = Snapshot::new(scene, Arc::new(changes));
         let world = snapshot.world.clone();
         let version = snapshot.version;
         self.publish(snapshot);
-        changes.push(stored.clone());
         let entry = stored.entry(None);
         self.announce(ServerEvent::Change { model_version: version, change: Box::new(entry.clone()), world });
         Ok((entry, turn))

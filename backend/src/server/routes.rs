@@ -123,7 +123,7 @@ pub async fn undo(State(state): State<AppState>, Operator(caller): Operator) -> 
 }
 
 pub async fn history(State(state): State<AppState>, _caller: Caller) -> AppResult<Json<HistoryReport>> {
-    let changes = state.live.history().await;
+    let changes = state.live.history();
     let (_, turns) = state.live.store().history(HISTORY_TURNS).await.map_err(AppError::internal)?;
     Ok(Json(HistoryReport { changes, turns }))
 }

@@ -415,7 +415,7 @@ async fn a_restart_keeps_every_accepted_change_and_undo() {
     assert_eq!(after.version, 3);
     let world_state: BTreeSet<&str> = after.world.state.iter().map(String::as_str).collect();
     assert!(world_state.contains("(open microwave$5)") && world_state.contains("(open drawer$4)"));
-    let history = second.live.history().await;
+    let history = second.live.history();
     assert_eq!(history.iter().map(|c| c.undone_by).collect::<Vec<_>>(), [None, Some(3), None]);
     // The next undo after the restart reverts the first change, the last one not undone.
     assert_eq!(second.live.undo("operator").await.unwrap().undoes, Some(1));
