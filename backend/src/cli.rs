@@ -28,6 +28,8 @@ enum Command {
     Actions(ActionsArgs),
     /// Explain a query, then recover from the person's rebuttal.
     Recover(RecoverArgs),
+    /// Serve the live robot model over HTTP and the web app (CONTRACT section 5).
+    Serve(crate::server::cli::ServeArgs),
 }
 
 #[derive(Debug, Args)]
@@ -119,6 +121,7 @@ pub fn main() -> ExitCode {
         Command::Explain(args) => run_explain(args),
         Command::Actions(args) => run_actions(args),
         Command::Recover(args) => run_recover(args),
+        Command::Serve(args) => crate::server::cli::run(args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
