@@ -8,6 +8,7 @@
 pub mod explain;
 pub mod graph;
 pub mod lexical;
+pub mod llm;
 pub mod naming;
 pub mod oracle;
 pub mod pddl;

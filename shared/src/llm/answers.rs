@@ -1,0 +1,373 @@
+//! What the model answers: the structs its JSON is parsed into, their JSON schemas (generated
+//! with `schemars`, with the live candidate symbols as `enum`s), and the validation that turns an
+//! answer into the oracle's values or a short reason why it does not count.
+//!
+//! Every answer starts with `reasoning` (the paper's chain of thought): the schemas keep the
+//! fields in declaration order, so a constrained model writes its reasoning before its choice.
+
+use schemars::generate::SchemaSettings;
+use schemars::{JsonSchema, Schema};
+use serde::Deserialize;
+use serde_json::Value;
+
+use crate::oracle::{Candidate, Choice, Claim, ObjectPhrase, QueryParts, RebuttalParts};
+
+/// Phrases longer than this are cut (the pipeline cuts at the same length).
+pub const MAX_PHRASE_CHARS: usize = 120;
+/// At most this many object phrases or claims are read from one text.
+pub const MAX_PHRASES: usize = 8;
+/// The longest reasoning the schema allows, in characters: a model that rambles is cut off by a
+/// constrained server rather than waited for.
+pub const MAX_REASONING_CHARS: u32 = 600;
+
+/// An object phrase as the model writes it.
+#[derive(Debug, Clone, PartialEq, Eq, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct PhraseAnswer {
+    pub text: String,
+    pub role: Option<String>,
+}
+
+/// The answer to the query-reading question (`query_reading`).
+#[derive(Debug, Clone, PartialEq, Eq, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct QueryAnswer {
+    pub reasoning: String,
+    pub action: Option<String>,
+    pub objects: Vec<PhraseAnswer>,
+}
+
+/// The answer to a matching question (`object_class_match`, `action_match`, `instance_match`,
+/// `state_match`): the candidate symbols the phrase means, none, one or several.
+#[derive(Debug, Clone, PartialEq, Eq, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct MatchAnswer {
+    pub reasoning: String,
+    pub matches: Vec<String>,
+}
+
+/// One claim of a rebuttal as the model writes it.
+#[derive(Debug, Clone, PartialEq, Eq, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct ClaimAnswer {
+    pub subject: Option<String>,
+    pub state: String,
+    pub negated: bool,
+    pub other: Option<PhraseAnswer>,
+}
+
+/// The answer to the rebuttal-reading question (`rebuttal_reading`).
+#[derive(Debug, Clone, PartialEq, Eq, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct RebuttalAnswer {
+    pub reasoning: String,
+    pub claims: Vec<ClaimAnswer>,
+    pub objects: Vec<PhraseAnswer>,
+}
+
+/// An object phrase of the fused answer with the classes it means.
+#[derive(Debug, Clone, PartialEq, Eq, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct FusedObject {
+    pub text: String,
+    pub role: Option<String>,
+    pub classes: Vec<String>,
+}
+
+/// The answer to the fused question (`explanation_reading`): the query reading, the skills the
+/// action phrase means and the classes each object phrase means.
+#[derive(Debug, Clone, PartialEq, Eq, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct FusedAnswer {
+    pub reasoning: String,
+    pub action: Option<String>,
+    pub skills: Vec<String>,
+    pub objects: Vec<FusedObject>,
+}
+
+/// Where across the image an object is.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, JsonSchema)]
+#[serde(rename_all = "lowercase")]
+pub enum Horizontal {
+    Left,
+    Centre,
+    Right,
+}
+
+/// How far from the camera an object is.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, JsonSchema)]
+#[serde(rename_all = "lowercase")]
+pub enum Distance {
+    Near,
+    Middle,
+    Far,
+}
+
+/// The answer to the localisation question (`image_location`).
+#[derive(Debug, Clone, PartialEq, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct LocateAnswer {
+    pub reasoning: String,
+    pub visible: bool,
+    pub horizontal: Option<Horizontal>,
+    pub distance: Option<Distance>,
+    pub bbox: Option<[f64; 4]>,
+}
+
+/// Where the camera image shows the object: the VLM's validated answer.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ImageLocation {
+    pub horizontal: Horizontal,
+    pub distance: Distance,
+    /// `[x_min, y_min, x_max, y_max]` as fractions of the image, 0 at the left and top.
+    pub bbox: Option<[f64; 4]>,
+}
+
+/// The JSON schema of an answer type, in the form strict servers accept: subschemas inline, every
+/// property required (optional ones may be `null`), no additional properties, no `format`s or
+/// descriptions.
+pub fn schema_for<T: JsonSchema>() -> Value {
+    let generator = SchemaSettings::draft2020_12().with(|s| s.inline_subschemas = true).into_generator();
+    let schema: Schema = generator.into_root_schema_for::<T>();
+    let mut value = schema.to_value();
+    if let Some(root) = value.as_object_mut() {
+        root.remove("$schema");
+        root.remove("title");
+    }
+    make_strict(&mut value);
+    if let Some(reasoning) = value.pointer_mut("/properties/reasoning").and_then(Value::as_object_mut) {
+        reasoning.insert("maxLength".into(), MAX_REASONING_CHARS.into());
+    }
+    value
+}
+
+/// Makes one schema (and its subschemas) strict. Only schema objects are edited, never the map of
+/// property names, so a field called `format` or `description` would survive.
+fn make_strict(schema: &mut Value) {
+    let Some(map) = schema.as_object_mut() else {
+        return;
+    };
+    // Doc comments become descriptions: prompt tokens that tell the model nothing.
+    map.remove("format");
+    map.remove("description");
+    if let Some(Value::Object(properties)) = map.get_mut("properties") {
+        properties.values_mut().for_each(make_strict);
+        let names: Vec<Value> = properties.keys().cloned().map(Value::String).collect();
+        map.insert("required".into(), Value::Array(names));
+        map.insert("additionalProperties".into(), Value::Bool(false));
+    }
+    if let Some(items) = map.get_mut("items") {
+        make_strict(items);
+    }
+    for key in ["anyOf", "oneOf", "allOf", "prefixItems"] {
+        if let Some(Value::Array(list)) = map.get_mut(key) {
+            list.iter_mut().for_each(make_strict);
+        }
+    }
+}
+
+/// Constrains the strings at `pointer` (e.g. `/properties/matches/items`) to `symbols`. Returns
+/// whether the place exists; the tests check every question's places.
+pub fn restrict(schema: &mut Value, pointer: &str, symbols: &[&str]) -> bool {
+    match schema.pointer_mut(pointer).and_then(Value::as_object_mut) {
+        Some(place) => {
+            place.insert("enum".into(), symbols.iter().map(|s| Value::String((*s).to_owned())).collect());
+            true
+        }
+        None => false,
+    }
+}
+
+/// Why an answer does not count, and whether asking again may help.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Rejection {
+    /// A short reason for a person, without the answer's text.
+    pub reason: String,
+    pub worth_retrying: bool,
+}
+
+impl Rejection {
+    pub fn retry(reason: impl Into<String>) -> Self {
+        Rejection { reason: reason.into(), worth_retrying: true }
+    }
+
+    pub fn fatal(reason: impl Into<String>) -> Self {
+        Rejection { reason: reason.into(), worth_retrying: false }
+    }
+}
+
+/// Parses an answer's content: exactly one JSON object of the expected shape, nothing around it.
+pub fn parse_content<T: for<'de> Deserialize<'de>>(content: &str) -> Result<T, Rejection> {
+    let trimmed = content.trim();
+    if trimmed.is_empty() {
+        return Err(Rejection::retry("the answer was empty"));
+    }
+    if trimmed.starts_with("```") {
+        return Err(Rejection::retry("the answer was wrapped in a code fence, not bare JSON"));
+    }
+    if !trimmed.starts_with('{') {
+        return Err(Rejection::retry("the answer was prose, not JSON"));
+    }
+    let value: Value = serde_json::from_str(trimmed).map_err(|e| {
+        if e.is_eof() {
+            Rejection::retry("the answer was cut off before its JSON ended")
+        } else if e.to_string().starts_with("trailing characters") {
+            Rejection::retry("the answer had text after its JSON")
+        } else {
+            Rejection::retry("the answer was not valid JSON")
+        }
+    })?;
+    serde_json::from_value(value).map_err(|_| Rejection::retry("the answer's JSON did not fit the schema"))
+}
+
+fn clean_phrase(text: &str) -> Option<String> {
+    let text: String = text.trim().chars().take(MAX_PHRASE_CHARS).collect();
+    let text = text.trim().to_owned();
+    if text.is_empty() { None } else { Some(text) }
+}
+
+/// A preposition as a role: one lower-case word, or nothing.
+fn clean_role(role: Option<&str>) -> Option<String> {
+    let role = role?.trim().to_lowercase();
+    let plausible = !role.is_empty() && role.len() <= 16 && role.chars().all(|c| c.is_alphabetic());
+    plausible.then_some(role)
+}
+
+fn phrase(answer: &PhraseAnswer) -> Option<ObjectPhrase> {
+    Some(ObjectPhrase { text: clean_phrase(&answer.text)?, role: clean_role(answer.role.as_deref()) })
+}
+
+/// The query reading, cleaned: phrases trimmed and cut, empty ones dropped, at most
+/// [`MAX_PHRASES`]; roles that are not one word dropped.
+pub fn query_parts(answer: &QueryAnswer) -> QueryParts {
+    QueryParts {
+        action: answer.action.as_deref().and_then(clean_phrase),
+        objects: answer.objects.iter().filter_map(phrase).take(MAX_PHRASES).collect(),
+    }
+}
+
+/// The candidate that `symbol` names: the exact symbol, else the only one equal ignoring case.
+fn candidate_index(symbol: &str, candidates: &[&str]) -> Option<usize> {
+    let symbol = symbol.trim();
+    candidates.iter().position(|c| *c == symbol).or_else(|| {
+        let mut folded = candidates.iter().enumerate().filter(|(_, c)| c.eq_ignore_ascii_case(symbol));
+        match (folded.next(), folded.next()) {
+            (Some((i, _)), None) => Some(i),
+            _ => None,
+        }
+    })
+}
+
+/// The indices of `symbols` among `candidates`, deduplicated in order; an unknown symbol rejects
+/// the whole answer (its name is not repeated: it may be anything the model made up).
+pub fn symbol_indices(symbols: &[String], candidates: &[&str]) -> Result<Vec<usize>, Rejection> {
+    let mut out = Vec::new();
+    for symbol in symbols {
+        let index = candidate_index(symbol, candidates).ok_or_else(|| {
+            Rejection::retry(format!("the answer named a symbol that is not among the {} offered", candidates.len()))
+        })?;
+        if !out.contains(&index) {
+            out.push(index);
+        }
+    }
+    Ok(out)
+}
+
+/// Indices as the pipeline's [`Choice`].
+pub fn choice(indices: Vec<usize>) -> Choice {
+    match indices.as_slice() {
+        [] => Choice::NoMatch,
+        [index] => Choice::One { index: *index, confidence: 0.9 },
+        _ => Choice::Several(indices),
+    }
+}
+
+/// A matching answer against the candidates offered.
+pub fn match_choice(answer: &MatchAnswer, candidates: &[Candidate]) -> Result<Choice, Rejection> {
+    let symbols: Vec<&str> = candidates.iter().map(|c| c.symbol.as_str()).collect();
+    Ok(choice(symbol_indices(&answer.matches, &symbols)?))
+}
+
+/// The rebuttal reading, cleaned like a query reading; claims without a state are dropped.
+pub fn rebuttal_parts(answer: &RebuttalAnswer) -> RebuttalParts {
+    let claims = answer
+        .claims
+        .iter()
+        .filter_map(|c| {
+            Some(Claim {
+                subject: c.subject.as_deref().and_then(clean_phrase).map(|text| ObjectPhrase { text, role: None }),
+                state: clean_phrase(&c.state)?,
+                negated: c.negated,
+                other: c.other.as_ref().and_then(phrase),
+            })
+        })
+        .take(MAX_PHRASES)
+        .collect();
+    RebuttalParts { claims, objects: answer.objects.iter().filter_map(phrase).take(MAX_PHRASES).collect() }
+}
+
+/// The fused answer, validated against the classes and skills its schema offered.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FusedReading {
+    pub parts: QueryParts,
+    /// The skills the action phrase means (symbols), when there is an action phrase.
+    pub skills: Vec<String>,
+    /// Each object phrase (as in `parts`) with the classes it means (symbols).
+    pub classes: Vec<(String, Vec<String>)>,
+}
+
+/// Checks a fused answer: every class and skill must be one offered.
+pub fn fused_reading(answer: &FusedAnswer, classes: &[&str], skills: &[&str]) -> Result<FusedReading, Rejection> {
+    let mut parts = QueryParts { action: answer.action.as_deref().and_then(clean_phrase), objects: Vec::new() };
+    let skill_symbols: Vec<String> =
+        symbol_indices(&answer.skills, skills)?.into_iter().map(|i| skills[i].to_owned()).collect();
+    let mut matched = Vec::new();
+    for object in answer.objects.iter().take(MAX_PHRASES) {
+        let Some(p) = phrase(&PhraseAnswer { text: object.text.clone(), role: object.role.clone() }) else {
+            continue;
+        };
+        let symbols = symbol_indices(&object.classes, classes)?.into_iter().map(|i| classes[i].to_owned()).collect();
+        matched.push((p.text.clone(), symbols));
+        parts.objects.push(p);
+    }
+    if parts.action.is_none() && !skill_symbols.is_empty() {
+        return Err(Rejection::retry("the answer chose a skill without an action phrase"));
+    }
+    Ok(FusedReading { parts, skills: skill_symbols, classes: matched })
+}
+
+impl FusedReading {
+    /// The answer to the pipeline's question about `phrase` among `candidates`, when this reading
+    /// covers it: the phrase is one it read and every symbol it chose is among those offered.
+    pub fn answer(&self, kind: crate::oracle::MatchKind, phrase: &str, candidates: &[Candidate]) -> Option<Choice> {
+        use crate::oracle::MatchKind;
+        let symbols = match kind {
+            MatchKind::ObjectClass => &self.classes.iter().find(|(text, _)| text == phrase)?.1,
+            MatchKind::Action if self.parts.action.as_deref() == Some(phrase) => &self.skills,
+            _ => return None,
+        };
+        let offered: Vec<&str> = candidates.iter().map(|c| c.symbol.as_str()).collect();
+        symbols.iter().map(|s| offered.iter().position(|o| o == s)).collect::<Option<Vec<usize>>>().map(choice)
+    }
+}
+
+/// A localisation answer, checked: a visible object needs a place, a box must lie in the image.
+pub fn image_location(answer: &LocateAnswer) -> Result<Option<ImageLocation>, Rejection> {
+    if !answer.visible {
+        return Ok(None);
+    }
+    let (Some(horizontal), Some(distance)) = (answer.horizontal, answer.distance) else {
+        return Err(Rejection::retry("the answer saw the object but did not say where"));
+    };
+    let bbox = match answer.bbox {
+        Some(b) => {
+            let inside = b.iter().all(|v| v.is_finite() && (0.0..=1.0).contains(v));
+            if !inside || b[0] >= b[2] || b[1] >= b[3] {
+                return Err(Rejection::retry("the answer's bounding box is not a box inside the image"));
+            }
+            Some(b)
+        }
+        None => None,
+    };
+    Ok(Some(ImageLocation { horizontal, distance, bbox }))
+}

@@ -1,0 +1,357 @@
+//! The language-model oracle: Mistral-Small-3.2 (or any model behind an OpenAI-compatible
+//! chat-completions server) as the paper's semantic matcher, with everything but the HTTP call.
+//!
+//! - [`prompts`]: the templates of `assets/prompts/` (chain of thought, few-shot examples).
+//! - [`answers`]: the structs answers are parsed into, their JSON schemas, and validation.
+//! - [`questions`]: one [`ChatRequest`] per question, with the live candidates as schema `enum`s.
+//! - [`protocol`]: the chat-completions request and reply types.
+//! - [`narrow`]: the `fused` strategy's deterministic shortlist.
+//!
+//! [`LlmOracle`] implements [`Oracle`] over a [`ChatTransport`], which the shell fulfils (the
+//! backend's `reqwest` client; tests script it). Nothing the model says is trusted: every answer
+//! must be bare JSON of the expected shape naming only symbols that were offered, or the call is
+//! an [`OracleError`], which the pipeline answers from the embedded oracle with `degraded: true`.
+
+pub mod answers;
+pub mod narrow;
+pub mod prompts;
+pub mod protocol;
+pub mod questions;
+
+#[cfg(test)]
+mod tests;
+
+use std::fmt;
+
+use crate::lexical::LexicalOracle;
+use crate::oracle::{Candidate, Choice, MatchKind, Oracle, OracleError, QueryParts, RebuttalParts};
+use crate::scene::Scene;
+
+pub use answers::{Distance, FusedReading, Horizontal, ImageLocation};
+pub use protocol::{ChatRequest, ChatResponse, Usage};
+pub use questions::{DEFAULT_MODEL, LlmConfig, TEMPERATURE};
+
+use answers::{FusedAnswer, LocateAnswer, MatchAnswer, QueryAnswer, RebuttalAnswer, Rejection, parse_content};
+use questions::FusedOffer;
+
+/// How the oracle asks.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Strategy {
+    /// The paper's workflow: one call per question the pipeline asks (reading the query, then
+    /// each match).
+    Stepwise,
+    /// One structured call per explanation: the query reading with the class and skill choices,
+    /// over deterministically narrowed candidates; a question it does not cover gets its own call.
+    #[default]
+    Fused,
+}
+
+/// Why one chat-completions call failed, as the shell reports it.
+#[derive(Debug, Clone, PartialEq)]
+pub enum TransportError {
+    /// No answer within the configured time.
+    Timeout { seconds: f64 },
+    /// No connection, or it dropped before the answer was complete. A short summary.
+    Connection(String),
+    /// The server answered with an HTTP error status.
+    Status(u16),
+    /// The request could not be made at all (a bad URL, ...): asking again will not help.
+    Config(String),
+}
+
+impl TransportError {
+    /// Timeouts, dropped connections and server errors may pass; client errors (4xx) will not.
+    pub fn worth_retrying(&self) -> bool {
+        match self {
+            TransportError::Timeout { .. } | TransportError::Connection(_) => true,
+            TransportError::Status(code) => *code >= 500,
+            TransportError::Config(_) => false,
+        }
+    }
+}
+
+impl fmt::Display for TransportError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            TransportError::Timeout { seconds } => write!(f, "no answer within {seconds} s"),
+            TransportError::Connection(summary) => f.write_str(summary),
+            TransportError::Status(code) => write!(f, "the server answered HTTP {code}"),
+            TransportError::Config(summary) => f.write_str(summary),
+        }
+    }
+}
+
+/// One chat-completions call: the request as a value in, the reply's body (JSON text) out.
+pub trait ChatTransport {
+    fn complete(&mut self, request: &ChatRequest) -> Result<String, TransportError>;
+}
+
+impl<T: ChatTransport + ?Sized> ChatTransport for &mut T {
+    fn complete(&mut self, request: &ChatRequest) -> Result<String, TransportError> {
+        (**self).complete(request)
+    }
+}
+
+/// What the oracle has spent: calls made (retries included) and tokens as the server reports them.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct CallStats {
+    pub calls: u64,
+    pub prompt_tokens: u64,
+    pub completion_tokens: u64,
+}
+
+/// The scene's candidate lists, which the fused question offers up front: classes with their
+/// dictionary entries and descriptions, and action schemas. They come from the object database
+/// and the domain, which recovery never changes.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct SceneCandidates {
+    pub classes: Vec<Candidate>,
+    pub actions: Vec<Candidate>,
+}
+
+impl SceneCandidates {
+    /// The lists as the pipeline offers them (with `use_dictionary` as in `ExplainOptions`).
+    pub fn from_scene(scene: &Scene, use_dictionary: bool) -> Self {
+        let classes = scene
+            .classes
+            .iter()
+            .map(|c| {
+                let mut candidate = Candidate::new(&c.class);
+                if use_dictionary && let Some(plain) = scene.dictionary.get(&c.class) {
+                    candidate = candidate.described(plain);
+                }
+                if let Some(d) = &c.description {
+                    candidate = candidate.described(d);
+                }
+                if c.ty != c.class {
+                    candidate = candidate.described(c.ty.replace(['_', '-'], " "));
+                }
+                candidate
+            })
+            .collect();
+        let actions = scene
+            .domain
+            .actions
+            .iter()
+            .map(|a| {
+                let mut candidate = Candidate::new(&a.name);
+                if use_dictionary && let Some(plain) = scene.dictionary.get(&a.name) {
+                    candidate = candidate.described(plain);
+                }
+                candidate
+            })
+            .collect();
+        SceneCandidates { classes, actions }
+    }
+}
+
+/// How many times one question is asked at most (the first try and one retry).
+const MAX_ATTEMPTS: u32 = 2;
+
+/// The language-model oracle (`"oracle": "llm"`).
+pub struct LlmOracle<T> {
+    transport: T,
+    config: LlmConfig,
+    strategy: Strategy,
+    scene: SceneCandidates,
+    /// The fused answer for the explanation in progress.
+    reading: Option<FusedReading>,
+    lexical: LexicalOracle,
+    stats: CallStats,
+}
+
+impl<T> fmt::Debug for LlmOracle<T> {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.debug_struct("LlmOracle")
+            .field("model", &self.config.model)
+            .field("strategy", &self.strategy)
+            .field("stats", &self.stats)
+            .finish_non_exhaustive()
+    }
+}
+
+impl<T: ChatTransport> LlmOracle<T> {
+    /// The paper's workflow: one call per question.
+    pub fn stepwise(transport: T, config: LlmConfig) -> Self {
+        LlmOracle::new(transport, config, Strategy::Stepwise, SceneCandidates::default())
+    }
+
+    /// One call per explanation over the scene's lists.
+    pub fn fused(transport: T, config: LlmConfig, scene: SceneCandidates) -> Self {
+        LlmOracle::new(transport, config, Strategy::Fused, scene)
+    }
+
+    pub fn new(transport: T, config: LlmConfig, strategy: Strategy, scene: SceneCandidates) -> Self {
+        LlmOracle {
+            transport,
+            config,
+            strategy,
+            scene,
+            reading: None,
+            lexical: LexicalOracle::new(),
+            stats: CallStats::default(),
+        }
+    }
+
+    pub fn strategy(&self) -> Strategy {
+        self.strategy
+    }
+
+    pub fn stats(&self) -> CallStats {
+        self.stats
+    }
+
+    pub fn transport(&self) -> &T {
+        &self.transport
+    }
+
+    /// Asks `request`, parses the answer as `A` and validates it with `check`; retries once when
+    /// that may help (timeouts, dropped connections, 5xx, answers that did not validate), never
+    /// for a client error or a refusal.
+    fn ask<A, R>(
+        &mut self,
+        request: &crate::llm::ChatRequest,
+        check: impl Fn(&A) -> Result<R, Rejection>,
+    ) -> Result<R, OracleError>
+    where
+        A: for<'de> serde::Deserialize<'de>,
+    {
+        let mut last = OracleError::Unavailable("no call was made".into());
+        for attempt in 1..=MAX_ATTEMPTS {
+            let (error, worth_retrying) = match self.attempt(request, &check) {
+                Ok(value) => return Ok(value),
+                Err(Failure::Transport(e)) => {
+                    let retry = e.worth_retrying();
+                    (OracleError::Unavailable(e.to_string()), retry)
+                }
+                Err(Failure::Answer(r)) => (OracleError::InvalidAnswer(r.reason), r.worth_retrying),
+            };
+            last = with_attempts(error, attempt);
+            if !worth_retrying {
+                break;
+            }
+        }
+        Err(last)
+    }
+
+    fn attempt<A, R>(
+        &mut self,
+        request: &ChatRequest,
+        check: &impl Fn(&A) -> Result<R, Rejection>,
+    ) -> Result<R, Failure>
+    where
+        A: for<'de> serde::Deserialize<'de>,
+    {
+        self.stats.calls += 1;
+        let body = self.transport.complete(request).map_err(Failure::Transport)?;
+        let reply: ChatResponse = serde_json::from_str(&body)
+            .map_err(|_| Failure::Answer(Rejection::retry("the server's reply was not a chat completion")))?;
+        if let Some(usage) = reply.usage {
+            self.stats.prompt_tokens += usage.prompt_tokens;
+            self.stats.completion_tokens += usage.completion_tokens;
+        }
+        let Some(first) = reply.choices.into_iter().next() else {
+            return Err(Failure::Answer(Rejection::retry("the server's reply had no answer")));
+        };
+        if first.message.refusal.as_deref().is_some_and(|r| !r.trim().is_empty()) {
+            return Err(Failure::Answer(Rejection::fatal("the model refused to answer")));
+        }
+        if first.finish_reason.as_deref() == Some("length") {
+            return Err(Failure::Answer(Rejection::fatal("the answer was cut off at its token limit")));
+        }
+        let content = first.message.content.unwrap_or_default();
+        let answer: A = parse_content(&content).map_err(Failure::Answer)?;
+        check(&answer).map_err(Failure::Answer)
+    }
+
+    fn read_query_stepwise(&mut self, query: &str) -> Result<QueryParts, OracleError> {
+        let request = questions::query_question(&self.config, query);
+        self.ask(&request, |a: &QueryAnswer| Ok(answers::query_parts(a)))
+    }
+
+    fn read_query_fused(&mut self, query: &str) -> Result<QueryParts, OracleError> {
+        let scene = std::mem::take(&mut self.scene);
+        let result = self.ask_fused(query, &scene);
+        self.scene = scene;
+        let reading = result?;
+        let parts = reading.parts.clone();
+        self.reading = Some(reading);
+        Ok(parts)
+    }
+
+    fn ask_fused(&mut self, query: &str, scene: &SceneCandidates) -> Result<FusedReading, OracleError> {
+        let class_list = narrow::shortlist(query, MatchKind::ObjectClass, &scene.classes, &mut self.lexical);
+        let action_list = narrow::shortlist(query, MatchKind::Action, &scene.actions, &mut self.lexical);
+        let shown_classes: Vec<Candidate> = class_list.iter().map(|&i| scene.classes[i].clone()).collect();
+        let shown_actions: Vec<Candidate> = action_list.iter().map(|&i| scene.actions[i].clone()).collect();
+        let class_symbols = narrow::accepted(&scene.classes, &class_list);
+        let action_symbols = narrow::accepted(&scene.actions, &action_list);
+        let offer = FusedOffer {
+            shown_classes: &shown_classes,
+            shown_actions: &shown_actions,
+            class_symbols: &class_symbols,
+            action_symbols: &action_symbols,
+        };
+        let request = questions::fused_question(&self.config, query, offer);
+        self.ask(&request, |a: &FusedAnswer| answers::fused_reading(a, &class_symbols, &action_symbols))
+    }
+
+    /// Recovery case 1, the VLM step: is the object `phrase` means in the camera image (JPEG
+    /// bytes), and where? `Ok(None)` when the model does not see it. The caller checks any
+    /// movement it derives from the answer in the twin before offering it.
+    pub fn locate(&mut self, phrase: &str, jpeg: &[u8]) -> Result<Option<ImageLocation>, OracleError> {
+        if !questions::is_jpeg(jpeg) {
+            return Err(OracleError::Unavailable("the camera frame is not a JPEG image".into()));
+        }
+        let phrase: String = phrase.chars().take(answers::MAX_PHRASE_CHARS).collect();
+        let request = questions::locate_question(&self.config, &phrase, jpeg);
+        self.ask(&request, |a: &LocateAnswer| answers::image_location(a))
+    }
+}
+
+/// One attempt's failure.
+enum Failure {
+    Transport(TransportError),
+    Answer(Rejection),
+}
+
+fn with_attempts(error: OracleError, attempts: u32) -> OracleError {
+    if attempts < 2 {
+        return error;
+    }
+    match error {
+        OracleError::Unavailable(r) => OracleError::Unavailable(format!("{r} ({attempts} attempts)")),
+        OracleError::InvalidAnswer(r) => OracleError::InvalidAnswer(format!("{r} ({attempts} attempts)")),
+    }
+}
+
+impl<T: ChatTransport> Oracle for LlmOracle<T> {
+    fn name(&self) -> &str {
+        "llm"
+    }
+
+    fn read_query(&mut self, query: &str) -> Result<QueryParts, OracleError> {
+        // A new explanation: what was read for the last one no longer applies.
+        self.reading = None;
+        match self.strategy {
+            Strategy::Fused if !self.scene.classes.is_empty() => self.read_query_fused(query),
+            _ => self.read_query_stepwise(query),
+        }
+    }
+
+    fn choose(&mut self, kind: MatchKind, phrase: &str, candidates: &[Candidate]) -> Result<Choice, OracleError> {
+        if candidates.is_empty() {
+            return Ok(Choice::NoMatch);
+        }
+        if let Some(choice) = self.reading.as_ref().and_then(|r| r.answer(kind, phrase, candidates)) {
+            return Ok(choice);
+        }
+        let request = questions::match_question(&self.config, kind, phrase, candidates);
+        self.ask(&request, |a: &MatchAnswer| answers::match_choice(a, candidates))
+    }
+
+    fn read_rebuttal(&mut self, rebuttal: &str) -> Result<RebuttalParts, OracleError> {
+        let request = questions::rebuttal_question(&self.config, rebuttal);
+        self.ask(&request, |a: &RebuttalAnswer| Ok(answers::rebuttal_parts(a)))
+    }
+}

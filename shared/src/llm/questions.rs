@@ -1,0 +1,130 @@
+//! The questions the oracle asks, as request values: one [`ChatRequest`] per step, from the
+//! templates, with the answer's schema and the live candidate symbols as its `enum`s.
+
+use base64::Engine;
+use serde_json::Value;
+
+use super::answers::{FusedAnswer, LocateAnswer, MatchAnswer, QueryAnswer, RebuttalAnswer, restrict, schema_for};
+use super::prompts::{SYSTEM, Template, candidate_list, quote};
+use super::protocol::{ChatRequest, Content, ContentPart, ImageUrl, Message, ResponseFormat};
+use crate::oracle::{Candidate, MatchKind};
+
+/// The model the paper uses, as vLLM and the model card name it.
+pub const DEFAULT_MODEL: &str = "mistralai/Mistral-Small-3.2-24B-Instruct-2506";
+/// The sampling temperature of every question (the model card recommends a low one).
+pub const TEMPERATURE: f64 = 0.15;
+
+/// Which model to ask, and how.
+#[derive(Debug, Clone, PartialEq)]
+pub struct LlmConfig {
+    pub model: String,
+    pub temperature: f64,
+}
+
+impl Default for LlmConfig {
+    fn default() -> Self {
+        LlmConfig { model: DEFAULT_MODEL.into(), temperature: TEMPERATURE }
+    }
+}
+
+impl LlmConfig {
+    pub fn with_model(model: impl Into<String>) -> Self {
+        LlmConfig { model: model.into(), ..LlmConfig::default() }
+    }
+}
+
+/// The schema name of each matching question.
+pub fn match_question_name(kind: MatchKind) -> &'static str {
+    match kind {
+        MatchKind::ObjectClass => "object_class_match",
+        MatchKind::Action => "action_match",
+        MatchKind::Instance => "instance_match",
+        MatchKind::State => "state_match",
+    }
+}
+
+fn request(config: &LlmConfig, name: &str, schema: Value, user: Content, max_tokens: u32) -> ChatRequest {
+    ChatRequest {
+        model: config.model.clone(),
+        messages: vec![Message::system(SYSTEM.trim_end()), Message { role: "user".into(), content: user }],
+        temperature: config.temperature,
+        max_tokens,
+        response_format: ResponseFormat::json_schema(name, schema),
+    }
+}
+
+/// Restricts the strings at `pointer` to `symbols`; with no symbols, the list there must be empty
+/// (an empty `enum` is a schema some servers reject).
+fn restrict_list(schema: &mut Value, list: &str, symbols: &[&str]) {
+    if symbols.is_empty() {
+        if let Some(place) = schema.pointer_mut(list).and_then(Value::as_object_mut) {
+            place.insert("maxItems".into(), 0.into());
+        }
+    } else {
+        restrict(schema, &format!("{list}/items"), symbols);
+    }
+}
+
+/// Reading a query (stepwise).
+pub fn query_question(config: &LlmConfig, query: &str) -> ChatRequest {
+    let prompt = Template::Query.render(&[("query", &quote(query))]);
+    request(config, "query_reading", schema_for::<QueryAnswer>(), Content::Text(prompt), 400)
+}
+
+/// Which of `candidates` `phrase` means (stepwise; every kind).
+pub fn match_question(config: &LlmConfig, kind: MatchKind, phrase: &str, candidates: &[Candidate]) -> ChatRequest {
+    let template = match kind {
+        MatchKind::ObjectClass => Template::ObjectClass,
+        MatchKind::Action => Template::Action,
+        MatchKind::Instance => Template::Instance,
+        MatchKind::State => Template::State,
+    };
+    let prompt = template.render(&[("phrase", &quote(phrase)), ("candidates", &candidate_list(candidates))]);
+    let mut schema = schema_for::<MatchAnswer>();
+    let symbols: Vec<&str> = candidates.iter().map(|c| c.symbol.as_str()).collect();
+    restrict_list(&mut schema, "/properties/matches", &symbols);
+    request(config, match_question_name(kind), schema, Content::Text(prompt), 300)
+}
+
+/// Reading a rebuttal.
+pub fn rebuttal_question(config: &LlmConfig, rebuttal: &str) -> ChatRequest {
+    let prompt = Template::Rebuttal.render(&[("rebuttal", &quote(rebuttal))]);
+    request(config, "rebuttal_reading", schema_for::<RebuttalAnswer>(), Content::Text(prompt), 600)
+}
+
+/// What the fused question offers: the candidates shown in the prompt, and the symbols the
+/// schema accepts (the shown ones, or all when the full list is short).
+#[derive(Debug, Clone, Copy)]
+pub struct FusedOffer<'a> {
+    pub shown_classes: &'a [Candidate],
+    pub shown_actions: &'a [Candidate],
+    pub class_symbols: &'a [&'a str],
+    pub action_symbols: &'a [&'a str],
+}
+
+/// The fused question: the query reading and the class and skill choices in one answer.
+pub fn fused_question(config: &LlmConfig, query: &str, offer: FusedOffer<'_>) -> ChatRequest {
+    let prompt = Template::Fused.render(&[
+        ("classes", &candidate_list(offer.shown_classes)),
+        ("actions", &candidate_list(offer.shown_actions)),
+        ("query", &quote(query)),
+    ]);
+    let mut schema = schema_for::<FusedAnswer>();
+    restrict_list(&mut schema, "/properties/skills", offer.action_symbols);
+    restrict_list(&mut schema, "/properties/objects/items/properties/classes", offer.class_symbols);
+    request(config, "explanation_reading", schema, Content::Text(prompt), 600)
+}
+
+/// The VLM question: is the object `phrase` means in the JPEG image, and where?
+pub fn locate_question(config: &LlmConfig, phrase: &str, jpeg: &[u8]) -> ChatRequest {
+    let prompt = Template::Locate.render(&[("phrase", &quote(phrase))]);
+    let url = format!("data:image/jpeg;base64,{}", base64::engine::general_purpose::STANDARD.encode(jpeg));
+    let content =
+        Content::Parts(vec![ContentPart::Text { text: prompt }, ContentPart::ImageUrl { image_url: ImageUrl { url } }]);
+    request(config, "image_location", schema_for::<LocateAnswer>(), content, 300)
+}
+
+/// Whether the bytes look like a JPEG file (its start-of-image marker).
+pub fn is_jpeg(bytes: &[u8]) -> bool {
+    bytes.starts_with(&[0xFF, 0xD8, 0xFF])
+}
