@@ -1,9 +1,9 @@
 //! Command-line parsing and the subcommands.
 
 use crate::files::{read_scene, read_text};
-use crate::oracles::{OracleKind, choose_oracle};
 use anyhow::{Context, Result, anyhow};
 use clap::{Args, Parser, Subcommand, ValueEnum};
+use reconcile_backend::oracles::{OracleFor, OracleKind, StrategyKind, choose_oracle};
 use reconcile_core::explain::{ExplainOptions, explain};
 use reconcile_core::graph::Grounder;
 use reconcile_core::pddl::{parse_domain, parse_problem};
@@ -53,6 +53,9 @@ struct ExplainArgs {
     /// The semantic matcher: `llm` when RECONCILE_LLM_URL is set, else `lexical`.
     #[arg(long, value_enum)]
     oracle: Option<OracleKind>,
+    /// How the language model is asked: one call per search step, or one fused question.
+    #[arg(long, value_enum, default_value_t = StrategyKind::Fused)]
+    strategy: StrategyKind,
     /// Do not use the scene's dictionary of uncommon symbols (experiment B2's ablation).
     #[arg(long)]
     no_dictionary: bool,
@@ -110,7 +113,8 @@ fn print_json<T: serde::Serialize>(value: &T) -> Result<()> {
 
 fn run_explain(args: ExplainArgs) -> Result<()> {
     let scene = read_scene(&args.scene)?;
-    let mut oracle = choose_oracle(args.oracle);
+    let target = OracleFor { scene: &scene, strategy: args.strategy, use_dictionary: !args.no_dictionary };
+    let mut oracle = choose_oracle(args.oracle, target)?;
     let options = ExplainOptions { use_dictionary: !args.no_dictionary, ..ExplainOptions::default() };
     let explanation = explain(&scene, &args.query, oracle.as_mut(), options).map_err(|e| anyhow!("{e}"))?;
     match args.common.format {

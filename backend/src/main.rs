@@ -5,7 +5,6 @@
 
 mod cli;
 mod files;
-mod oracles;
 
 use std::process::ExitCode;
 

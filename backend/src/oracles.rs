@@ -3,7 +3,11 @@
 
 use clap::ValueEnum;
 use reconcile_core::lexical::LexicalOracle;
+use reconcile_core::llm::{LlmConfig, LlmOracle, SceneCandidates, Strategy};
 use reconcile_core::oracle::{Candidate, Choice, MatchKind, Oracle, OracleError, QueryParts, RebuttalParts};
+use reconcile_core::scene::Scene;
+
+use crate::llm::{HttpTransport, LlmSettings, SettingsError};
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
 pub enum OracleKind {
@@ -13,33 +17,68 @@ pub enum OracleKind {
     Llm,
 }
 
-/// The oracle to use, from `--oracle` and the environment (CONTRACT section 4).
-pub fn choose_oracle(requested: Option<OracleKind>) -> Box<dyn Oracle> {
-    let configured = std::env::var("RECONCILE_LLM_URL").ok().filter(|u| !u.trim().is_empty());
-    let kind = requested.unwrap_or(if configured.is_some() { OracleKind::Llm } else { OracleKind::Lexical });
-    match kind {
-        OracleKind::Lexical => Box::new(LexicalOracle::new()),
-        OracleKind::Llm => Box::new(MissingLlm { url: configured }),
+/// `--strategy`: how the language model is asked.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, ValueEnum)]
+pub enum StrategyKind {
+    /// The paper's workflow: one call per search step.
+    Stepwise,
+    /// Candidates narrowed first, then one structured question per explanation.
+    #[default]
+    Fused,
+}
+
+impl From<StrategyKind> for Strategy {
+    fn from(kind: StrategyKind) -> Strategy {
+        match kind {
+            StrategyKind::Stepwise => Strategy::Stepwise,
+            StrategyKind::Fused => Strategy::Fused,
+        }
     }
 }
 
-/// Stands in for the language-model oracle in this version: every call fails, so the pipeline
-/// answers from the embedded oracle and reports `degraded: true` with the reason.
+/// What the oracle is built for: the scene whose lists the fused question offers.
+#[derive(Debug, Clone, Copy)]
+pub struct OracleFor<'a> {
+    pub scene: &'a Scene,
+    pub strategy: StrategyKind,
+    pub use_dictionary: bool,
+}
+
+/// The oracle to use, from `--oracle` and the environment (CONTRACT section 4). A configuration
+/// that cannot work (a bad `RECONCILE_LLM_TIMEOUT_S`, ...) is an error for the caller to report.
+pub fn choose_oracle(
+    requested: Option<OracleKind>,
+    target: OracleFor<'_>,
+) -> Result<Box<dyn Oracle + Send>, SettingsError> {
+    let settings = LlmSettings::from_env()?;
+    let kind = requested.unwrap_or(if settings.is_some() { OracleKind::Llm } else { OracleKind::Lexical });
+    Ok(match (kind, settings) {
+        (OracleKind::Lexical, _) => Box::new(LexicalOracle::new()),
+        (OracleKind::Llm, None) => Box::new(Unconfigured),
+        (OracleKind::Llm, Some(settings)) => Box::new(llm_oracle(&settings, target)?),
+    })
+}
+
+/// The language-model oracle over HTTP.
+pub fn llm_oracle(settings: &LlmSettings, target: OracleFor<'_>) -> Result<LlmOracle<HttpTransport>, SettingsError> {
+    let transport = HttpTransport::new(settings)?;
+    let config = LlmConfig::with_model(&settings.model);
+    let candidates = SceneCandidates::from_scene(target.scene, target.use_dictionary);
+    Ok(LlmOracle::new(transport, config, target.strategy.into(), candidates))
+}
+
+/// `--oracle llm` without `RECONCILE_LLM_URL`: every call fails, so the pipeline answers from the
+/// embedded oracle and reports `degraded: true` with the reason.
 #[derive(Debug)]
-struct MissingLlm {
-    url: Option<String>,
-}
+struct Unconfigured;
 
-impl MissingLlm {
+impl Unconfigured {
     fn reason(&self) -> OracleError {
-        OracleError::Unavailable(match &self.url {
-            Some(url) => format!("this build has no language-model client yet (RECONCILE_LLM_URL={url})"),
-            None => "RECONCILE_LLM_URL is not set".into(),
-        })
+        OracleError::Unavailable("RECONCILE_LLM_URL is not set".into())
     }
 }
 
-impl Oracle for MissingLlm {
+impl Oracle for Unconfigured {
     fn name(&self) -> &str {
         "llm"
     }
