@@ -6,7 +6,6 @@
 
 mod cli;
 mod files;
-mod oracles;
 mod server;
 
 use std::process::ExitCode;

@@ -3,9 +3,9 @@
 use super::auth::Tokens;
 use super::robot::rosbridge::RosbridgeConfig;
 use super::{RobotChoice, ServeOptions, serve};
-use crate::oracles::OracleKind;
 use anyhow::{Result, bail};
 use clap::{Args, ValueEnum};
+use reconcile_backend::oracles::{OracleKind, StrategyKind};
 use std::path::PathBuf;
 use std::time::Duration;
 
@@ -40,6 +40,9 @@ pub struct ServeArgs {
     /// The semantic matcher: `llm` when RECONCILE_LLM_URL is set, else `lexical`.
     #[arg(long, value_enum)]
     oracle: Option<OracleKind>,
+    /// How the language model is asked: `fused` (one question per explanation) or `stepwise`.
+    #[arg(long, value_enum, default_value_t = StrategyKind::Fused)]
+    strategy: StrategyKind,
     /// The robot link.
     #[arg(long, value_enum, default_value_t = RobotKind::Twin)]
     robot: RobotKind,
@@ -88,6 +91,7 @@ pub fn run(args: ServeArgs) -> Result<()> {
         web_dir: args.web_dir,
         robot,
         oracle: args.oracle,
+        strategy: args.strategy,
         workers: args.workers.unwrap_or((2 * cores).max(4)),
     })
 }

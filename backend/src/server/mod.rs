@@ -22,13 +22,13 @@ pub mod workers;
 mod tests;
 
 use crate::files::{read_scene, read_text};
-use crate::oracles::OracleKind;
 use anyhow::{Context, Result, anyhow, bail};
 use auth::Tokens;
 use axum::Router;
 use axum::extract::DefaultBodyLimit;
 use axum::routing::{get, post};
 use live::LiveModel;
+use reconcile_backend::oracles::{OracleFor, OracleKind, StrategyKind, choose_oracle};
 use reconcile_core::scene::Scene;
 use reconcile_core::wire::ServerEvent;
 use robot::rosbridge::{RosbridgeConfig, RosbridgeLink};
@@ -62,6 +62,7 @@ pub struct ServeOptions {
     pub web_dir: PathBuf,
     pub robot: RobotChoice,
     pub oracle: Option<OracleKind>,
+    pub strategy: StrategyKind,
     /// Pipeline threads (each with its own oracle).
     pub workers: usize,
 }
@@ -138,7 +139,14 @@ pub fn prepare(options: &ServeOptions) -> Result<AppState> {
     if replayed > 0 {
         tracing::info!(replayed, version = live.snapshot().version, "changes replayed from the database");
     }
-    let workers = Workers::start(options.workers, 1024, options.oracle).context("cannot start the pipeline threads")?;
+    // A language-model configuration that cannot work is refused now, not at the first query.
+    choose_oracle(
+        options.oracle,
+        OracleFor { scene: &live.snapshot().scene, strategy: options.strategy, use_dictionary: true },
+    )
+    .context("the oracle's configuration")?;
+    let workers = Workers::start(options.workers, 1024, options.oracle, options.strategy)
+        .context("cannot start the pipeline threads")?;
     let (updates, queue) = mpsc::unbounded_channel();
     let robot: Arc<dyn RobotLink> = match &options.robot {
         RobotChoice::Twin => Arc::new(TwinLink::new(live.snapshot().scene.twin.as_ref(), updates)),

@@ -34,7 +34,8 @@ fn options(db: &Path, scene: &str, tokens: Tokens) -> ServeOptions {
         tokens,
         web_dir: db.with_file_name("no-web-app"),
         robot: RobotChoice::Twin,
-        oracle: Some(crate::oracles::OracleKind::Lexical),
+        oracle: Some(reconcile_backend::oracles::OracleKind::Lexical),
+        strategy: reconcile_backend::oracles::StrategyKind::Fused,
         workers: 2,
     }
 }

@@ -3,8 +3,10 @@
 //! it is built on the thread that uses it and never moves). Async handlers queue a job and await
 //! its answer; the runtime's threads never block on the pipeline.
 
-use crate::oracles::{OracleKind, choose_oracle};
+use reconcile_backend::oracles::{OracleFor, OracleKind, StrategyKind, choose_oracle};
 use reconcile_core::explain::{ExplainOptions, QueryError, explain};
+use reconcile_core::lexical::LexicalOracle;
+use reconcile_core::oracle::Oracle;
 use reconcile_core::recover::{RecoverOptions, Recovered, recover};
 use reconcile_core::scene::Scene;
 use reconcile_core::wire::Explanation;
@@ -56,13 +58,31 @@ impl std::fmt::Debug for Job {
 
 impl Workers {
     /// Starts `count` threads, each with its own oracle of `kind`; at most `queue` jobs wait.
-    pub fn start(count: usize, queue: usize, kind: Option<OracleKind>) -> std::io::Result<Workers> {
+    /// A thread builds its oracle for the scene of its job and builds it again when the live model
+    /// has changed (a language model's fused strategy is told the scene's candidates).
+    pub fn start(
+        count: usize,
+        queue: usize,
+        kind: Option<OracleKind>,
+        strategy: StrategyKind,
+    ) -> std::io::Result<Workers> {
         let (jobs, receiver) = mpsc::sync_channel::<Job>(queue);
         let receiver = Arc::new(Mutex::new(receiver));
         for n in 0..count.max(1) {
             let receiver = Arc::clone(&receiver);
             std::thread::Builder::new().name(format!("reconcile-worker-{n}")).spawn(move || {
-                let mut oracle = choose_oracle(kind);
+                let mut current: Option<(Arc<Scene>, Box<dyn Oracle + Send>)> = None;
+                let oracle_for = |current: &mut Option<(Arc<Scene>, Box<dyn Oracle + Send>)>, scene: &Arc<Scene>| {
+                    if let Some((built_for, oracle)) = current.take() {
+                        if Arc::ptr_eq(&built_for, scene) {
+                            return oracle;
+                        }
+                    }
+                    // The configuration was checked when the server started; should building
+                    // fail now, the embedded oracle answers.
+                    choose_oracle(kind, OracleFor { scene, strategy, use_dictionary: true })
+                        .unwrap_or_else(|_| Box::new(LexicalOracle::new()))
+                };
                 loop {
                     // The lock is held only while taking the next job.
                     let job = match receiver.lock() {
@@ -71,11 +91,15 @@ impl Workers {
                     };
                     match job {
                         Ok(Job::Explain { scene, query, reply }) => {
+                            let mut oracle = oracle_for(&mut current, &scene);
                             let _ = reply.send(explain(&scene, &query, oracle.as_mut(), ExplainOptions::default()));
+                            current = Some((scene, oracle));
                         }
                         Ok(Job::Recover { scene, query, rebuttal, reply }) => {
+                            let mut oracle = oracle_for(&mut current, &scene);
                             let options = RecoverOptions::default();
                             let _ = reply.send(recover(&scene, &query, &rebuttal, oracle.as_mut(), &options));
+                            current = Some((scene, oracle));
                         }
                         Err(_) => return,
                     }
