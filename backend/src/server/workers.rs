@@ -73,10 +73,10 @@ impl Workers {
             std::thread::Builder::new().name(format!("reconcile-worker-{n}")).spawn(move || {
                 let mut current: Option<(Arc<Scene>, Box<dyn Oracle + Send>)> = None;
                 let oracle_for = |current: &mut Option<(Arc<Scene>, Box<dyn Oracle + Send>)>, scene: &Arc<Scene>| {
-                    if let Some((built_for, oracle)) = current.take() {
-                        if Arc::ptr_eq(&built_for, scene) {
-                            return oracle;
-                        }
+                    if let Some((built_for, oracle)) = current.take()
+                        && Arc::ptr_eq(&built_for, scene)
+                    {
+                        return oracle;
                     }
                     // The configuration was checked when the server started; should building
                     // fail now, the embedded oracle answers.
