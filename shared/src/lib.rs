@@ -5,6 +5,7 @@
 //! `wasm32-unknown-unknown` and native alike. Where the outside world is needed (a file, a
 //! language model), the caller passes it in: text, a closure, or an [`oracle::Oracle`].
 
+pub mod eval;
 pub mod explain;
 pub mod graph;
 pub mod lexical;
