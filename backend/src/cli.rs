@@ -28,6 +28,8 @@ enum Command {
     Actions(ActionsArgs),
     /// Explain a query, then recover from the person's rebuttal.
     Recover(RecoverArgs),
+    /// Run a folder of episodes and report accuracy per unit (the paper's experiments B1, B2).
+    Eval(crate::eval::EvalArgs),
 }
 
 #[derive(Debug, Args)]
@@ -119,6 +121,7 @@ pub fn main() -> ExitCode {
         Command::Explain(args) => run_explain(args),
         Command::Actions(args) => run_actions(args),
         Command::Recover(args) => run_recover(args),
+        Command::Eval(args) => crate::eval::run(args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

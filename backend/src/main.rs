@@ -4,6 +4,7 @@
 //! prints. Exit code 0 on an answer, 2 on bad input with the reason on stderr.
 
 mod cli;
+mod eval;
 mod files;
 mod oracles;
 
