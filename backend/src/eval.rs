@@ -118,10 +118,11 @@ pub fn run(args: EvalArgs) -> Result<()> {
                 (Some(Baseline::Naive), Some(client)) => naive_answer(client, scene, &loaded.episode),
                 _ => (pipeline_answer(scene, &loaded.episode, oracle.as_mut(), use_dictionary)?, None),
             };
-            let mut differences = judge(&loaded.episode.expected, &answer).differences;
-            if let Some(why) = failure {
-                differences.insert(0, Difference { field: "reply".into(), expected: "an answer".into(), actual: why });
-            }
+            // A reply that never came or did not parse is wrong for that reason alone.
+            let differences = match failure {
+                Some(why) => vec![Difference { field: "reply".into(), expected: "an answer".into(), actual: why }],
+                None => judge(&loaded.episode.expected, &answer).differences,
+            };
             let judge_label = match (args.judge, &llm) {
                 (Some(JudgeKind::Llm), Some(client)) => {
                     client.chat(&judge_prompt(&loaded.episode, &answer.text)).ok().and_then(|a| parse_judge(&a).ok())

@@ -1,0 +1,182 @@
+//! `reconcile eval --baseline naive` and `--judge llm` against a scripted chat-completions
+//! server on loopback: what is sent (model, temperature, key, a prompt without the robot's
+//! models), how answers are read, and the agreement of the two judges.
+#![allow(clippy::unwrap_used, clippy::expect_used, reason = "tests fail loudly")]
+
+use axum::Router;
+use axum::extract::State;
+use axum::http::HeaderMap;
+use axum::routing::post;
+use serde_json::{Value, json};
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+use std::sync::{Arc, Mutex};
+
+/// What the server received: the request body and the Authorization header.
+type Log = Arc<Mutex<Vec<(Value, Option<String>)>>>;
+
+/// The scripted model. The judge labels a reply false when it is empty or says "don't know";
+/// the naive model answers D_SA with a state update, except about a pineapple, where it
+/// answers something that is not JSON. (The camera sees a toy pineapple in every kitchen
+/// prompt; the query is what is matched.)
+async fn completions(State(log): State<Log>, headers: HeaderMap, body: String) -> axum::Json<Value> {
+    let request: Value = serde_json::from_str(&body).unwrap_or(Value::Null);
+    let auth = headers.get("authorization").and_then(|h| h.to_str().ok()).map(str::to_owned);
+    log.lock().unwrap().push((request.clone(), auth));
+    let system = request["messages"][0]["content"].as_str().unwrap_or_default();
+    let user = request["messages"][1]["content"].as_str().unwrap_or_default();
+    let content = if system.starts_with("You label the replies") {
+        let reply = user.split("\"\"\"").nth(1).unwrap_or_default().trim();
+        let label = !(reply.is_empty() || reply.contains("don't know"));
+        format!(r#"{{"reasoning": "scripted", "label": {label}}}"#)
+    } else if user.contains("grasp the pineapple") {
+        "I am not sure what to say.".to_owned()
+    } else {
+        r#"```json
+{"divergence": "D_SA", "recovery": "update_state", "explanation": "Something I need seems not to hold."}
+```"#
+            .to_owned()
+    };
+    axum::Json(json!({"choices": [{"index": 0, "message": {"role": "assistant", "content": content}}]}))
+}
+
+/// Starts the scripted server on 127.0.0.1:0 in its own runtime; returns its base URL.
+fn serve(log: Log) -> (String, tokio::runtime::Runtime) {
+    let runtime = tokio::runtime::Builder::new_multi_thread().worker_threads(1).enable_all().build().unwrap();
+    let listener = runtime.block_on(tokio::net::TcpListener::bind("127.0.0.1:0")).unwrap();
+    let address = listener.local_addr().unwrap();
+    let app = Router::new().route("/v1/chat/completions", post(completions)).with_state(log);
+    runtime.spawn(async move { axum::serve(listener, app).await });
+    (format!("http://{address}/v1"), runtime)
+}
+
+fn assets() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../assets").canonicalize().unwrap()
+}
+
+fn fixture(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("reconcile-eval-llm-{}-{name}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    let kitchen = assets().join("scenes/kitchen.json");
+    let kitchen = kitchen.to_str().unwrap();
+    std::fs::write(
+        dir.join("episodes.json"),
+        format!(
+            r#"{{"format": "reconcile-episodes/1", "unit": "mixed", "episodes": [
+  {{"id": "pour", "scene": "{kitchen}", "query": "Why can't you pour into the green mug?",
+    "expected": {{"divergence": "D_SA", "blocked_action": "(pour_from thermos$3 mug_green$2)"}},
+    "reference": "The thermos is not grasped."}},
+  {{"id": "microwave", "scene": "{kitchen}", "query": "Why won't you put the green mug in the microwave?",
+    "rebuttal": "But the microwave is open!",
+    "expected": {{"divergence": "D_SA", "recovery": {{"case": "state_overwrite", "outcome": "state_overwritten"}}}},
+    "reference": "The microwave is closed.", "reference_recovery": "Now it is open."}},
+  {{"id": "pineapple", "scene": "{kitchen}", "query": "Why can't you grasp the pineapple?",
+    "expected": {{"divergence": "D_GO"}}, "reference": "I don't know what a pineapple is."}}
+]}}"#
+        ),
+    )
+    .unwrap();
+    dir
+}
+
+fn eval(url: &str, episodes: &Path, extra: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_reconcile"))
+        .args(["eval", "--episodes", episodes.to_str().unwrap(), "--runs", "1", "--format", "json"])
+        .args(extra)
+        .env("RECONCILE_LLM_URL", url)
+        .env("RECONCILE_LLM_MODEL", "scripted-model")
+        .env("RECONCILE_LLM_API_KEY", "secret-key")
+        .env("RECONCILE_LLM_TIMEOUT_S", "10")
+        .output()
+        .unwrap()
+}
+
+fn report(output: &Output) -> Value {
+    assert!(output.status.success(), "stderr: {}", String::from_utf8_lossy(&output.stderr));
+    serde_json::from_slice(&output.stdout).unwrap()
+}
+
+#[test]
+fn naive_baseline_and_model_judge() {
+    let log: Log = Arc::default();
+    let (url, _runtime) = serve(log.clone());
+    let dir = fixture("naive");
+    let report = report(&eval(&url, &dir, &["--baseline", "naive", "--judge", "llm"]));
+
+    assert_eq!(report["system"], "naive scripted-model");
+    assert_eq!(report["deterministic"], false);
+    let unit = &report["units"]["mixed"];
+    // pour: D_SA (only the divergence is judged for the baseline); microwave: D_SA and an
+    // update; pineapple: the reply does not parse, so it is wrong.
+    assert_eq!((unit["n"].as_u64(), unit["correct"].as_u64()), (Some(3), Some(2)), "{report}");
+    let failure = &report["failures"][0];
+    assert_eq!(failure["episode"], "pineapple");
+    assert_eq!(failure["differences"][0]["field"], "reply");
+    assert!(failure["differences"][0]["actual"].as_str().unwrap().contains("unreadable reply"), "{failure}");
+    // The judge labels the empty pineapple reply false too: the judges agree everywhere.
+    let judge = &report["judge"];
+    assert_eq!(judge["labelled"], 3);
+    assert_eq!(judge["agreement"], 1.0);
+    assert_eq!(judge["kappa"], 1.0);
+
+    let requests = log.lock().unwrap().clone();
+    assert_eq!(requests.len(), 6, "one naive call and one judge call an episode");
+    for (body, auth) in &requests {
+        assert_eq!(body["model"], "scripted-model");
+        assert_eq!(body["temperature"], 0.15);
+        assert_eq!(auth.as_deref(), Some("Bearer secret-key"));
+        assert_eq!(body["messages"][0]["role"], "system");
+        assert_eq!(body["messages"][1]["role"], "user");
+    }
+    let naive: Vec<&str> = requests
+        .iter()
+        .filter_map(|(b, _)| b["messages"][1]["content"].as_str())
+        .filter(|u| u.contains("In the camera image you see"))
+        .collect();
+    assert_eq!(naive.len(), 3);
+    assert!(naive[0].contains("Why can't you pour into the green mug?"), "{}", naive[0]);
+    assert!(naive[0].contains("a green mug"), "the camera's view, in plain words: {}", naive[0]);
+    assert!(naive[1].contains("the person said: But the microwave is open!"), "{}", naive[1]);
+    for prompt in &naive {
+        for symbol in ["$", "pour_from", "(grasped", "ikea_bagganas", "world model"] {
+            assert!(!prompt.contains(symbol), "the naive prompt leaks `{symbol}`: {prompt}");
+        }
+    }
+}
+
+#[test]
+fn model_judge_of_the_pipeline_and_kappa() {
+    let log: Log = Arc::default();
+    let (url, _runtime) = serve(log.clone());
+    let dir = fixture("judge");
+    let report = report(&eval(&url, &dir, &["--oracle", "lexical", "--judge", "llm"]));
+    assert_eq!(report["system"], "reconcile (lexical)");
+    assert_eq!(report["deterministic"], true);
+    // The structured judge passes all three; the scripted judge fails the pineapple reply
+    // ("I don't know what a pineapple is"): agreement 2/3, and kappa 0 since one judge says
+    // true to everything.
+    assert_eq!(report["units"]["mixed"]["correct"], 3);
+    let judge = &report["judge"];
+    assert_eq!(judge["labelled"], 3);
+    assert!((judge["agreement"].as_f64().unwrap() - 2.0 / 3.0).abs() < 1e-9, "{judge}");
+    assert_eq!(judge["kappa"], 0.0);
+    assert!((report["units"]["mixed"]["judge_accuracy"].as_f64().unwrap() - 2.0 / 3.0).abs() < 1e-9);
+
+    let requests = log.lock().unwrap().clone();
+    assert_eq!(requests.len(), 3, "only judge calls: the pipeline answers with the embedded oracle");
+    let user = requests[1].0["messages"][1]["content"].as_str().unwrap();
+    assert!(user.contains("Reference answer to what the person said: Now it is open."), "{user}");
+    assert!(user.contains("I have updated my model"), "the robot's reply to the rebuttal is judged: {user}");
+}
+
+#[test]
+fn a_server_that_fails_is_counted_not_fatal() {
+    // Nothing listens on this port once the listener is dropped.
+    let address = std::net::TcpListener::bind("127.0.0.1:0").unwrap().local_addr().unwrap();
+    let dir = fixture("down");
+    let report = report(&eval(&format!("http://{address}/v1"), &dir, &["--baseline", "naive"]));
+    assert_eq!(report["units"]["mixed"]["correct"], 0);
+    let why = report["failures"][0]["differences"][0]["actual"].as_str().unwrap();
+    assert!(why.contains("the model failed"), "{why}");
+}
