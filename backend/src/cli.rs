@@ -30,6 +30,8 @@ enum Command {
     Recover(RecoverArgs),
     /// Serve the live robot model over HTTP and the web app (CONTRACT section 5).
     Serve(crate::server::cli::ServeArgs),
+    /// Run a folder of episodes and report accuracy per unit (the paper's experiments B1, B2).
+    Eval(crate::eval::EvalArgs),
 }
 
 #[derive(Debug, Args)]
@@ -128,6 +130,7 @@ pub fn main() -> ExitCode {
         Command::Actions(args) => run_actions(args),
         Command::Recover(args) => run_recover(args),
         Command::Serve(args) => crate::server::cli::run(args),
+        Command::Eval(args) => crate::eval::run(args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

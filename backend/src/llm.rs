@@ -127,6 +127,21 @@ impl ChatTransport for HttpTransport {
     fn complete(&mut self, request: &ChatRequest) -> Result<String, TransportError> {
         let body = serde_json::to_vec(request)
             .map_err(|_| TransportError::Config("the request could not be written as JSON".into()))?;
+        self.post(body)
+    }
+}
+
+impl HttpTransport {
+    /// Posts any chat-completions body (the evaluation's free-text prompts have no answer schema)
+    /// and returns the reply's body, with the same limits and error reporting as
+    /// [`ChatTransport::complete`].
+    pub fn post_json(&mut self, body: &serde_json::Value) -> Result<String, TransportError> {
+        let body = serde_json::to_vec(body)
+            .map_err(|_| TransportError::Config("the request could not be written as JSON".into()))?;
+        self.post(body)
+    }
+
+    fn post(&mut self, body: Vec<u8>) -> Result<String, TransportError> {
         let mut post =
             self.client.post(&self.endpoint).header(reqwest::header::CONTENT_TYPE, "application/json").body(body);
         if let Some(key) = &self.api_key {
