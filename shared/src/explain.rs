@@ -292,8 +292,17 @@ impl<'a> Pipeline<'a> {
             return Ok(self.ask_for_action(out, &objects));
         };
         let action_candidates = self.action_candidates();
+        // The prepositions of the objects belong to the verb too: "take ... out of" is take_out,
+        // "put ... in" is place_in, "put ... on" is place.
+        let mut with_roles = action_phrase.clone();
+        for role in objects.iter().filter_map(|o| o.phrase.role.as_deref()) {
+            if !with_roles.split_whitespace().any(|w| w == role) {
+                with_roles.push(' ');
+                with_roles.push_str(role);
+            }
+        }
         let schemas: Vec<usize> = self
-            .choose(MatchKind::Action, &action_phrase, &action_candidates)?
+            .choose(MatchKind::Action, &with_roles, &action_candidates)?
             .into_iter()
             .filter_map(|i| self.scene.grounder.schema(&action_candidates[i].symbol))
             .collect();

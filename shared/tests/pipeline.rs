@@ -48,7 +48,13 @@ impl Oracle for Scripted {
         if self.bogus_index {
             return Ok(Choice::One { index: candidates.len() + 7, confidence: 1.0 });
         }
-        let wanted = self.symbols.get(phrase).cloned().unwrap_or_default();
+        // An action phrase may carry the objects' prepositions ("put in"): the verb decides here.
+        let wanted = self
+            .symbols
+            .get(phrase)
+            .or_else(|| phrase.split_whitespace().next().and_then(|verb| self.symbols.get(verb)))
+            .cloned()
+            .unwrap_or_default();
         let found: Vec<usize> = candidates
             .iter()
             .enumerate()

@@ -347,7 +347,8 @@ pub fn kitchen_model(body: &Value) -> Reply {
             Some(e) => Reply::json(json!({"reasoning": e.class_reasoning, "matches": e.classes})),
             None => Reply::json(json!({"reasoning": "No class fits.", "matches": []})),
         },
-        "action_match" => match KITCHEN.iter().find(|e| e.action == text) {
+        // The pipeline adds the objects' prepositions to the verb ("pour into").
+        "action_match" => match KITCHEN.iter().find(|e| text.split_whitespace().next() == Some(e.action)) {
             Some(e) => Reply::json(json!({"reasoning": e.skill_reasoning, "matches": e.skills})),
             None => Reply::json(json!({"reasoning": "No skill fits.", "matches": []})),
         },

@@ -451,8 +451,10 @@ fn score_action(lex: &Lexicon, head: &Probe, preps: &[String], nouns: &[String],
     if score < ACTION_THRESHOLD {
         return 0.0;
     }
+    let same = same_preposition;
+    let preps: Vec<&str> = preps.iter().map(|p| same(p)).collect();
     for p in &v.preps {
-        if preps.contains(p) {
+        if preps.contains(&same(p)) {
             score += 0.05;
         } else if !preps.is_empty() {
             score -= 0.1;
@@ -471,6 +473,16 @@ fn score_action(lex: &Lexicon, head: &Probe, preps: &[String], nouns: &[String],
         }
     }
     score
+}
+
+/// "into" is "in" and "onto" is "on" for a skill's name (place_in, put_on).
+fn same_preposition(p: &str) -> &str {
+    match p {
+        "into" | "inside" | "inside_of" => "in",
+        "onto" | "on_top_of" => "on",
+        "out_of" | "off_of" => "out",
+        other => other,
+    }
 }
 
 /// Candidate analyses remembered across calls: a robot offers the same classes and skills to

@@ -346,7 +346,15 @@ impl FusedReading {
         use crate::oracle::MatchKind;
         let symbols = match kind {
             MatchKind::ObjectClass => &self.classes.iter().find(|(text, _)| text == phrase)?.1,
-            MatchKind::Action if self.parts.action.as_deref() == Some(phrase) => &self.skills,
+            // The pipeline may add the objects' prepositions ("take" -> "take out of"); the fused
+            // answer read the whole query, so it covers them.
+            MatchKind::Action
+                if self.parts.action.as_deref().is_some_and(|a| {
+                    phrase == a || phrase.strip_prefix(a).is_some_and(|rest| rest.starts_with(' '))
+                }) =>
+            {
+                &self.skills
+            }
             _ => return None,
         };
         let offered: Vec<&str> = candidates.iter().map(|c| c.symbol.as_str()).collect();
