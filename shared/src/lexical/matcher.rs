@@ -401,13 +401,19 @@ fn score_object(lex: &Lexicon, p: &ObjectPhrase, v: &View) -> f32 {
     if score < THRESHOLD {
         return 0.0;
     }
+    // Without a head noun ("the green one") only agreeing modifiers can make a match; a phrase
+    // none of whose words fits the candidate must not match every candidate alike.
+    let mut agreed = p.head.is_some();
     for m in &p.modifiers {
         if let Some(pm) = m.modifier {
             let same_dim: Vec<&Modifier> = v.modifiers.iter().filter(|cm| cm.dimension == pm.dimension).collect();
             if same_dim.is_empty() {
-                score += if v.words.iter().any(|t| t.lemma == m.lemma) { 0.08 } else { -0.04 };
+                let present = v.words.iter().any(|t| t.lemma == m.lemma);
+                agreed |= present;
+                score += if present { 0.08 } else { -0.04 };
             } else if same_dim.iter().any(|cm| cm.value == pm.value) {
                 let exact = v.words.iter().any(|t| t.raw == m.text || t.lemma == m.lemma);
+                agreed = true;
                 score += if exact { 0.12 } else { 0.1 };
             } else if lex.is_colour_dimension(pm.dimension) {
                 return 0.0;
@@ -416,10 +422,11 @@ fn score_object(lex: &Lexicon, p: &ObjectPhrase, v: &View) -> f32 {
             }
         } else {
             let best = v.words.iter().map(|t| word_score(lex, m, t, Pos::Noun)).fold(0.0, f32::max);
+            agreed |= best >= 0.85;
             score += if best >= 0.85 { 0.1 } else { -0.04 };
         }
     }
-    score
+    if agreed { score } else { 0.0 }
 }
 
 fn action_phrase(

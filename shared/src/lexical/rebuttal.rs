@@ -13,6 +13,8 @@ use crate::oracle::{Candidate, Choice, Claim, ObjectPhrase, RebuttalParts};
 
 /// Words that deny what follows.
 const NEGATIONS: &[&str] = &["not", "never", "no", "nothing"];
+/// Verbs that only carry tense: the verb after them is the claim's ("I have plugged it in").
+const AUXILIARIES: &[&str] = &["have", "has", "had", "do", "does", "did", "just", "got"];
 /// Words that make a clause say where something is rather than what state it is in.
 const PLACE_WORDS: &[&str] = &["there", "here", "visible", "present", "around", "nearby"];
 
@@ -133,13 +135,27 @@ fn read_verb_clause(lex: &Lexicon, ws: &[String], negated: bool, parts: &mut Reb
         .collect();
     let Some(first) = content.first() else { return };
     if lex.has_class(first, WordClass::SelfRef) || matches!(first.as_str(), "i" | "we") {
-        // The first verb after the pronoun, then its object.
-        let Some(v) = content.iter().skip(1).position(|w| lex.base_form(w, Pos::Verb).is_some()) else { return };
-        let verb = content[v + 1].clone();
-        let rest: Vec<String> = content[v + 2..].iter().map(|w| (*w).clone()).collect();
-        let (verb, rest) = match rest.first() {
-            Some(p) if lex.has_class(p, WordClass::Particle) => (format!("{verb} {p}"), rest[1..].to_vec()),
-            _ => (verb, rest),
+        // The first verb after the pronoun, past auxiliaries ("I have plugged it in"), then its
+        // object; a particle right after the verb or at the end belongs to the verb.
+        let is_verb = |w: &&String| lex.base_form(w, Pos::Verb).is_some();
+        let Some(mut v) = content.iter().skip(1).position(is_verb).map(|v| v + 1) else { return };
+        while AUXILIARIES.contains(&content[v].as_str())
+            && let Some(next) = content.iter().skip(v + 1).position(is_verb)
+        {
+            v += next + 1;
+        }
+        let verb = content[v].clone();
+        let mut rest: Vec<String> = content[v + 1..].iter().map(|w| (*w).clone()).collect();
+        let particle = match rest.first() {
+            Some(p) if lex.has_class(p, WordClass::Particle) => Some(rest.remove(0)),
+            _ => match rest.last() {
+                Some(p) if rest.len() > 1 && lex.has_class(p, WordClass::Particle) => rest.pop(),
+                _ => None,
+            },
+        };
+        let verb = match particle {
+            Some(p) => format!("{verb} {p}"),
+            None => verb,
         };
         let object = noun_phrase(lex, &rest);
         if let Some(o) = &object {

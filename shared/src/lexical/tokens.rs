@@ -178,5 +178,5 @@ fn expand(w: &str) -> Vec<String> {
 }
 
 fn expand_hyphens(w: &str) -> Vec<String> {
-    w.split(['-', '\'']).filter(|s| !s.is_empty()).map(str::to_string).collect()
+    w.split(['-', '\'', '_']).filter(|s| !s.is_empty()).map(str::to_string).collect()
 }
