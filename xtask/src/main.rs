@@ -12,7 +12,11 @@ use std::process::Command;
 fn main() -> Result<()> {
     let args: Vec<String> = std::env::args().skip(1).collect();
     match args.first().map(String::as_str) {
-        Some("run") | Some("demo") => demo(),
+        Some("run") => {
+            demo()?;
+            serve()
+        }
+        Some("demo") => demo(),
         Some("test") => test(),
         Some("lexicon") => lexicon::run(&args[1..]),
         Some("bench") => bench(&args[1..]),
@@ -20,7 +24,8 @@ fn main() -> Result<()> {
         _ => {
             eprintln!(
                 "usage: cargo xtask <command>\n\n\
-                 \x20 run       build everything and start the app on the embedded defaults\n\
+                 \x20 run       build everything, show the kitchen's explanations, and serve the kitchen twin on 127.0.0.1:8080\n\
+                 \x20 demo      only show the explanations of the kitchen scene\n\
                  \x20 test      everything CI checks: fmt, clippy (native and wasm32), tests, the core's purity\n\
                  \x20 bench     run the criterion benchmarks and print their medians\n\
                  \x20 lexicon   regenerate assets/lexicon/ from WordNet (Debian's wordnet-base)\n\
@@ -163,6 +168,29 @@ fn demo() -> Result<()> {
         println!();
     }
     println!("Try your own: target/release/reconcile explain --scene assets/scenes/kitchen.json --query \"...\"");
+    Ok(())
+}
+
+/// Serves the kitchen twin with the embedded oracle until interrupted (the web app, once built,
+/// at `/`; the JSON API of CONTRACT section 5 meanwhile).
+fn serve() -> Result<()> {
+    let binary = root().join("target/release/reconcile");
+    let scene = root().join("assets/scenes/kitchen.json");
+    let db = root().join("target/xtask-run.db");
+    println!("\nServing the kitchen twin on http://127.0.0.1:8080 (embedded oracle; Ctrl-C to stop).");
+    println!("  curl -s localhost:8080/api/explain -d '{{\"query\": \"why can't you pour into the green mug?\"}}' -H 'content-type: application/json'");
+    let status = Command::new(&binary)
+        .args(["serve", "--oracle", "lexical", "--addr", "127.0.0.1:8080", "--scene"])
+        .arg(&scene)
+        .arg("--db")
+        .arg(&db)
+        .arg("--web-dir")
+        .arg(root().join("dist"))
+        .status()
+        .context("cannot start reconcile serve")?;
+    if !status.success() {
+        bail!("reconcile serve stopped ({status})");
+    }
     Ok(())
 }
 
