@@ -379,3 +379,85 @@ pub enum ServerEvent {
     /// The robot moved or perceived.
     Robot { robot: RobotReport },
 }
+
+// ----- `reconcile eval` (CONTRACT section 3) -----
+
+/// One field that did not match.
+#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
+pub struct Difference {
+    pub field: String,
+    pub expected: String,
+    pub actual: String,
+}
+
+/// One judged answer: an episode in one run.
+#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
+pub struct RunRecord {
+    pub episode: String,
+    pub unit: String,
+    /// 1-based.
+    pub run: usize,
+    /// The structured judgement.
+    pub correct: bool,
+    pub differences: Vec<Difference>,
+    /// The model-as-judge label, when one was asked; `None` also when its answer did not parse.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub judge_label: Option<bool>,
+    /// What the person read.
+    pub reply: String,
+}
+
+/// Accuracy of one unit. `n` counts judged answers: the unit's episodes times the runs.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct UnitScore {
+    pub n: usize,
+    pub correct: usize,
+    pub accuracy: f64,
+    /// Episodes of the unit (`n / runs`).
+    pub episodes: usize,
+    /// Accuracy by the model as judge over the answers it labelled, when it was asked.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub judge_accuracy: Option<f64>,
+}
+
+/// One wrong answer.
+#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
+pub struct Failure {
+    pub episode: String,
+    pub unit: String,
+    pub run: usize,
+    pub differences: Vec<Difference>,
+    pub reply: String,
+}
+
+/// How well the structured judge and the model as judge agree.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct JudgeAgreement {
+    /// Answers both judges labelled.
+    pub labelled: usize,
+    /// Answers whose model-as-judge reply did not parse.
+    pub unparsed: usize,
+    /// Share of labelled answers on which the judges agree.
+    pub agreement: f64,
+    /// Cohen's kappa; `null` when it is undefined (nothing labelled).
+    pub kappa: Option<f64>,
+}
+
+/// The answer of `reconcile eval`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct EvalReport {
+    pub episodes: usize,
+    pub runs: usize,
+    pub units: BTreeMap<String, UnitScore>,
+    pub failures: Vec<Failure>,
+    /// Who answered: `reconcile (lexical)`, `reconcile (llm)`, `naive llm`.
+    pub system: String,
+    /// Whether the scene dictionaries were used (`false`: experiment B2's ablation).
+    pub dictionary: bool,
+    /// True when every run necessarily gives the same answers (the embedded oracle).
+    pub deterministic: bool,
+    /// Accuracy over every judged answer.
+    pub overall: UnitScore,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub judge: Option<JudgeAgreement>,
+}

@@ -178,7 +178,9 @@ fn serve() -> Result<()> {
     let scene = root().join("assets/scenes/kitchen.json");
     let db = root().join("target/xtask-run.db");
     println!("\nServing the kitchen twin on http://127.0.0.1:8080 (embedded oracle; Ctrl-C to stop).");
-    println!("  curl -s localhost:8080/api/explain -d '{{\"query\": \"why can't you pour into the green mug?\"}}' -H 'content-type: application/json'");
+    println!(
+        "  curl -s localhost:8080/api/explain -d '{{\"query\": \"why can't you pour into the green mug?\"}}' -H 'content-type: application/json'"
+    );
     let status = Command::new(&binary)
         .args(["serve", "--oracle", "lexical", "--addr", "127.0.0.1:8080", "--scene"])
         .arg(&scene)

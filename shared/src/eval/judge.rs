@@ -2,8 +2,8 @@
 //! the ground truth, and, for a recovery, the change or the outcome does.
 
 use super::episode::{Expected, Outcome};
+pub use crate::wire::Difference;
 use crate::wire::{ChangeOp, Divergence, Explanation, Recovery, RecoveryCase};
-use serde::{Deserialize, Serialize};
 use std::collections::BTreeSet;
 
 /// What one run answered, in the terms the ground truth is written in.
@@ -81,14 +81,6 @@ pub fn outcome_of(r: &Recovery) -> Outcome {
     } else {
         Outcome::Unchanged
     }
-}
-
-/// One field that did not match.
-#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
-pub struct Difference {
-    pub field: String,
-    pub expected: String,
-    pub actual: String,
 }
 
 /// The structured judgement of one answer.
