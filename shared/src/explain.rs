@@ -173,20 +173,7 @@ impl<'a> Pipeline<'a> {
     }
 
     fn action_candidates(&self) -> Vec<Candidate> {
-        self.scene
-            .domain
-            .actions
-            .iter()
-            .map(|a| {
-                let mut candidate = Candidate::new(&a.name);
-                if self.options.use_dictionary
-                    && let Some(plain) = self.scene.dictionary.get(&a.name)
-                {
-                    candidate = candidate.described(plain);
-                }
-                candidate
-            })
-            .collect()
+        action_candidates(self.scene, self.options.use_dictionary)
     }
 
     fn has_instances(&self, class: &str) -> bool {
@@ -642,9 +629,26 @@ impl<'a> Pipeline<'a> {
     }
 }
 
+/// The action schemas as candidates for an oracle, each with its dictionary entry (unless left
+/// out).
+pub fn action_candidates(scene: &Scene, use_dictionary: bool) -> Vec<Candidate> {
+    scene
+        .domain
+        .actions
+        .iter()
+        .map(|a| {
+            let mut candidate = Candidate::new(&a.name);
+            if use_dictionary && let Some(plain) = scene.dictionary.get(&a.name) {
+                candidate = candidate.described(plain);
+            }
+            candidate
+        })
+        .collect()
+}
+
 /// The object database as candidates for an oracle: each class with its dictionary entry (unless
 /// left out), its description and its PDDL type.
-pub(crate) fn class_candidates(scene: &Scene, use_dictionary: bool) -> Vec<Candidate> {
+pub fn class_candidates(scene: &Scene, use_dictionary: bool) -> Vec<Candidate> {
     scene
         .classes
         .iter()

@@ -112,36 +112,10 @@ pub struct SceneCandidates {
 impl SceneCandidates {
     /// The lists as the pipeline offers them (with `use_dictionary` as in `ExplainOptions`).
     pub fn from_scene(scene: &Scene, use_dictionary: bool) -> Self {
-        let classes = scene
-            .classes
-            .iter()
-            .map(|c| {
-                let mut candidate = Candidate::new(&c.class);
-                if use_dictionary && let Some(plain) = scene.dictionary.get(&c.class) {
-                    candidate = candidate.described(plain);
-                }
-                if let Some(d) = &c.description {
-                    candidate = candidate.described(d);
-                }
-                if c.ty != c.class {
-                    candidate = candidate.described(c.ty.replace(['_', '-'], " "));
-                }
-                candidate
-            })
-            .collect();
-        let actions = scene
-            .domain
-            .actions
-            .iter()
-            .map(|a| {
-                let mut candidate = Candidate::new(&a.name);
-                if use_dictionary && let Some(plain) = scene.dictionary.get(&a.name) {
-                    candidate = candidate.described(plain);
-                }
-                candidate
-            })
-            .collect();
-        SceneCandidates { classes, actions }
+        SceneCandidates {
+            classes: crate::explain::class_candidates(scene, use_dictionary),
+            actions: crate::explain::action_candidates(scene, use_dictionary),
+        }
     }
 }
 
