@@ -237,15 +237,15 @@ fn changes_replay_and_undo() {
     let change_2 = second.change.unwrap();
     // Replaying both changes over the original file gives the same model.
     let mut file = scene.file.clone();
-    change_1.apply_to(&mut file);
-    change_2.apply_to(&mut file);
+    change_1.apply_to(&mut file).unwrap();
+    change_2.apply_to(&mut file).unwrap();
     let replayed = scene.rebuilt(file.clone()).unwrap();
     let expected = second.scene.unwrap();
     assert_eq!(replayed.grounder.atoms(&replayed.state), expected.grounder.atoms(&expected.state));
     assert_eq!(replayed.instances, expected.instances);
     // Undoing them, last first, gives the original back.
-    change_2.revert(&mut file);
-    change_1.revert(&mut file);
+    change_2.revert(&mut file).unwrap();
+    change_1.revert(&mut file).unwrap();
     let undone = scene.rebuilt(file).unwrap();
     assert_eq!(undone.grounder.atoms(&undone.state), scene.grounder.atoms(&scene.state));
     assert_eq!(undone.instances, scene.instances);

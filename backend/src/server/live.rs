@@ -8,11 +8,11 @@
 //! change answered 200 is on disk. The write runs in its own task, so a client that hangs up
 //! cannot cancel it between the commit and the swap.
 
-use super::delta::WorldDelta;
 use super::error::{AppError, AppResult};
 use super::store::{NewChange, NewTurn, Store, StoredChange};
 use super::workers::{WorkError, Workers};
 use axum::http::StatusCode;
+use reconcile_core::recover::WorldDelta;
 use reconcile_core::scene::{InstanceEntry, Scene, SceneFile, build_scene};
 use reconcile_core::wire::{
     ActionsReport, ChangeKind, ConversationTurn, Explanation, HistoryEntry, RecoverReport, RobotWorldMessage,
@@ -210,7 +210,7 @@ impl LiveModel {
             return Ok(RecoverOutcome { report, change: None });
         };
         let mut file = before.scene.file.clone();
-        model_change.apply_to(&mut file);
+        model_change.apply_to(&mut file).map_err(AppError::internal)?;
         let delta = WorldDelta::between(&before.scene.file.world_model, &file.world_model, &model_change.state_changes);
         if delta.is_empty() {
             let turn = self.store.log_turn(turn).await.map_err(AppError::internal)?;

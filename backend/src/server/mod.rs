@@ -10,7 +10,6 @@
 
 pub mod auth;
 pub mod cli;
-pub mod delta;
 pub mod error;
 pub mod live;
 pub mod robot;

@@ -14,7 +14,7 @@
 //! - `turns(id, kind, who, at, query, rebuttal, explanation, recovery, change_id)`: the
 //!   conversation log, the answers as JSON.
 
-use super::delta::WorldDelta;
+use reconcile_core::recover::WorldDelta;
 use reconcile_core::wire::{
     ChangeKind, ConversationTurn, Explanation, HistoryEntry, Recovery, RecoveryCase, TurnKind, WorldInstance,
 };

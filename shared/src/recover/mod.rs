@@ -6,6 +6,7 @@
 //! value the server persists, replays and undoes. A rebuttal that cannot be grounded in the
 //! scene's own predicates and ids changes nothing and says why.
 
+mod delta;
 mod exclusion;
 mod localize;
 mod overwrite;
@@ -17,10 +18,9 @@ use crate::oracle::{Oracle, OracleError};
 use crate::scene::{InstanceEntry, Scene, SceneFile};
 use crate::sexpr::parse_atom;
 use crate::twin::ViewpointOptions;
-use crate::wire::{
-    ChangeOp, Divergence, Explanation, MovementSuggestion, RecoverReport, Recovery, RecoveryCase, StateChange,
-};
+use crate::wire::{Divergence, Explanation, MovementSuggestion, RecoverReport, Recovery, RecoveryCase, StateChange};
 
+pub use delta::WorldDelta;
 pub use exclusion::Exclusions;
 
 /// How recovery runs.
@@ -43,41 +43,24 @@ pub struct ModelChange {
 }
 
 impl ModelChange {
-    /// Applies the change to a scene file (the world model part).
-    pub fn apply_to(&self, file: &mut SceneFile) {
-        for instance in &self.added_instances {
-            if !file.world_model.instances.iter().any(|i| i.id == instance.id) {
-                file.world_model.instances.push(instance.clone());
-            }
+    /// The change as a world-model delta (recovery only adds instances, never removes them).
+    pub fn delta(&self) -> WorldDelta {
+        WorldDelta {
+            state_changes: self.state_changes.clone(),
+            added_instances: self.added_instances.clone(),
+            removed_instances: Vec::new(),
         }
-        apply_literals(&mut file.world_model.state, self.state_changes.iter().map(|c| (c.op, c.literal.as_str())));
+    }
+
+    /// Applies the change to a scene file (the world model part); refused, leaving the file as it
+    /// was, when the file does not hold what the change expects.
+    pub fn apply_to(&self, file: &mut SceneFile) -> Result<(), String> {
+        self.delta().apply(file)
     }
 
     /// Undoes the change on a scene file it was applied to.
-    pub fn revert(&self, file: &mut SceneFile) {
-        let inverse = |op| match op {
-            ChangeOp::Add => ChangeOp::Del,
-            ChangeOp::Del => ChangeOp::Add,
-        };
-        apply_literals(
-            &mut file.world_model.state,
-            self.state_changes.iter().rev().map(|c| (inverse(c.op), c.literal.as_str())),
-        );
-        file.world_model.instances.retain(|i| !self.added_instances.iter().any(|a| a.id == i.id));
-    }
-}
-
-fn apply_literals<'a>(state: &mut Vec<String>, changes: impl Iterator<Item = (ChangeOp, &'a str)>) {
-    let same = |a: &str, b: &str| crate::sexpr::parse_atom(a).ok() == crate::sexpr::parse_atom(b).ok() || a == b;
-    for (op, literal) in changes {
-        match op {
-            ChangeOp::Add => {
-                if !state.iter().any(|s| same(s, literal)) {
-                    state.push(literal.to_owned());
-                }
-            }
-            ChangeOp::Del => state.retain(|s| !same(s, literal)),
-        }
+    pub fn revert(&self, file: &mut SceneFile) -> Result<(), String> {
+        self.delta().inverse().apply(file)
     }
 }
 
@@ -214,14 +197,13 @@ fn finish(scene: &Scene, explanation: Explanation, rebuttal: &str, outcome: Outc
         return Recovered { report: RecoverReport { explanation, recovery }, change: None, scene: None };
     }
     let mut file = scene.file.clone();
-    change.apply_to(&mut file);
-    let next = match scene.rebuilt(file) {
+    let next = match change.apply_to(&mut file).and_then(|()| scene.rebuilt(file).map_err(|e| e.to_string())) {
         Ok(next) => next,
         // Everything was checked against the scene before; should the rebuilt scene still not
         // validate, the model is left as it was and the person is told.
         Err(e) => {
             recovery.explanation = format!("I could not update my model safely, so I left it as it was ({e}).");
-            recovery.refusal = Some(e.to_string());
+            recovery.refusal = Some(e);
             recovery.state_changes.clear();
             recovery.added_instances.clear();
             return Recovered { report: RecoverReport { explanation, recovery }, change: None, scene: None };

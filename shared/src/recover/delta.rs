@@ -1,10 +1,10 @@
-//! A change of the world model as the server stores it: the literals that really changed and
-//! the instances added or removed. Replaying a delta checks that it still fits the model it is
-//! applied to, so a database recorded against another scene is refused, never half-applied.
+//! A change of the world model as it is applied, stored and replayed: the literals that really
+//! change and the instances added or removed. Applying a delta checks that it fits the model it
+//! is applied to, so a change recorded against another scene is refused, never half-applied.
 
-use reconcile_core::scene::{InstanceEntry, SceneFile, WorldModelFile};
-use reconcile_core::sexpr::parse_atom;
-use reconcile_core::wire::{ChangeOp, StateChange};
+use crate::scene::{InstanceEntry, SceneFile, WorldModelFile};
+use crate::sexpr::parse_atom;
+use crate::wire::{ChangeOp, StateChange};
 use serde::{Deserialize, Serialize};
 use std::collections::HashSet;
 
