@@ -46,6 +46,21 @@ pub enum QueryError {
     Empty,
     #[error("the query is {length} characters long; at most {MAX_QUERY_CHARS} are accepted")]
     TooLong { length: usize },
+    #[error("{count} answers were given; at most {MAX_ANSWERS} are accepted")]
+    TooManyAnswers { count: usize },
+    #[error("an answer is {length} characters long; at most {MAX_PHRASE_CHARS} are accepted")]
+    AnswerTooLong { length: usize },
+}
+
+/// Checks the answers of a continued turn before any work is done on them.
+pub fn check_answers(answers: &[String]) -> Result<(), QueryError> {
+    if answers.len() > MAX_ANSWERS {
+        return Err(QueryError::TooManyAnswers { count: answers.len() });
+    }
+    if let Some(long) = answers.iter().map(|a| a.chars().count()).find(|&n| n > MAX_PHRASE_CHARS) {
+        return Err(QueryError::AnswerTooLong { length: long });
+    }
+    Ok(())
 }
 
 /// Checks a query's size before any work is done on it.
@@ -68,12 +83,31 @@ pub fn explain(
     oracle: &mut dyn Oracle,
     options: ExplainOptions,
 ) -> Result<Explanation, QueryError> {
+    explain_answered(scene, query, &[], oracle, options)
+}
+
+/// The most answers to clarifying questions one turn may carry.
+pub const MAX_ANSWERS: usize = 8;
+
+/// [`explain`], continuing a turn in which the robot asked back: `answers` are the person's
+/// choices, in the order the questions were asked, each one of the `candidates` offered (a
+/// class, an instance id, a ground action). A question takes the first answer among its own
+/// candidates; an answer that fits no question is ignored and the trace says so, so a stale or
+/// forged answer can only ever pick something the question itself offered.
+pub fn explain_answered(
+    scene: &Scene,
+    query: &str,
+    answers: &[String],
+    oracle: &mut dyn Oracle,
+    options: ExplainOptions,
+) -> Result<Explanation, QueryError> {
     check_query(query)?;
-    match Pipeline::new(scene, oracle, options).run(query) {
+    check_answers(answers)?;
+    match Pipeline::new(scene, oracle, options, answers).run(query) {
         Ok(explanation) => Ok(explanation),
         Err(failure) => {
             let mut lexical = LexicalOracle::new();
-            let mut explanation = match Pipeline::new(scene, &mut lexical, options).run(query) {
+            let mut explanation = match Pipeline::new(scene, &mut lexical, options, answers).run(query) {
                 Ok(e) => e,
                 Err(second) => unanswerable(&second),
             };
@@ -128,14 +162,32 @@ struct Pipeline<'a> {
     options: ExplainOptions,
     namer: Namer<'a>,
     trace: Vec<TraceStep>,
+    /// The person's answers to questions asked earlier in this turn, and which were taken.
+    answers: &'a [String],
+    taken: Vec<bool>,
 }
 
 /// Phrases longer than this are cut before they reach an oracle.
 const MAX_PHRASE_CHARS: usize = 120;
 
 impl<'a> Pipeline<'a> {
-    fn new(scene: &'a Scene, oracle: &'a mut dyn Oracle, options: ExplainOptions) -> Self {
-        Pipeline { scene, oracle, options, namer: Namer::new(scene, options.use_dictionary), trace: Vec::new() }
+    fn new(scene: &'a Scene, oracle: &'a mut dyn Oracle, options: ExplainOptions, answers: &'a [String]) -> Self {
+        Pipeline {
+            scene,
+            oracle,
+            options,
+            namer: Namer::new(scene, options.use_dictionary),
+            trace: Vec::new(),
+            answers,
+            taken: vec![false; answers.len()],
+        }
+    }
+
+    /// The first answer not yet taken that is one of `options` (a question's candidates).
+    fn answer_among(&mut self, options: &[String]) -> Option<String> {
+        let index = (0..self.answers.len()).find(|&i| !self.taken[i] && options.contains(&self.answers[i]))?;
+        self.taken[index] = true;
+        Some(self.answers[index].clone())
     }
 
     fn note(&mut self, step: u8, model: &str, finding: String) {
@@ -197,7 +249,18 @@ impl<'a> Pipeline<'a> {
                 match observed.as_slice() {
                     [one] => Class::Known(one.clone()),
                     [] => Class::Ambiguous { classes, observed: false },
-                    _ => Class::Ambiguous { classes: observed, observed: true },
+                    // The question this asks may have been answered already.
+                    _ => match self.answer_among(&observed) {
+                        Some(answer) => {
+                            self.note(
+                                1,
+                                "object_database",
+                                format!("the person chose {answer} for \"{}\"", phrase.text),
+                            );
+                            Class::Known(answer)
+                        }
+                        None => Class::Ambiguous { classes: observed, observed: true },
+                    },
                 }
             }
         })
@@ -376,9 +439,9 @@ impl<'a> Pipeline<'a> {
                 blocked.push(found);
             }
         }
-        let Some(best) = blocked.iter().min_by_key(|a| a.unmet.len()).cloned() else {
+        if blocked.is_empty() {
             return Ok(self.not_trained(out, &schemas, &action_phrase, primary_instances.as_deref()));
-        };
+        }
 
         // Several instances of the class, blocked for different reasons: ask which one.
         if let Some(instances) = primary_instances.as_deref().filter(|i| i.len() > 1) {
@@ -398,7 +461,15 @@ impl<'a> Pipeline<'a> {
                     reasons.push((instance, predicates));
                 }
             }
-            if reasons.len() > 1 && reasons.iter().any(|(_, r)| *r != reasons[0].1) {
+            let names: Vec<String> = reasons.iter().map(|(o, _)| grounder.object_name(*o).to_owned()).collect();
+            if reasons.len() > 1
+                && reasons.iter().any(|(_, r)| *r != reasons[0].1)
+                && let Some(answer) = self.answer_among(&names)
+                && let Some(chosen) = grounder.object(&answer)
+            {
+                self.note(4, "action_graph.blocked", format!("the person chose {answer}"));
+                blocked.retain(|a| a.action.args.contains(&chosen));
+            } else if reasons.len() > 1 && reasons.iter().any(|(_, r)| *r != reasons[0].1) {
                 let class = primary_class.clone().unwrap_or_default();
                 out.candidates = reasons.iter().map(|(o, _)| grounder.object_name(*o).to_owned()).collect();
                 out.explanation = format!(
@@ -411,6 +482,9 @@ impl<'a> Pipeline<'a> {
             }
         }
 
+        let Some(best) = blocked.iter().min_by_key(|a| a.unmet.len()).cloned() else {
+            return Ok(self.not_trained(out, &schemas, &action_phrase, primary_instances.as_deref()));
+        };
         let rendered = grounder.render_action(&best.action);
         let unmet = grounder.unmet_conditions(&best);
         self.note(
@@ -598,6 +672,21 @@ impl<'a> Pipeline<'a> {
                 }
             }
         }
+        if let Some(answer) = self.answer_among(&offers)
+            && let Some(action) = self.ground(&answer)
+        {
+            self.note(0, "query", format!("the person chose {answer}"));
+            self.note(2, "action_graph.available", format!("{answer} is available"));
+            out.divergence = Some(Divergence::False);
+            out.action = Some(grounder.schema_name(action.schema).to_owned());
+            out.object_instance = self.primary_instance(&action, Some(&instances));
+            out.explanation = format!(
+                "Actually, I can {} right now: it is among the actions I can offer you.",
+                self.say_action(&action)
+            );
+            out.available_action = Some(answer);
+            return self.finish(out);
+        }
         out.explanation = match (&class, offers.is_empty()) {
             (Some(c), false) => format!(
                 "What would you like me to do with the {}? Right now I could {}.",
@@ -622,7 +711,26 @@ impl<'a> Pipeline<'a> {
         Some(self.namer.action(schema, &args))
     }
 
+    /// A rendered ground action, `(grasp red_apple$1)`, back as the grounder's action.
+    fn ground(&self, rendered: &str) -> Option<GroundAction> {
+        let grounder = &self.scene.grounder;
+        let inner = rendered.trim().strip_prefix('(')?.strip_suffix(')')?;
+        let mut words = inner.split_whitespace();
+        let schema = grounder.schema(words.next()?)?;
+        let args = words.map(|w| grounder.object(w)).collect::<Option<Vec<_>>>()?;
+        Some(GroundAction { schema, args })
+    }
+
     fn finish(&mut self, mut out: Explanation) -> Explanation {
+        for (answer, taken) in self.answers.iter().zip(&self.taken) {
+            if !taken {
+                self.trace.push(TraceStep {
+                    step: 0,
+                    model: "query".into(),
+                    finding: format!("the answer {answer:?} fits no question asked: ignored"),
+                });
+            }
+        }
         out.explanation = capitalise(&out.explanation);
         out.trace = std::mem::take(&mut self.trace);
         out

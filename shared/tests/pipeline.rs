@@ -4,7 +4,7 @@
 
 mod common;
 
-use reconcile_core::explain::{ExplainOptions, QueryError, explain};
+use reconcile_core::explain::{ExplainOptions, QueryError, explain, explain_answered};
 use reconcile_core::oracle::{
     Candidate, Choice, MatchKind, ObjectPhrase, Oracle, OracleError, QueryParts, RebuttalParts,
 };
@@ -247,6 +247,15 @@ fn queries_without_object_or_action() {
     let e = check(" | red apple", Want { class: Some("red_apple"), ..NONE });
     assert!(e.candidates.contains(&"(grasp red_apple$1)".to_owned()), "{:?}", e.candidates);
     assert!(e.explanation.starts_with("What would you like me to do with the red apple?"), "{}", e.explanation);
+    // Choosing one of the offers answers it.
+    let scene = common::scene("kitchen");
+    let choice = vec!["(grasp red_apple$1)".to_owned()];
+    let e =
+        explain_answered(&scene, " | red apple", &choice, &mut kitchen_oracle(), ExplainOptions::default()).unwrap();
+    assert_eq!(e.divergence, Some(Divergence::False), "{}", e.explanation);
+    assert_eq!(e.available_action.as_deref(), Some("(grasp red_apple$1)"));
+    assert_eq!(e.object_instance.as_deref(), Some("red_apple$1"));
+    assert!(!e.explanation.contains('$'), "{}", e.explanation);
 }
 
 #[test]
@@ -290,6 +299,37 @@ fn ambiguity_between_observed_classes_asks() {
     assert_eq!(e.divergence, None);
     assert_eq!(e.candidates, ["mug_green", "mug_red"]);
     assert_eq!(e.explanation, "Which mug do you mean: the green mug or the red mug?");
+
+    // Answering the question continues the same turn.
+    let answered = |answers: &[&str]| {
+        let answers: Vec<String> = answers.iter().map(|a| a.to_string()).collect();
+        explain_answered(&scene, "grasp | mug", &answers, &mut kitchen_oracle(), ExplainOptions::default()).unwrap()
+    };
+    let e = answered(&["mug_red"]);
+    assert_eq!(e.divergence, Some(Divergence::False), "{}", e.explanation);
+    assert_eq!(e.object_class.as_deref(), Some("mug_red"));
+    assert_eq!(e.object_instance.as_deref(), Some("mug_red$9"));
+    assert!(e.trace.iter().any(|t| t.finding == "the person chose mug_red for \"mug\""), "{:?}", e.trace);
+    // An answer the question did not offer picks nothing: the question is asked again.
+    for stale in [&["mug_blue"][..], &["pineapple"], &["(grasp red_apple$1)"]] {
+        let e = answered(stale);
+        assert_eq!(e.divergence, None, "{stale:?}: {}", e.explanation);
+        assert_eq!(e.candidates, ["mug_green", "mug_red"]);
+        assert!(e.trace.iter().any(|t| t.finding.contains("fits no question asked: ignored")), "{:?}", e.trace);
+    }
+    // The first answer that fits is taken.
+    assert_eq!(answered(&["mug_blue", "mug_green"]).object_instance.as_deref(), Some("mug_green$2"));
+}
+
+#[test]
+fn answers_are_bounded() {
+    let scene = common::scene("kitchen");
+    let many: Vec<String> = (0..9).map(|i| format!("mug_{i}")).collect();
+    let e = explain_answered(&scene, "grasp | mug", &many, &mut kitchen_oracle(), ExplainOptions::default());
+    assert_eq!(e, Err(QueryError::TooManyAnswers { count: 9 }));
+    let long = vec!["m".repeat(500)];
+    let e = explain_answered(&scene, "grasp | mug", &long, &mut kitchen_oracle(), ExplainOptions::default());
+    assert_eq!(e, Err(QueryError::AnswerTooLong { length: 500 }));
 }
 
 #[test]
@@ -308,6 +348,23 @@ fn several_instances_blocked_differently_asks() {
     let e = explain(&scene, "pour | into:green mug", &mut kitchen_oracle(), ExplainOptions::default()).unwrap();
     assert_eq!(e.divergence, None, "{}", e.explanation);
     assert_eq!(e.candidates, ["mug_green$2", "mug_green$9"]);
+    // The person says which: the explanation is about that one.
+    for (answer, unmet) in [
+        ("mug_green$2", &["(grasped thermos$3)"][..]),
+        ("mug_green$9", &["(grasped thermos$3)", "(not (filled mug_green$9))"]),
+    ] {
+        let e = explain_answered(
+            &scene,
+            "pour | into:green mug",
+            &[answer.to_owned()],
+            &mut kitchen_oracle(),
+            ExplainOptions::default(),
+        )
+        .unwrap();
+        assert_eq!(e.divergence, Some(Divergence::SpecificAction), "{answer}: {}", e.explanation);
+        assert_eq!(e.object_instance.as_deref(), Some(answer));
+        assert_eq!(e.unmet_preconditions, unmet, "{answer}");
+    }
     // Grasping either is possible: no question needed.
     let e = explain(&scene, "grasp | green mug", &mut kitchen_oracle(), ExplainOptions::default()).unwrap();
     assert_eq!(e.divergence, Some(Divergence::False));

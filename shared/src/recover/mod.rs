@@ -11,7 +11,7 @@ mod exclusion;
 mod localize;
 mod overwrite;
 
-use crate::explain::{ExplainOptions, QueryError, check_query, explain, with_indefinite_article};
+use crate::explain::{ExplainOptions, QueryError, check_query, explain_answered, with_indefinite_article};
 use crate::lexical::LexicalOracle;
 use crate::naming::{Namer, capitalise, join_and};
 use crate::oracle::{Oracle, OracleError};
@@ -82,8 +82,21 @@ pub fn recover(
     oracle: &mut dyn Oracle,
     options: &RecoverOptions,
 ) -> Result<Recovered, QueryError> {
+    recover_answered(scene, query, &[], rebuttal, oracle, options)
+}
+
+/// [`recover`] from the explanation of a turn continued with answers to clarifying questions
+/// (see [`explain_answered`]).
+pub fn recover_answered(
+    scene: &Scene,
+    query: &str,
+    answers: &[String],
+    rebuttal: &str,
+    oracle: &mut dyn Oracle,
+    options: &RecoverOptions,
+) -> Result<Recovered, QueryError> {
     check_query(rebuttal)?;
-    let mut explanation = explain(scene, query, oracle, options.explain)?;
+    let mut explanation = explain_answered(scene, query, answers, oracle, options.explain)?;
     let mut lexical = LexicalOracle::new();
     let outcome = if explanation.degraded {
         respond(scene, &explanation, rebuttal, &mut lexical, options)
