@@ -194,6 +194,12 @@ pub struct RecoverReport {
 #[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
 pub struct ExplainRequest {
     pub query: String,
+    /// Answers to the clarifying questions of this same turn, in the order they were asked: each
+    /// is one of the `candidates` the robot offered (a class, an instance id or a ground action).
+    /// The pipeline takes an answer where a question's candidates include it; an answer that fits
+    /// no question is ignored (and the trace says so), so a stale answer never picks anything.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub answers: Vec<String>,
 }
 
 /// The body of `POST /api/recover`.
@@ -201,6 +207,30 @@ pub struct ExplainRequest {
 pub struct RecoverRequest {
     pub query: String,
     pub rebuttal: String,
+    /// The answers that led to the explanation being rebutted (as in [`ExplainRequest`]).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub answers: Vec<String>,
+}
+
+/// What the web app needs to draw and name things (`GET /api/scene`): the scene as the robot now
+/// believes it, loadable by [`crate::scene::load_scene`] in the browser (the domain inline), and
+/// what the caller may do and see.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct SceneReport {
+    /// The live model's version (the number of changes applied since the scene was loaded).
+    pub model_version: u64,
+    /// `operator`, `viewer`, or `local` (no tokens configured: the local operator).
+    pub role: String,
+    /// Whether this caller may change the robot's model (recover, undo, move the base).
+    pub may_change_model: bool,
+    /// Whether `scene.twin.truth` holds the twin's ground truth. When it does not, the truth is
+    /// cut down to what the robot believes: the poses of the instances of its world model, and its
+    /// own state.
+    pub truth_visible: bool,
+    /// The scene file with the live world model, the domain inline.
+    pub scene: crate::scene::SceneFile,
+    /// The robot's link, base pose and what its camera sees.
+    pub robot: RobotReport,
 }
 
 /// The state of the server's link to the robot (`robot_link` of `GET /healthz` and of the
@@ -303,6 +333,9 @@ pub struct ConversationTurn {
     pub who: String,
     pub at: String,
     pub query: String,
+    /// The answers to clarifying questions this turn was asked with.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub answers: Vec<String>,
     #[serde(default)]
     pub rebuttal: Option<String>,
     pub explanation: Explanation,

@@ -34,9 +34,13 @@ pub struct ServeArgs {
     /// The token that may read and explain.
     #[arg(long, env = "RECONCILE_VIEWER_TOKEN", hide_env_values = true)]
     viewer_token: Option<String>,
-    /// The built web app served at `/`.
-    #[arg(long, default_value = "dist")]
-    web_dir: PathBuf,
+    /// The built web app served at `/` (default: `dist/` here, else the `dist/` that
+    /// `cargo xtask run` built in this binary's workspace).
+    #[arg(long)]
+    web_dir: Option<PathBuf>,
+    /// Let viewers see the twin's ground truth (what perception missed); operators always may.
+    #[arg(long)]
+    viewer_sees_truth: bool,
     /// The semantic matcher: `llm` when RECONCILE_LLM_URL is set, else `lexical`.
     #[arg(long, value_enum)]
     oracle: Option<OracleKind>,
@@ -89,6 +93,7 @@ pub fn run(args: ServeArgs) -> Result<()> {
         db: args.db,
         tokens: Tokens { operator: non_empty(args.operator_token), viewer: non_empty(args.viewer_token) },
         web_dir: args.web_dir,
+        viewer_sees_truth: args.viewer_sees_truth,
         robot,
         oracle: args.oracle,
         strategy: args.strategy,

@@ -153,13 +153,21 @@ impl LiveModel {
     }
 
     /// Explains `query` on the current model and logs the turn.
-    pub async fn explain(&self, workers: &Workers, who: &str, query: String) -> AppResult<Explanation> {
+    pub async fn explain(
+        &self,
+        workers: &Workers,
+        who: &str,
+        query: String,
+        answers: Vec<String>,
+    ) -> AppResult<Explanation> {
         let snapshot = self.snapshot();
-        let explanation = workers.explain(Arc::clone(&snapshot.scene), query.clone()).await.map_err(work_error)?;
+        let explanation =
+            workers.explain(Arc::clone(&snapshot.scene), query.clone(), answers.clone()).await.map_err(work_error)?;
         let turn = NewTurn {
             kind: TurnKind::Explain,
             who: who.to_owned(),
             query,
+            answers,
             rebuttal: None,
             explanation: explanation.clone(),
             recovery: None,
@@ -176,10 +184,11 @@ impl LiveModel {
         workers: &Workers,
         who: &str,
         query: String,
+        answers: Vec<String>,
         rebuttal: String,
     ) -> AppResult<RecoverOutcome> {
         let (this, workers, who) = (Arc::clone(self), workers.clone(), who.to_owned());
-        tokio::spawn(async move { this.recover_now(&workers, who, query, rebuttal).await })
+        tokio::spawn(async move { this.recover_now(&workers, who, query, answers, rebuttal).await })
             .await
             .map_err(AppError::internal)?
     }
@@ -189,17 +198,21 @@ impl LiveModel {
         workers: &Workers,
         who: String,
         query: String,
+        answers: Vec<String>,
         rebuttal: String,
     ) -> AppResult<RecoverOutcome> {
         let _writer = self.writer.lock().await;
         let before = self.snapshot();
-        let recovered =
-            workers.recover(Arc::clone(&before.scene), query.clone(), rebuttal.clone()).await.map_err(work_error)?;
+        let recovered = workers
+            .recover(Arc::clone(&before.scene), query.clone(), answers.clone(), rebuttal.clone())
+            .await
+            .map_err(work_error)?;
         let report = recovered.report;
         let turn = NewTurn {
             kind: TurnKind::Recover,
             who: who.clone(),
             query: query.clone(),
+            answers,
             rebuttal: Some(rebuttal.clone()),
             explanation: report.explanation.clone(),
             recovery: Some(report.recovery.clone()),

@@ -25,6 +25,9 @@ use anyhow::{Context, Result, anyhow, bail};
 use auth::Tokens;
 use axum::Router;
 use axum::extract::DefaultBodyLimit;
+use axum::http::{HeaderValue, Uri, header};
+use axum::middleware;
+use axum::response::Response;
 use axum::routing::{get, post};
 use live::LiveModel;
 use reconcile_backend::oracles::{OracleFor, OracleKind, StrategyKind, choose_oracle};
@@ -37,6 +40,8 @@ use std::net::{SocketAddr, ToSocketAddrs};
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 use tokio::sync::mpsc;
+use tower_http::CompressionLevel;
+use tower_http::compression::CompressionLayer;
 use tower_http::services::{ServeDir, ServeFile};
 use workers::Workers;
 
@@ -58,7 +63,10 @@ pub struct ServeOptions {
     pub addr: String,
     pub db: PathBuf,
     pub tokens: Tokens,
-    pub web_dir: PathBuf,
+    /// The built web app; `None`: look for it (see [`find_web_dir`]).
+    pub web_dir: Option<PathBuf>,
+    /// Whether viewers see the twin's ground truth (operators always do).
+    pub viewer_sees_truth: bool,
     pub robot: RobotChoice,
     pub oracle: Option<OracleKind>,
     pub strategy: StrategyKind,
@@ -72,6 +80,8 @@ pub struct ServerConfig {
     pub tokens: Tokens,
     /// The built web app, if there is one (its `index.html` exists).
     pub web_dir: Option<PathBuf>,
+    /// Whether viewers see the twin's ground truth in `GET /api/scene`.
+    pub viewer_sees_truth: bool,
 }
 
 /// What every handler shares.
@@ -89,6 +99,7 @@ pub fn app(state: AppState) -> Router {
         .route("/healthz", get(routes::healthz))
         .route("/api/explain", post(routes::explain))
         .route("/api/recover", post(routes::recover))
+        .route("/api/scene", get(routes::scene))
         .route("/api/world", get(routes::world))
         .route("/api/actions", get(routes::actions))
         .route("/api/undo", post(routes::undo))
@@ -101,12 +112,46 @@ pub fn app(state: AppState) -> Router {
         .route("/api/{*rest}", get(routes::api_not_found).post(routes::api_not_found))
         .method_not_allowed_fallback(routes::method_not_allowed);
     let web = match &state.config.web_dir {
-        Some(dir) => {
-            Router::new().fallback_service(ServeDir::new(dir).fallback(ServeFile::new(dir.join("index.html"))))
-        }
+        Some(dir) => Router::new()
+            .fallback_service(ServeDir::new(dir).fallback(ServeFile::new(dir.join("index.html"))))
+            .layer(middleware::map_response(web_cache)),
         None => Router::new().fallback(routes::web_not_built),
     };
-    api.merge(web).layer(DefaultBodyLimit::max(MAX_BODY_BYTES)).with_state(state)
+    // Server-sent events are never compressed (the default predicate), so events are not held back.
+    api.merge(web)
+        .layer(DefaultBodyLimit::max(MAX_BODY_BYTES))
+        .layer(CompressionLayer::new().gzip(true).quality(CompressionLevel::Fastest))
+        .with_state(state)
+}
+
+/// Caching of the web app: Trunk names its scripts, wasm and styles with a content hash, so a
+/// browser may keep them for good; everything else (`index.html` above all, which names the
+/// current hashes) is checked again on every load.
+async fn web_cache(uri: Uri, mut response: Response) -> Response {
+    let name = uri.path().rsplit('/').next().unwrap_or_default();
+    let value = if response.status().is_success() && is_hashed_asset(name) {
+        "public, max-age=31536000, immutable"
+    } else {
+        "no-cache"
+    };
+    response.headers_mut().insert(header::CACHE_CONTROL, HeaderValue::from_static(value));
+    response
+}
+
+/// Whether a file name carries a content hash as Trunk writes it:
+/// `reconcile-frontend-3f2a9c0d1e4b5a67_bg.wasm`, `style-9a8b7c6d5e4f3a21.css`.
+fn is_hashed_asset(name: &str) -> bool {
+    let stem = name.split('.').next().unwrap_or_default();
+    let stem = stem.strip_suffix("_bg").unwrap_or(stem);
+    stem.rsplit_once('-').is_some_and(|(_, hash)| hash.len() >= 16 && hash.chars().all(|c| c.is_ascii_hexdigit()))
+}
+
+/// Where the built web app is when `--web-dir` is not given: `dist/` in the working directory,
+/// else `dist/` of the workspace this binary was built in (so `target/release/reconcile serve`
+/// finds what `cargo xtask run` built from anywhere).
+pub fn find_web_dir() -> Option<PathBuf> {
+    let workspace = Path::new(env!("CARGO_MANIFEST_DIR")).parent().map(|root| root.join("dist"));
+    [Some(PathBuf::from("dist")), workspace].into_iter().flatten().find(|dir| dir.join("index.html").is_file())
 }
 
 /// Whether every address `addr` names is a loopback address.
@@ -152,8 +197,19 @@ pub fn prepare(options: &ServeOptions) -> Result<AppState> {
         RobotChoice::Rosbridge(config) => Arc::new(RosbridgeLink::start(config.clone(), updates)),
     };
     tokio::spawn(follow_robot(Arc::clone(&live), queue));
-    let web_dir = Some(options.web_dir.clone()).filter(|dir| dir.join("index.html").is_file());
-    Ok(AppState { config: Arc::new(ServerConfig { tokens: options.tokens.clone(), web_dir }), live, workers, robot })
+    let web_dir = match &options.web_dir {
+        Some(dir) => Some(dir.clone()).filter(|dir| dir.join("index.html").is_file()),
+        None => find_web_dir(),
+    };
+    match (&web_dir, &options.web_dir) {
+        (Some(dir), _) => tracing::info!(dir = %dir.display(), "serving the web app"),
+        (None, Some(dir)) => {
+            tracing::warn!(dir = %dir.display(), "no web app there (no index.html): `/` says how to build it")
+        }
+        (None, None) => tracing::warn!("no built web app found (run `cargo xtask run`): `/` says how to build it"),
+    }
+    let config = ServerConfig { tokens: options.tokens.clone(), web_dir, viewer_sees_truth: options.viewer_sees_truth };
+    Ok(AppState { config: Arc::new(config), live, workers, robot })
 }
 
 /// Turns what the robot link learns into changes of the live model and events.

@@ -13,12 +13,14 @@ use axum::http::{StatusCode, header};
 use axum::response::sse::{Event, KeepAlive, Sse};
 use axum::response::{IntoResponse, Response};
 use futures_util::Stream;
-use reconcile_core::explain::check_query;
+use reconcile_core::explain::{check_answers, check_query};
+use reconcile_core::scene::{TwinFile, WorldModelFile};
 use reconcile_core::wire::{
     ActionsReport, ExplainRequest, Explanation, HealthReport, HistoryReport, MoveRequest, RecoverReport,
-    RecoverRequest, RobotReport, ServerEvent, UndoReport, WorldReport,
+    RecoverRequest, RobotReport, SceneReport, ServerEvent, UndoReport, WorldReport,
 };
 use serde::de::DeserializeOwned;
+use std::collections::HashSet;
 use std::convert::Infallible;
 use std::sync::Arc;
 use tokio::sync::broadcast::error::RecvError;
@@ -89,7 +91,8 @@ pub async fn explain(
     ApiJson(request): ApiJson<ExplainRequest>,
 ) -> AppResult<Json<Explanation>> {
     check_text("query", &request.query)?;
-    Ok(Json(state.live.explain(&state.workers, caller.name, request.query).await?))
+    check_answers(&request.answers).map_err(|e| AppError::bad_request(format!("answers: {e}")))?;
+    Ok(Json(state.live.explain(&state.workers, caller.name, request.query, request.answers).await?))
 }
 
 pub async fn recover(
@@ -99,11 +102,41 @@ pub async fn recover(
 ) -> AppResult<Json<RecoverReport>> {
     check_text("query", &request.query)?;
     check_text("rebuttal", &request.rebuttal)?;
-    let outcome = state.live.recover(&state.workers, caller.name, request.query, request.rebuttal).await?;
+    check_answers(&request.answers).map_err(|e| AppError::bad_request(format!("answers: {e}")))?;
+    let outcome =
+        state.live.recover(&state.workers, caller.name, request.query, request.answers, request.rebuttal).await?;
     if let Some(change) = &outcome.change {
         tracing::info!(id = change.id, who = %change.who, "a rebuttal changed the model");
     }
     Ok(Json(outcome.report))
+}
+
+/// What the web app needs to draw and name things: the live scene (domain inline), the caller's
+/// role, and the robot. The twin's truth is cut down to what the robot believes unless the caller
+/// may see it (operators; viewers with `--viewer-sees-truth`).
+pub async fn scene(State(state): State<AppState>, caller: Caller) -> Json<SceneReport> {
+    let snapshot = state.live.snapshot();
+    let truth_visible = caller.role == Role::Operator || state.config.viewer_sees_truth;
+    let mut file = snapshot.scene.file.clone();
+    if !truth_visible && let Some(twin) = file.twin.as_mut() {
+        believed_truth(twin, &file.world_model);
+    }
+    Json(SceneReport {
+        model_version: snapshot.version,
+        role: caller.name.to_owned(),
+        may_change_model: caller.role == Role::Operator,
+        truth_visible,
+        scene: file,
+        robot: state.robot.report(),
+    })
+}
+
+/// The twin's truth as the robot believes it: the boxes of the world model's instances only (what
+/// the robot has seen is drawn where it is), and the world model's own state.
+fn believed_truth(twin: &mut TwinFile, world: &WorldModelFile) {
+    let believed: HashSet<&str> = world.instances.iter().map(|i| i.id.as_str()).collect();
+    twin.truth.instances.retain(|i| believed.contains(i.id.as_str()));
+    twin.truth.state = world.state.clone();
 }
 
 pub async fn world(State(state): State<AppState>, _caller: Caller) -> Json<WorldReport> {

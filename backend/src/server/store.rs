@@ -11,7 +11,7 @@
 //!   JSON of [`WorldDelta`] (the literals that really changed, the instances added and removed);
 //!   `state_before`/`state_after` are JSON arrays of the whole state, for the record; `undoes` is
 //!   the change an undo reverts.
-//! - `turns(id, kind, who, at, query, rebuttal, explanation, recovery, change_id)`: the
+//! - `turns(id, kind, who, at, query, rebuttal, explanation, recovery, change_id, answers)`: the
 //!   conversation log, the answers as JSON.
 
 use reconcile_core::recover::WorldDelta;
@@ -24,7 +24,7 @@ use std::sync::mpsc;
 use std::time::{SystemTime, UNIX_EPOCH};
 use tokio::sync::oneshot;
 
-const SCHEMA_VERSION: i64 = 1;
+const SCHEMA_VERSION: i64 = 2;
 /// The most requests committed in one transaction.
 const MAX_BATCH: usize = 512;
 
@@ -90,6 +90,8 @@ pub struct NewTurn {
     pub kind: TurnKind,
     pub who: String,
     pub query: String,
+    /// The answers to clarifying questions the turn was asked with.
+    pub answers: Vec<String>,
     pub rebuttal: Option<String>,
     pub explanation: Explanation,
     pub recovery: Option<Recovery>,
@@ -183,13 +185,25 @@ fn migrate(connection: &mut Connection) -> Result<(), StoreError> {
     let version: Option<String> =
         tx.query_row("SELECT value FROM meta WHERE key = 'schema_version'", [], |row| row.get(0)).optional()?;
     match version.as_deref().map(str::parse::<i64>) {
-        None => {
-            tx.execute("INSERT INTO meta (key, value) VALUES ('schema_version', ?1)", [SCHEMA_VERSION.to_string()])?;
+        // A new database, or one of version 1: the turns gain the answers to clarifying questions.
+        None | Some(Ok(1)) => {
+            tx.execute_batch("ALTER TABLE turns ADD COLUMN answers TEXT;")?;
+            tx.execute(
+                "INSERT INTO meta (key, value) VALUES ('schema_version', ?1)
+                 ON CONFLICT (key) DO UPDATE SET value = excluded.value",
+                [SCHEMA_VERSION.to_string()],
+            )?;
         }
         Some(Ok(SCHEMA_VERSION)) => {}
-        Some(other) => {
+        Some(Ok(other)) => {
             return Err(StoreError::Schema(format!(
-                "the database has schema version {other:?}; this version of reconcile reads version {SCHEMA_VERSION}"
+                "the database has schema version {other}; this version of reconcile reads versions 1 to {SCHEMA_VERSION}"
+            )));
+        }
+        Some(Err(_)) => {
+            return Err(StoreError::Schema(format!(
+                "the database's schema version {:?} is not a number",
+                version.unwrap_or_default()
             )));
         }
     }
@@ -252,7 +266,7 @@ fn read_changes(connection: &Connection) -> Result<Vec<StoredChange>, StoreError
 
 fn read_turns(connection: &Connection, limit: usize) -> Result<Vec<ConversationTurn>, StoreError> {
     let mut statement = connection.prepare(
-        "SELECT id, kind, who, at, query, rebuttal, explanation, recovery, change_id
+        "SELECT id, kind, who, at, query, rebuttal, explanation, recovery, change_id, answers
          FROM (SELECT * FROM turns ORDER BY id DESC LIMIT ?1) ORDER BY id",
     )?;
     let rows = statement.query_map([limit as i64], |row| {
@@ -266,17 +280,19 @@ fn read_turns(connection: &Connection, limit: usize) -> Result<Vec<ConversationT
             row.get::<_, String>(6)?,
             row.get::<_, Option<String>>(7)?,
             row.get::<_, Option<i64>>(8)?,
+            row.get::<_, Option<String>>(9)?,
         ))
     })?;
     let mut turns = Vec::new();
     for row in rows {
-        let (id, kind, who, at, query, rebuttal, explanation, recovery, change_id) = row?;
+        let (id, kind, who, at, query, rebuttal, explanation, recovery, change_id, answers) = row?;
         turns.push(ConversationTurn {
             id,
             kind: json(&format!("\"{kind}\""))?,
             who,
             at,
             query,
+            answers: answers.map(|a| json(&a)).transpose()?.unwrap_or_default(),
             rebuttal,
             explanation: json(&explanation)?,
             recovery: recovery.map(|r| json(&r)).transpose()?,
@@ -331,8 +347,8 @@ fn insert_turn(
         TurnKind::Recover => "recover",
     };
     tx.execute(
-        "INSERT INTO turns (kind, who, at, query, rebuttal, explanation, recovery, change_id)
-         VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8)",
+        "INSERT INTO turns (kind, who, at, query, rebuttal, explanation, recovery, change_id, answers)
+         VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9)",
         params![
             kind,
             turn.who,
@@ -342,6 +358,7 @@ fn insert_turn(
             to_json(&turn.explanation),
             turn.recovery.as_ref().map(to_json),
             change_id,
+            Some(&turn.answers).filter(|a| !a.is_empty()).map(to_json),
         ],
     )?;
     Ok(ConversationTurn {
@@ -350,6 +367,7 @@ fn insert_turn(
         who: turn.who,
         at: at.to_owned(),
         query: turn.query,
+        answers: turn.answers,
         rebuttal: turn.rebuttal,
         explanation: turn.explanation,
         recovery: turn.recovery,

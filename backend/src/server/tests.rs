@@ -32,7 +32,8 @@ fn options(db: &Path, scene: &str, tokens: Tokens) -> ServeOptions {
         addr: "127.0.0.1:0".into(),
         db: db.to_path_buf(),
         tokens,
-        web_dir: db.with_file_name("no-web-app"),
+        web_dir: Some(db.with_file_name("no-web-app")),
+        viewer_sees_truth: false,
         robot: RobotChoice::Twin,
         oracle: Some(reconcile_backend::oracles::OracleKind::Lexical),
         strategy: reconcile_backend::oracles::StrategyKind::Fused,
@@ -306,7 +307,7 @@ async fn the_web_app_is_served_when_built_and_explained_when_not() {
     std::fs::write(web.join("index.html"), "<html>the app</html>").unwrap();
     std::fs::write(web.join("assets/app.js"), "console.log(1)").unwrap();
     let mut options = options(&dir.path().join("other.db"), "kitchen.json", Tokens::default());
-    options.web_dir = web;
+    options.web_dir = Some(web);
     let router = app(prepare(&options).unwrap());
     assert_eq!(call(&router, "GET", "/", None, None).await.1, "<html>the app</html>");
     assert_eq!(call(&router, "GET", "/assets/app.js", None, None).await.1, "console.log(1)");
@@ -552,4 +553,163 @@ async fn concurrent_explains_during_a_recovery_see_the_old_or_the_new_model() {
     for answer in after {
         assert_eq!(answer.await.unwrap().0, "FD");
     }
+}
+
+#[tokio::test]
+async fn a_clarifying_question_is_answered_in_the_same_turn() {
+    let (state, _dir) = kitchen(Tokens::default());
+    let router = app(state);
+    let query = "What about the apple?";
+    let (status, asked) = call(&router, "POST", "/api/explain", None, Some(json!({"query": query}))).await;
+    assert_eq!(status, StatusCode::OK, "{asked}");
+    assert_eq!(asked["divergence"], Value::Null, "{asked}");
+    let offered: Vec<String> =
+        asked["candidates"].as_array().unwrap().iter().map(|c| c.as_str().unwrap().to_owned()).collect();
+    assert!(offered.contains(&"(place_in red_apple$1 drawer$4)".to_owned()), "{offered:?}");
+
+    let body = json!({"query": query, "answers": ["(place_in red_apple$1 drawer$4)"]});
+    let (status, answered) = call(&router, "POST", "/api/explain", None, Some(body)).await;
+    assert_eq!(status, StatusCode::OK, "{answered}");
+    assert_eq!(answered["divergence"], "FD", "{answered}");
+    assert_eq!(answered["available_action"], "(place_in red_apple$1 drawer$4)");
+    // A forged answer picks nothing: the question comes back.
+    let body = json!({"query": query, "answers": ["(open microwave$5)"]});
+    let (_, forged) = call(&router, "POST", "/api/explain", None, Some(body)).await;
+    assert_eq!(forged["divergence"], Value::Null, "{forged}");
+    assert_eq!(forged["candidates"], asked["candidates"]);
+
+    // The conversation log keeps the answers with the turn.
+    let (_, history) = call(&router, "GET", "/api/history", None, None).await;
+    let turns = history["turns"].as_array().unwrap();
+    assert_eq!(turns.len(), 3);
+    assert!(turns[0].get("answers").is_none(), "{}", turns[0]);
+    assert_eq!(turns[1]["answers"], json!(["(place_in red_apple$1 drawer$4)"]));
+
+    let many: Vec<String> = (0..9).map(|i| format!("a{i}")).collect();
+    let body = json!({"query": query, "answers": many});
+    refused(call(&router, "POST", "/api/explain", None, Some(body)).await, StatusCode::BAD_REQUEST, "answers");
+    let body = json!({"query": query, "answers": "mug_green"});
+    refused(call(&router, "POST", "/api/explain", None, Some(body)).await, StatusCode::UNPROCESSABLE_ENTITY, "");
+}
+
+#[tokio::test]
+async fn the_scene_for_the_web_app_shows_the_truth_to_those_who_may_see_it() {
+    let (state, dir) = kitchen(both_tokens());
+    let router = app(state);
+    refused(call(&router, "GET", "/api/scene", None, None).await, StatusCode::UNAUTHORIZED, "");
+    let truth_ids = |report: &Value| -> Vec<String> {
+        report["scene"]["twin"]["truth"]["instances"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|i| i["id"].as_str().unwrap().to_owned())
+            .collect()
+    };
+
+    let (status, operator) = call(&router, "GET", "/api/scene", Some(OPERATOR), None).await;
+    assert_eq!(status, StatusCode::OK, "{operator}");
+    assert_eq!((operator["role"].as_str(), operator["may_change_model"].as_bool()), (Some("operator"), Some(true)));
+    assert_eq!(operator["truth_visible"], true);
+    assert!(truth_ids(&operator).contains(&"mug_green$8".to_owned()), "the missed mug: {operator}");
+    assert_eq!(operator["robot"]["base"], json!([0.0, 0.0, 0.0]));
+    // The scene loads in the core as it is (the domain inline), as the browser loads it.
+    let file: reconcile_core::scene::SceneFile = serde_json::from_value(operator["scene"].clone()).unwrap();
+    let scene = reconcile_core::scene::build_scene("live", file, &mut |f: &str| Err(format!("no file {f}"))).unwrap();
+    assert_eq!(scene.instances.len(), 7);
+
+    let (_, viewer) = call(&router, "GET", "/api/scene", Some(VIEWER), None).await;
+    assert_eq!((viewer["role"].as_str(), viewer["may_change_model"].as_bool()), (Some("viewer"), Some(false)));
+    assert_eq!(viewer["truth_visible"], false);
+    let believed = truth_ids(&viewer);
+    assert!(!believed.contains(&"mug_green$8".to_owned()) && !believed.contains(&"toy_pineapple$9".to_owned()));
+    assert!(believed.contains(&"mug_green$2".to_owned()), "what the robot believes is drawn: {believed:?}");
+    assert_eq!(viewer["scene"]["twin"]["truth"]["state"], viewer["scene"]["world_model"]["state"]);
+
+    let mut shared = options(&dir.path().join("shared.db"), "kitchen.json", both_tokens());
+    shared.viewer_sees_truth = true;
+    let router = app(prepare(&shared).unwrap());
+    let (_, viewer) = call(&router, "GET", "/api/scene", Some(VIEWER), None).await;
+    assert_eq!(viewer["truth_visible"], true);
+    assert!(truth_ids(&viewer).contains(&"mug_green$8".to_owned()));
+}
+
+#[tokio::test]
+async fn the_web_app_is_cached_by_hash_and_compressed() {
+    let dir = tempfile::tempdir().unwrap();
+    let web = dir.path().join("dist");
+    std::fs::create_dir_all(&web).unwrap();
+    std::fs::write(web.join("index.html"), "<html>the app</html>").unwrap();
+    let wasm = "reconcile-frontend-3f2a9c0d1e4b5a67_bg.wasm";
+    std::fs::write(web.join(wasm), "0123456789".repeat(1000)).unwrap();
+    std::fs::write(web.join("favicon.txt"), "plain").unwrap();
+    let mut options = options(&dir.path().join("reconcile.db"), "kitchen.json", Tokens::default());
+    options.web_dir = Some(web);
+    let router = app(prepare(&options).unwrap());
+    let get = |uri: &str, gzip: bool| {
+        let mut request = Request::builder().uri(uri);
+        if gzip {
+            request = request.header(header::ACCEPT_ENCODING, "gzip");
+        }
+        router.clone().oneshot(request.body(Body::empty()).unwrap())
+    };
+    let response = get(&format!("/{wasm}"), true).await.unwrap();
+    assert_eq!(response.status(), StatusCode::OK);
+    assert_eq!(response.headers()[header::CACHE_CONTROL], "public, max-age=31536000, immutable");
+    assert_eq!(response.headers()[header::CONTENT_TYPE], "application/wasm");
+    assert_eq!(response.headers()[header::CONTENT_ENCODING], "gzip");
+    let compressed = response.into_body().collect().await.unwrap().to_bytes();
+    assert!(compressed.len() < 1000, "10 kB of repetition gzipped to {} bytes", compressed.len());
+    for (uri, content_type) in [("/", "text/html"), ("/favicon.txt", "text/plain"), ("/some/route", "text/html")] {
+        let response = get(uri, false).await.unwrap();
+        assert_eq!(response.headers()[header::CACHE_CONTROL], "no-cache", "{uri}");
+        assert!(response.headers()[header::CONTENT_TYPE].to_str().unwrap().starts_with(content_type), "{uri}");
+    }
+    // The API is compressed too; the event stream never is (it would hold events back).
+    let response = get("/api/scene", true).await.unwrap();
+    assert_eq!(response.headers()[header::CONTENT_ENCODING], "gzip");
+    let response = get("/api/events", true).await.unwrap();
+    assert_eq!(response.headers()[header::CONTENT_TYPE], "text/event-stream");
+    assert!(response.headers().get(header::CONTENT_ENCODING).is_none());
+}
+
+#[test]
+fn hashed_asset_names_are_recognised() {
+    for (name, hashed) in [
+        ("reconcile-frontend-3f2a9c0d1e4b5a67_bg.wasm", true),
+        ("reconcile-frontend-3f2a9c0d1e4b5a67.js", true),
+        ("style-9a8b7c6d5e4f3a21.css", true),
+        ("index.html", false),
+        ("reconcile-frontend_bg.wasm", false),
+        ("my-picture.png", false),
+        ("a-deadbeef.js", false),
+    ] {
+        assert_eq!(super::is_hashed_asset(name), hashed, "{name}");
+    }
+}
+
+#[tokio::test]
+async fn a_database_of_schema_version_1_is_migrated() {
+    let dir = tempfile::tempdir().unwrap();
+    let db = dir.path().join("old.db");
+    {
+        let connection = rusqlite::Connection::open(&db).unwrap();
+        connection
+            .execute_batch(
+                "CREATE TABLE meta (key TEXT PRIMARY KEY, value TEXT NOT NULL);
+                 INSERT INTO meta VALUES ('schema_version', '1');
+                 CREATE TABLE turns (id INTEGER PRIMARY KEY, kind TEXT NOT NULL, who TEXT NOT NULL, at TEXT NOT NULL,
+                     query TEXT NOT NULL, rebuttal TEXT, explanation TEXT NOT NULL, recovery TEXT, change_id INTEGER);",
+            )
+            .unwrap();
+    }
+    let (state, _keep) = (prepare(&options(&db, "kitchen.json", Tokens::default())).unwrap(), dir);
+    let router = app(state);
+    let body = json!({"query": "What about the apple?", "answers": ["(grasp red_apple$1)"]});
+    assert_eq!(call(&router, "POST", "/api/explain", None, Some(body)).await.0, StatusCode::OK);
+    let (_, history) = call(&router, "GET", "/api/history", None, None).await;
+    assert_eq!(history["turns"][0]["answers"], json!(["(grasp red_apple$1)"]));
+    let connection = rusqlite::Connection::open(&db).unwrap();
+    let version: String =
+        connection.query_row("SELECT value FROM meta WHERE key = 'schema_version'", [], |r| r.get(0)).unwrap();
+    assert_eq!(version, "2");
 }

@@ -4,10 +4,10 @@
 //! its answer; the runtime's threads never block on the pipeline.
 
 use reconcile_backend::oracles::{OracleFor, OracleKind, StrategyKind, choose_oracle};
-use reconcile_core::explain::{ExplainOptions, QueryError, explain};
+use reconcile_core::explain::{ExplainOptions, QueryError, explain_answered};
 use reconcile_core::lexical::LexicalOracle;
 use reconcile_core::oracle::Oracle;
-use reconcile_core::recover::{RecoverOptions, Recovered, recover};
+use reconcile_core::recover::{RecoverOptions, Recovered, recover_answered};
 use reconcile_core::scene::Scene;
 use reconcile_core::wire::Explanation;
 use std::sync::mpsc::{self, SyncSender, TrySendError};
@@ -31,11 +31,13 @@ enum Job {
     Explain {
         scene: Arc<Scene>,
         query: String,
+        answers: Vec<String>,
         reply: oneshot::Sender<Result<Explanation, QueryError>>,
     },
     Recover {
         scene: Arc<Scene>,
         query: String,
+        answers: Vec<String>,
         rebuttal: String,
         reply: oneshot::Sender<Result<Recovered, QueryError>>,
     },
@@ -90,15 +92,18 @@ impl Workers {
                         Err(_) => return,
                     };
                     match job {
-                        Ok(Job::Explain { scene, query, reply }) => {
+                        Ok(Job::Explain { scene, query, answers, reply }) => {
                             let mut oracle = oracle_for(&mut current, &scene);
-                            let _ = reply.send(explain(&scene, &query, oracle.as_mut(), ExplainOptions::default()));
+                            let options = ExplainOptions::default();
+                            let _ = reply.send(explain_answered(&scene, &query, &answers, oracle.as_mut(), options));
                             current = Some((scene, oracle));
                         }
-                        Ok(Job::Recover { scene, query, rebuttal, reply }) => {
+                        Ok(Job::Recover { scene, query, answers, rebuttal, reply }) => {
                             let mut oracle = oracle_for(&mut current, &scene);
                             let options = RecoverOptions::default();
-                            let _ = reply.send(recover(&scene, &query, &rebuttal, oracle.as_mut(), &options));
+                            let recovered =
+                                recover_answered(&scene, &query, &answers, &rebuttal, oracle.as_mut(), &options);
+                            let _ = reply.send(recovered);
                             current = Some((scene, oracle));
                         }
                         Err(_) => return,
@@ -116,17 +121,28 @@ impl Workers {
         })
     }
 
-    /// Explains `query` on `scene`.
-    pub async fn explain(&self, scene: Arc<Scene>, query: String) -> Result<Explanation, WorkError> {
+    /// Explains `query` on `scene`, with the answers to clarifying questions of the turn.
+    pub async fn explain(
+        &self,
+        scene: Arc<Scene>,
+        query: String,
+        answers: Vec<String>,
+    ) -> Result<Explanation, WorkError> {
         let (reply, answer) = oneshot::channel();
-        self.submit(Job::Explain { scene, query, reply })?;
+        self.submit(Job::Explain { scene, query, answers, reply })?;
         Ok(answer.await.map_err(|_| WorkError::Stopped)??)
     }
 
-    /// Explains `query` on `scene`, then recovers from `rebuttal`.
-    pub async fn recover(&self, scene: Arc<Scene>, query: String, rebuttal: String) -> Result<Recovered, WorkError> {
+    /// Explains `query` on `scene` (with the turn's answers), then recovers from `rebuttal`.
+    pub async fn recover(
+        &self,
+        scene: Arc<Scene>,
+        query: String,
+        answers: Vec<String>,
+        rebuttal: String,
+    ) -> Result<Recovered, WorkError> {
         let (reply, answer) = oneshot::channel();
-        self.submit(Job::Recover { scene, query, rebuttal, reply })?;
+        self.submit(Job::Recover { scene, query, answers, rebuttal, reply })?;
         Ok(answer.await.map_err(|_| WorkError::Stopped)??)
     }
 }
