@@ -28,7 +28,7 @@ enum Command {
     Actions(ActionsArgs),
     /// Explain a query, then recover from the person's rebuttal.
     Recover(RecoverArgs),
-    /// Serve the live robot model over HTTP and the web app (CONTRACT section 5).
+    /// Serve the live robot model over HTTP and the web app (docs/CONTRACT.md section 5).
     Serve(crate::server::cli::ServeArgs),
     /// Run a folder of episodes and report accuracy per unit (the paper's experiments B1, B2).
     Eval(crate::eval::EvalArgs),

@@ -260,7 +260,7 @@ fn naive_answer(client: &ChatClient, scene: &Scene, episode: &Episode) -> (Answe
 }
 
 /// The language model for the naive baseline and the judge: the backend's chat-completions
-/// transport (CONTRACT section 4), asked free-text questions.
+/// transport (docs/CONTRACT.md section 4), asked free-text questions.
 struct ChatClient {
     model: String,
     transport: std::cell::RefCell<HttpTransport>,

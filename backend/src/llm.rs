@@ -15,7 +15,7 @@ pub const DEFAULT_TIMEOUT_S: f64 = 30.0;
 /// A reply longer than this is not an answer to any question reconcile asks.
 const MAX_REPLY_BYTES: u64 = 1 << 20;
 
-/// The language-model configuration of CONTRACT section 4.
+/// The language-model configuration of docs/CONTRACT.md section 4.
 #[derive(Clone, PartialEq)]
 pub struct LlmSettings {
     /// `RECONCILE_LLM_URL`, e.g. `http://127.0.0.1:8000/v1`.

@@ -1,4 +1,4 @@
-//! The `reconcile` command-line tool: `explain` and `actions` (CONTRACT section 3), and `serve`,
+//! The `reconcile` command-line tool: `explain` and `actions` (docs/CONTRACT.md section 3), and `serve`,
 //! the server of section 5.
 //!
 //! This is an imperative shell: it reads files and the environment, calls the pure core, and

@@ -1,4 +1,4 @@
-//! Choosing and building the semantic matcher (CONTRACT section 4): the embedded lexical oracle,
+//! Choosing and building the semantic matcher (docs/CONTRACT.md section 4): the embedded lexical oracle,
 //! or a language model over the OpenAI chat-completions protocol.
 
 use clap::ValueEnum;
@@ -44,7 +44,7 @@ pub struct OracleFor<'a> {
     pub use_dictionary: bool,
 }
 
-/// The oracle to use, from `--oracle` and the environment (CONTRACT section 4). A configuration
+/// The oracle to use, from `--oracle` and the environment (docs/CONTRACT.md section 4). A configuration
 /// that cannot work (a bad `RECONCILE_LLM_TIMEOUT_S`, ...) is an error for the caller to report.
 pub fn choose_oracle(
     requested: Option<OracleKind>,

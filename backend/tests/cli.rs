@@ -1,4 +1,4 @@
-//! The `reconcile` binary as an integrator uses it (CONTRACT section 3): JSON and plain output,
+//! The `reconcile` binary as an integrator uses it (docs/CONTRACT.md section 3): JSON and plain output,
 //! exit code 0 on an answer and 2 on bad input with the reason on stderr.
 #![allow(clippy::unwrap_used, clippy::expect_used, reason = "tests fail loudly")]
 

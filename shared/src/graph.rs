@@ -1,4 +1,4 @@
-//! The action graph (CONTRACT section 2): every action schema grounded over the world's objects
+//! The action graph (docs/CONTRACT.md section 2): every action schema grounded over the world's objects
 //! by type, each ground action either available or blocked by its unmet preconditions.
 //!
 //! Worlds may hold thousands of instances, so nothing here materialises the whole graph unless

@@ -1,4 +1,4 @@
-//! The scene file of CONTRACT section 1 (`reconcile-scene/1`): reading, validating, and the
+//! The scene file of docs/CONTRACT.md section 1 (`reconcile-scene/1`): reading, validating, and the
 //! loaded [`Scene`] with its action-graph grounder and state.
 //!
 //! Loading is all or nothing: a scene either validates completely or is refused with a

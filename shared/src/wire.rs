@@ -1,4 +1,4 @@
-//! The types that cross the outside contract (CONTRACT sections 2, 3 and 5) as JSON. They are
+//! The types that cross the outside contract (docs/CONTRACT.md sections 2, 3 and 5) as JSON. They are
 //! the only types that derive `Serialize` for the wire; the CLI, the server and the web app all
 //! use them, so the ends cannot drift.
 
@@ -57,7 +57,7 @@ pub struct TraceStep {
     pub finding: String,
 }
 
-/// The answer of `reconcile explain` and `POST /api/explain` (CONTRACT section 3).
+/// The answer of `reconcile explain` and `POST /api/explain` (docs/CONTRACT.md section 3).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Explanation {
     /// `null` only when the robot asks a clarifying question (`candidates` is then non-empty).
@@ -91,7 +91,7 @@ pub struct Explanation {
     pub trace: Vec<TraceStep>,
 }
 
-/// The answer of `reconcile actions` and `GET /api/actions` (CONTRACT section 2).
+/// The answer of `reconcile actions` and `GET /api/actions` (docs/CONTRACT.md section 2).
 #[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
 pub struct ActionsReport {
     pub available: Vec<String>,
@@ -119,7 +119,7 @@ pub struct ErrorBody {
     pub error: String,
 }
 
-/// Which recovery applies (CONTRACT section 3, `recover`).
+/// Which recovery applies (docs/CONTRACT.md section 3, `recover`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum RecoveryCase {
@@ -413,7 +413,7 @@ pub enum ServerEvent {
     Robot { robot: RobotReport },
 }
 
-// ----- `reconcile eval` (CONTRACT section 3) -----
+// ----- `reconcile eval` (docs/CONTRACT.md section 3) -----
 
 /// One field that did not match.
 #[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]

@@ -1,4 +1,4 @@
-//! Recovery from the person's rebuttal (CONTRACT section 3, `recover`), end to end with the
+//! Recovery from the person's rebuttal (docs/CONTRACT.md section 3, `recover`), end to end with the
 //! embedded oracle: the paper's examples, contradictions resolved from the domain, refusals that
 //! leave the model unchanged, twin-verified movements, direct adds, and undo.
 #![allow(clippy::unwrap_used, clippy::expect_used, reason = "tests fail loudly")]

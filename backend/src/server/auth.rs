@@ -1,4 +1,4 @@
-//! Roles (CONTRACT section 5): a viewer may read and explain, an operator may also change the
+//! Roles (docs/CONTRACT.md section 5): a viewer may read and explain, an operator may also change the
 //! model. Requests carry `Authorization: Bearer <token>`; tokens are compared in constant time.
 //! Without configured tokens every caller is the local operator, and the server listens only on
 //! loopback (checked at start).

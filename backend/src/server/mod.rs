@@ -1,4 +1,4 @@
-//! `reconcile serve` (CONTRACT section 5): the robot's live model over HTTP, persisted in
+//! `reconcile serve` (docs/CONTRACT.md section 5): the robot's live model over HTTP, persisted in
 //! SQLite, with roles, an event stream for browsers and the link to the robot.
 //!
 //! - [`live`]: the single owner of the live world model (snapshots for readers, one writer at

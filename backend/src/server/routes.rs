@@ -1,4 +1,4 @@
-//! The HTTP handlers of CONTRACT section 5 and the server's own routes (undo, history, events,
+//! The HTTP handlers of docs/CONTRACT.md section 5 and the server's own routes (undo, history, events,
 //! the robot).
 
 use super::AppState;
@@ -227,7 +227,7 @@ pub async fn robot_camera(State(state): State<AppState>, _caller: Caller) -> App
 }
 
 pub async fn api_not_found() -> AppError {
-    AppError::client(StatusCode::NOT_FOUND, "no such API route; see CONTRACT section 5")
+    AppError::client(StatusCode::NOT_FOUND, "no such API route; see docs/CONTRACT.md section 5")
 }
 
 pub async fn method_not_allowed() -> AppError {
@@ -240,8 +240,9 @@ pub async fn web_not_built() -> impl IntoResponse {
         [(header::CONTENT_TYPE, "text/html; charset=utf-8")],
         "<!doctype html><html lang=\"en\"><head><meta charset=\"utf-8\"><title>reconcile</title></head>\
          <body><h1>reconcile</h1><p>The server is running, but the web app has not been built.</p>\
-         <p>Build it (see the README's web-app section) into <code>dist/</code>, or point \
-         <code>--web-dir</code> at its build, and reload. The JSON API is at <code>/api/</code>: \
+         <p>Build it with <code>cargo xtask run</code> (or <code>trunk build --release</code> at the \
+         workspace root) into <code>dist/</code>, or point <code>--web-dir</code> at its build, and reload. \
+         The JSON API is at <code>/api/</code>: \
          <code>POST /api/explain</code>, <code>GET /api/world</code>, <code>GET /api/actions</code>, \
          <code>GET /healthz</code>.</p></body></html>",
     )

@@ -1,4 +1,4 @@
-//! Aggregation of judged runs into the answer of `reconcile eval` (CONTRACT section 3): accuracy
+//! Aggregation of judged runs into the answer of `reconcile eval` (docs/CONTRACT.md section 3): accuracy
 //! per unit over every run, the failures with what differed, and the agreement between the
 //! structured judge and a model as judge (Cohen's kappa).
 

@@ -1,4 +1,4 @@
-//! The digital twin (CONTRACT section 1, `twin`): simulated perception from any base pose, and the
+//! The digital twin (docs/CONTRACT.md section 1, `twin`): simulated perception from any base pose, and the
 //! search for a wheelchair movement after which the camera sees an object it missed.
 //!
 //! Frames and units are the contract's: metres, x forward, y left, z up, yaw in degrees
