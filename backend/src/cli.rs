@@ -111,6 +111,10 @@ struct ActionsArgs {
     /// Print only the available actions.
     #[arg(long)]
     available_only: bool,
+    /// Accepted on every subcommand (docs/CONTRACT.md section 4); the action graph needs no
+    /// semantic matcher, so it changes nothing here.
+    #[arg(long, value_enum)]
+    oracle: Option<OracleKind>,
     #[command(flatten)]
     common: Common,
 }

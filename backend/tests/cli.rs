@@ -125,6 +125,9 @@ fn actions_for_a_scene_and_for_pddl_files() {
     let only = json(&reconcile(&["actions", "--scene", KITCHEN, "--available-only", "--format", "json"]));
     assert_eq!(only.as_object().unwrap().keys().collect::<Vec<_>>(), ["available"]);
     assert_eq!(&only["available"], &out["available"]);
+    // `--oracle` is accepted on every subcommand; the graph does not depend on it.
+    let with_oracle = json(&reconcile(&["actions", "--scene", KITCHEN, "--oracle", "lexical", "--format", "json"]));
+    assert_eq!(with_oracle, out);
 
     let out = json(&reconcile(&[
         "actions",

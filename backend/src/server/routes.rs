@@ -116,7 +116,7 @@ pub async fn recover(
 /// may see it (operators; viewers with `--viewer-sees-truth`).
 pub async fn scene(State(state): State<AppState>, caller: Caller) -> Json<SceneReport> {
     let snapshot = state.live.snapshot();
-    let truth_visible = caller.role == Role::Operator || state.config.viewer_sees_truth;
+    let truth_visible = sees_truth(&state, &caller);
     let mut file = snapshot.scene.file.clone();
     if !truth_visible && let Some(twin) = file.twin.as_mut() {
         believed_truth(twin, &file.world_model);
@@ -127,8 +127,24 @@ pub async fn scene(State(state): State<AppState>, caller: Caller) -> Json<SceneR
         may_change_model: caller.role == Role::Operator,
         truth_visible,
         scene: file,
-        robot: state.robot.report(),
+        robot: robot_as_seen_by(&state, &caller, state.robot.report()),
     })
+}
+
+/// Whether the caller may see the twin's ground truth: operators, and viewers when the server
+/// shares it.
+fn sees_truth(state: &AppState, caller: &Caller) -> bool {
+    caller.role == Role::Operator || state.config.viewer_sees_truth
+}
+
+/// The robot report as the caller may know it: without the truth, the camera's view lists only
+/// what the robot's world model holds (the twin's perception would name what it missed).
+fn robot_as_seen_by(state: &AppState, caller: &Caller, mut report: RobotReport) -> RobotReport {
+    if !sees_truth(state, caller) {
+        let snapshot = state.live.snapshot();
+        report.visible.retain(|id| snapshot.scene.instance(id).is_some());
+    }
+    report
 }
 
 /// The twin's truth as the robot believes it: the boxes of the world model's instances only (what
@@ -180,27 +196,33 @@ fn sse_event(event: &ServerEvent) -> Event {
 /// should fetch `/api/world` again.
 pub async fn events(
     State(state): State<AppState>,
-    _caller: Caller,
+    caller: Caller,
 ) -> Sse<impl Stream<Item = Result<Event, Infallible>>> {
     let receiver = state.live.subscribe();
     let first = sse_event(&ServerEvent::RobotLink { status: state.robot.status() });
-    let stream = futures_util::stream::unfold((Some(first), receiver), |(first, mut receiver)| async move {
-        if let Some(first) = first {
-            return Some((Ok(first), (None, receiver)));
-        }
-        match receiver.recv().await {
-            Ok(event) => Some((Ok(sse_event(&event)), (None, receiver))),
-            Err(RecvError::Lagged(missed)) => {
-                Some((Ok(Event::default().event("lagged").data(missed.to_string())), (None, receiver)))
+    let context = (state, caller);
+    let stream =
+        futures_util::stream::unfold((Some(first), receiver, context), |(first, mut receiver, context)| async move {
+            if let Some(first) = first {
+                return Some((Ok(first), (None, receiver, context)));
             }
-            Err(RecvError::Closed) => None,
-        }
-    });
+            match receiver.recv().await {
+                Ok(ServerEvent::Robot { robot }) => {
+                    let robot = robot_as_seen_by(&context.0, &context.1, robot);
+                    Some((Ok(sse_event(&ServerEvent::Robot { robot })), (None, receiver, context)))
+                }
+                Ok(event) => Some((Ok(sse_event(&event)), (None, receiver, context))),
+                Err(RecvError::Lagged(missed)) => {
+                    Some((Ok(Event::default().event("lagged").data(missed.to_string())), (None, receiver, context)))
+                }
+                Err(RecvError::Closed) => None,
+            }
+        });
     Sse::new(stream).keep_alive(KeepAlive::default())
 }
 
-pub async fn robot(State(state): State<AppState>, _caller: Caller) -> Json<RobotReport> {
-    Json(state.robot.report())
+pub async fn robot(State(state): State<AppState>, caller: Caller) -> Json<RobotReport> {
+    Json(robot_as_seen_by(&state, &caller, state.robot.report()))
 }
 
 pub async fn robot_move(

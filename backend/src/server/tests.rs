@@ -624,6 +624,15 @@ async fn the_scene_for_the_web_app_shows_the_truth_to_those_who_may_see_it() {
     assert!(!believed.contains(&"mug_green$8".to_owned()) && !believed.contains(&"toy_pineapple$9".to_owned()));
     assert!(believed.contains(&"mug_green$2".to_owned()), "what the robot believes is drawn: {believed:?}");
     assert_eq!(viewer["scene"]["twin"]["truth"]["state"], viewer["scene"]["world_model"]["state"]);
+    // What the camera sees would name what perception missed: a viewer hears only of believed things.
+    let pineapple = json!("toy_pineapple$9");
+    assert!(operator["robot"]["visible"].as_array().unwrap().contains(&pineapple), "{operator}");
+    assert!(!viewer["robot"]["visible"].as_array().unwrap().contains(&pineapple), "{viewer}");
+    assert!(viewer["robot"]["visible"].as_array().unwrap().contains(&json!("mug_green$2")), "{viewer}");
+    let (_, robot) = call(&router, "GET", "/api/robot", Some(VIEWER), None).await;
+    assert_eq!(robot["visible"], viewer["robot"]["visible"]);
+    let (_, robot) = call(&router, "GET", "/api/robot", Some(OPERATOR), None).await;
+    assert!(robot["visible"].as_array().unwrap().contains(&pineapple));
 
     let mut shared = options(&dir.path().join("shared.db"), "kitchen.json", both_tokens());
     shared.viewer_sees_truth = true;
