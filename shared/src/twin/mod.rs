@@ -22,9 +22,11 @@
 
 mod describe;
 pub mod geometry;
+mod pick;
 mod viewpoint;
 
 pub use describe::describe_movement;
+pub use pick::{RayHit, TwinHit, first_crossing};
 pub use viewpoint::{Movement, NoViewpoint, NoViewpointReason, ViewpointOptions, ViewpointSearch};
 
 use crate::scene::TwinFile;
