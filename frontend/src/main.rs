@@ -1,7 +1,5 @@
-//! The reconcile web app's entry point: mounts the Leptos app on the page.
-use leptos::prelude::*;
+//! The reconcile web app's entry point: mounts the app (see the library) on the page.
 
 fn main() {
-    console_error_panic_hook::set_once();
-    leptos::mount::mount_to_body(|| view! { <p>"reconcile"</p> });
+    reconcile_frontend::start();
 }

@@ -1,0 +1,866 @@
+//! The web app in a real browser (wasm-bindgen-test, headless Chromium): components mounted into
+//! fresh elements on fake browser services and a fake server that answers with the core, and the
+//! pure logic beneath them (badge words, backoff, naming the choices, the JSON Lines export).
+#![allow(clippy::unwrap_used, clippy::expect_used, reason = "tests fail loudly")]
+
+use futures::FutureExt;
+use leptos::mount::mount_to;
+use leptos::prelude::*;
+use leptos::task::tick;
+use reconcile_core::explain::{ExplainOptions, explain_answered};
+use reconcile_core::lexical::LexicalOracle;
+use reconcile_core::recover::{RecoverOptions, recover_answered};
+use reconcile_core::scene::{Scene, SceneFile};
+use reconcile_core::wire::{
+    ActionsReport, ConversationTurn, Divergence, ExplainRequest, Explanation, HealthReport, HistoryReport,
+    RecoverReport, RecoverRequest, RobotLinkStatus, RobotReport, SceneReport, TurnKind, UndoReport,
+};
+use reconcile_frontend::client::{Api, ApiFuture, ClientError, HttpClient};
+use reconcile_frontend::commands;
+use reconcile_frontend::ctx::Ctx;
+use reconcile_frontend::export::conversation_jsonl;
+use reconcile_frontend::live::backoff_sequence;
+use reconcile_frontend::local::scene_of;
+use reconcile_frontend::services::{
+    EventStream, Heard, KeyValueStore, Listener, MemoryStore, Services, Speaker, StreamConnection, StreamSignal, Timer,
+};
+use reconcile_frontend::speech::{SPEECH_KEY, speech_default};
+use reconcile_frontend::store::{
+    Asked, ConnectionStoreFields, PageStoreFields, Rebuttal, RebuttalOutcome, Reply, StreamState, Turn,
+};
+use reconcile_frontend::ui::app::{Shell, SpeechSwitch};
+use reconcile_frontend::ui::conversation::{ON_TABLET_WORDS, Transcript};
+use reconcile_frontend::words::{badge_words, candidate_labels};
+use std::cell::{Cell, RefCell};
+use std::rc::Rc;
+use std::sync::Arc;
+use wasm_bindgen::JsCast;
+use wasm_bindgen_test::{wasm_bindgen_test, wasm_bindgen_test_configure};
+
+wasm_bindgen_test_configure!(run_in_browser);
+
+// ----- the kitchen ---------------------------------------------------------------------------------
+
+fn kitchen_file() -> SceneFile {
+    let mut file: SceneFile = serde_json::from_str(include_str!("../../assets/scenes/kitchen.json")).unwrap();
+    file.domain = include_str!("../../assets/scenes/kitchen.pddl").to_owned();
+    file
+}
+
+fn robot_report() -> RobotReport {
+    RobotReport {
+        link: RobotLinkStatus {
+            kind: "twin".into(),
+            connected: true,
+            detail: "the scene's digital twin".into(),
+            last_model_at: None,
+        },
+        base: None,
+        visible: vec!["red_apple$1".into(), "mug_green$2".into()],
+        camera_frames: 0,
+    }
+}
+
+fn kitchen_report(role: &str, may_change_model: bool) -> SceneReport {
+    SceneReport {
+        model_version: 0,
+        role: role.into(),
+        may_change_model,
+        truth_visible: true,
+        scene: kitchen_file(),
+        robot: robot_report(),
+    }
+}
+
+fn kitchen() -> Arc<Scene> {
+    scene_of(&kitchen_report("local", true)).unwrap()
+}
+
+fn explained(query: &str) -> Explanation {
+    explain_answered(&kitchen(), query, &[], &mut LexicalOracle::new(), ExplainOptions::default()).unwrap()
+}
+
+// ----- fakes ---------------------------------------------------------------------------------------
+
+type HeardReport = Rc<dyn Fn(Heard)>;
+type SignalReport = Rc<dyn Fn(StreamSignal)>;
+type Task = Box<dyn FnOnce()>;
+
+/// A server that answers like the real one, by running the core on the kitchen, until it is
+/// switched off (then every request fails as unreachable) or told to fail once.
+struct FakeServer {
+    report: RefCell<SceneReport>,
+    scene: Arc<Scene>,
+    online: Cell<bool>,
+    /// The answer to the next request instead of the core's.
+    fail_next: RefCell<Option<ClientError>>,
+    /// Whether the scene needs a token, and which one.
+    required_token: RefCell<Option<String>>,
+    token: RefCell<Option<String>>,
+    explains: RefCell<Vec<ExplainRequest>>,
+    recovers: RefCell<Vec<RecoverRequest>>,
+    calls: RefCell<Vec<&'static str>>,
+}
+
+impl FakeServer {
+    fn new(report: SceneReport) -> Rc<Self> {
+        let scene = scene_of(&report).unwrap();
+        Rc::new(FakeServer {
+            report: RefCell::new(report),
+            scene,
+            online: Cell::new(true),
+            fail_next: RefCell::new(None),
+            required_token: RefCell::new(None),
+            token: RefCell::new(None),
+            explains: RefCell::default(),
+            recovers: RefCell::default(),
+            calls: RefCell::default(),
+        })
+    }
+
+    fn count(&self, call: &str) -> usize {
+        self.calls.borrow().iter().filter(|c| **c == call).count()
+    }
+
+    fn answer<T: 'static>(&self, call: &'static str, value: impl FnOnce() -> T) -> ApiFuture<T> {
+        self.calls.borrow_mut().push(call);
+        let result = if !self.online.get() {
+            Err(ClientError::Unreachable("the network request failed".into()))
+        } else if let Some(error) = self.fail_next.borrow_mut().take() {
+            Err(error)
+        } else if self.required_token.borrow().is_some() && *self.required_token.borrow() != *self.token.borrow() {
+            Err(ClientError::Unauthorized)
+        } else {
+            Ok(value())
+        };
+        async move { result }.boxed_local()
+    }
+}
+
+impl Api for FakeServer {
+    fn set_token(&self, token: Option<String>) {
+        *self.token.borrow_mut() = token;
+    }
+
+    fn token(&self) -> Option<String> {
+        self.token.borrow().clone()
+    }
+
+    fn health(&self) -> ApiFuture<HealthReport> {
+        self.answer("health", || HealthReport { status: "ok".into(), robot_link: None, model_version: 0 })
+    }
+
+    fn scene(&self) -> ApiFuture<SceneReport> {
+        let report = self.report.borrow().clone();
+        self.answer("scene", move || report)
+    }
+
+    fn actions(&self) -> ApiFuture<ActionsReport> {
+        let graph = self.scene.grounder.full_graph(&self.scene.state);
+        self.answer("actions", move || ActionsReport {
+            available: graph.available,
+            blocked: Some(graph.blocked.into_iter().collect()),
+        })
+    }
+
+    fn history(&self) -> ApiFuture<HistoryReport> {
+        self.answer("history", || HistoryReport { changes: Vec::new(), turns: Vec::new() })
+    }
+
+    fn explain(&self, request: ExplainRequest) -> ApiFuture<Explanation> {
+        self.explains.borrow_mut().push(request.clone());
+        let scene = Arc::clone(&self.scene);
+        self.answer("explain", move || {
+            let mut oracle = LexicalOracle::new();
+            explain_answered(&scene, &request.query, &request.answers, &mut oracle, ExplainOptions::default()).unwrap()
+        })
+    }
+
+    fn recover(&self, request: RecoverRequest) -> ApiFuture<RecoverReport> {
+        self.recovers.borrow_mut().push(request.clone());
+        let scene = Arc::clone(&self.scene);
+        self.answer("recover", move || {
+            let mut oracle = LexicalOracle::new();
+            recover_answered(
+                &scene,
+                &request.query,
+                &request.answers,
+                &request.rebuttal,
+                &mut oracle,
+                &RecoverOptions::default(),
+            )
+            .unwrap()
+            .report
+        })
+    }
+
+    fn undo(&self) -> ApiFuture<UndoReport> {
+        self.calls.borrow_mut().push("undo");
+        async { Err(ClientError::Refused { status: 409, message: "there is no change to undo".into() }) }.boxed_local()
+    }
+
+    fn events_url(&self) -> String {
+        "/api/events".into()
+    }
+}
+
+#[derive(Default)]
+struct FakeSpeaker {
+    spoken: RefCell<Vec<String>>,
+}
+
+impl Speaker for FakeSpeaker {
+    fn available(&self) -> bool {
+        true
+    }
+
+    fn speak(&self, text: &str) {
+        self.spoken.borrow_mut().push(text.to_owned());
+    }
+
+    fn cancel(&self) {}
+}
+
+struct FakeListener {
+    available: bool,
+    report: RefCell<Option<HeardReport>>,
+}
+
+impl Listener for FakeListener {
+    fn available(&self) -> bool {
+        self.available
+    }
+
+    fn listen(&self, report: Rc<dyn Fn(Heard)>) {
+        *self.report.borrow_mut() = Some(report);
+    }
+
+    fn stop(&self) {}
+}
+
+/// An event stream the test drives: each connection's reporter is kept.
+#[derive(Default)]
+struct FakeEvents {
+    connections: RefCell<Vec<SignalReport>>,
+}
+
+struct FakeConnection;
+
+impl StreamConnection for FakeConnection {
+    fn close(&self) {}
+}
+
+impl EventStream for FakeEvents {
+    fn connect(&self, _url: &str, report: Rc<dyn Fn(StreamSignal)>) -> Result<Box<dyn StreamConnection>, String> {
+        self.connections.borrow_mut().push(report);
+        Ok(Box::new(FakeConnection))
+    }
+}
+
+impl FakeEvents {
+    fn count(&self) -> usize {
+        self.connections.borrow().len()
+    }
+
+    /// Sends a signal on the newest connection.
+    fn send(&self, signal: StreamSignal) {
+        let report = Rc::clone(self.connections.borrow().last().unwrap());
+        report(signal);
+    }
+}
+
+/// Timers the test fires by hand: no waiting.
+#[derive(Default)]
+struct FakeTimer {
+    pending: RefCell<Vec<(u32, Task)>>,
+    delays: RefCell<Vec<u32>>,
+}
+
+impl Timer for FakeTimer {
+    fn after(&self, millis: u32, task: Box<dyn FnOnce()>) {
+        self.delays.borrow_mut().push(millis);
+        self.pending.borrow_mut().push((millis, task));
+    }
+}
+
+impl FakeTimer {
+    /// Runs every pending task of at least `min_millis` (the reconnections, not the debounces).
+    fn fire(&self, min_millis: u32) {
+        let (due, rest): (Vec<_>, Vec<_>) = self.pending.take().into_iter().partition(|(ms, _)| *ms >= min_millis);
+        *self.pending.borrow_mut() = rest;
+        for (_, task) in due {
+            task();
+        }
+    }
+
+    fn reconnect_delays(&self) -> Vec<u32> {
+        self.delays.borrow().iter().copied().filter(|d| *d >= 1000).collect()
+    }
+}
+
+struct Fakes {
+    server: Rc<FakeServer>,
+    local: Rc<MemoryStore>,
+    session: Rc<MemoryStore>,
+    speaker: Rc<FakeSpeaker>,
+    listener: Rc<FakeListener>,
+    events: Rc<FakeEvents>,
+    timer: Rc<FakeTimer>,
+    touch_layout: bool,
+}
+
+impl Fakes {
+    fn new(report: SceneReport) -> Self {
+        Fakes {
+            server: FakeServer::new(report),
+            local: Rc::default(),
+            session: Rc::default(),
+            speaker: Rc::default(),
+            listener: Rc::new(FakeListener { available: false, report: RefCell::new(None) }),
+            events: Rc::default(),
+            timer: Rc::default(),
+            touch_layout: false,
+        }
+    }
+
+    fn services(&self) -> Services {
+        Services {
+            api: self.server.clone(),
+            local: self.local.clone(),
+            session: self.session.clone(),
+            speaker: self.speaker.clone(),
+            listener: self.listener.clone(),
+            events: self.events.clone(),
+            timer: self.timer.clone(),
+            touch_layout: self.touch_layout,
+        }
+    }
+}
+
+// ----- mounting --------------------------------------------------------------------------------------
+
+fn fresh_element() -> web_sys::HtmlElement {
+    let document = document();
+    let element = document.create_element("div").unwrap();
+    document.body().unwrap().append_child(&element).unwrap();
+    element.unchecked_into()
+}
+
+/// Mounts `view` on a fresh element under a context on `services`; the context is returned so
+/// the test can fill the store. The mount stays for the rest of the test run.
+fn mount_with<V: IntoView + 'static>(
+    services: Services,
+    view: impl FnOnce() -> V + 'static,
+) -> (web_sys::HtmlElement, Ctx) {
+    let element = fresh_element();
+    let slot = Rc::new(Cell::new(None));
+    let handle = mount_to(element.clone(), {
+        let slot = Rc::clone(&slot);
+        move || {
+            slot.set(Some(Ctx::provide(services)));
+            view()
+        }
+    });
+    std::mem::forget(handle);
+    (element, slot.get().unwrap())
+}
+
+/// Lets the page's tasks and effects run.
+async fn settle() {
+    for _ in 0..8 {
+        tick().await;
+    }
+}
+
+fn all(root: &web_sys::HtmlElement, selector: &str) -> Vec<web_sys::HtmlElement> {
+    let list = root.query_selector_all(selector).unwrap();
+    (0..list.length()).filter_map(|i| list.item(i)).map(|n| n.unchecked_into()).collect()
+}
+
+fn texts(root: &web_sys::HtmlElement, selector: &str) -> Vec<String> {
+    all(root, selector).iter().map(|e| e.text_content().unwrap_or_default().trim().to_owned()).collect()
+}
+
+fn button(root: &web_sys::HtmlElement, name: &str) -> Option<web_sys::HtmlElement> {
+    all(root, "button").into_iter().find(|b| b.text_content().unwrap_or_default().trim() == name)
+}
+
+fn labelled_field(root: &web_sys::HtmlElement, label: &str) -> Option<web_sys::HtmlElement> {
+    let label = all(root, "label").into_iter().find(|l| l.text_content().unwrap_or_default().trim() == label)?;
+    let id = label.get_attribute("for")?;
+    root.query_selector(&format!("#{id}")).ok().flatten().map(|e| e.unchecked_into())
+}
+
+/// Types into a text box as a person would: the value, then an `input` event.
+fn type_into(field: &web_sys::HtmlElement, text: &str) {
+    if let Some(area) = field.dyn_ref::<web_sys::HtmlTextAreaElement>() {
+        area.set_value(text);
+    } else if let Some(input) = field.dyn_ref::<web_sys::HtmlInputElement>() {
+        input.set_value(text);
+    }
+    let init = web_sys::EventInit::new();
+    init.set_bubbles(true);
+    let event = web_sys::Event::new_with_event_init_dict("input", &init).unwrap();
+    field.dispatch_event(&event).unwrap();
+}
+
+fn answered(id: u64, query: &str, explanation: Explanation) -> Turn {
+    Turn {
+        id,
+        query: query.into(),
+        at: "2026-01-01T00:00:00Z".into(),
+        answers: Vec::new(),
+        asked: Vec::new(),
+        reply: Reply::Answered { explanation: Box::new(explanation), on_tablet: false },
+        rebuttals: Vec::new(),
+    }
+}
+
+/// Asks through the box on the page and lets the answer arrive.
+async fn ask(root: &web_sys::HtmlElement, query: &str) {
+    let field = labelled_field(root, "Ask the robot").expect("the box is named \"Ask the robot\"");
+    type_into(&field, query);
+    settle().await;
+    button(root, "Send").expect("a Send button").click();
+    settle().await;
+}
+
+// ----- pure logic ------------------------------------------------------------------------------
+
+#[wasm_bindgen_test]
+fn badge_words_name_each_divergence() {
+    let table = [
+        (Divergence::GeneralObject, "I don't know this object"),
+        (Divergence::False, "I can, after all"),
+        (Divergence::SpecificObject, "I haven't seen it"),
+        (Divergence::SpecificAction, "something is in the way"),
+        (Divergence::GeneralAction, "I wasn't trained for this"),
+    ];
+    for (divergence, words) in table {
+        assert_eq!(badge_words(divergence), words, "{divergence}");
+    }
+}
+
+#[wasm_bindgen_test]
+fn backoff_doubles_from_one_second_to_thirty() {
+    assert_eq!(backoff_sequence(8), [1000, 2000, 4000, 8000, 16000, 30000, 30000, 30000]);
+}
+
+#[wasm_bindgen_test]
+fn speech_is_on_by_default_only_on_the_tablet_and_then_as_chosen() {
+    let table = [
+        (None, true, true),
+        (None, false, false),
+        (Some("off"), true, false),
+        (Some("on"), false, true),
+        (Some("garbage"), false, false),
+    ];
+    for (stored, touch, expected) in table {
+        assert_eq!(speech_default(stored, touch), expected, "stored {stored:?}, touch layout {touch}");
+    }
+}
+
+#[wasm_bindgen_test]
+fn choices_are_named_in_words_and_twins_told_apart() {
+    let mut file = kitchen_file();
+    // A second green mug, on the table but not known to be clean.
+    file.world_model.instances.push(serde_json::from_str(r#"{"id": "mug_green$9", "class": "mug_green"}"#).unwrap());
+    file.world_model.state.push("(on mug_green$9 table$7)".into());
+    let mut report = kitchen_report("local", true);
+    report.scene = file;
+    let scene = scene_of(&report).unwrap();
+    let labels = candidate_labels(
+        &scene,
+        &["mug_green".into(), "mug_red".into(), "(grasp red_apple$1)".into(), "thermos$3".into()],
+    );
+    assert_eq!(labels, ["The green mug", "The red mug", "Grasp the red apple", "The thermos"]);
+    let twins = candidate_labels(&scene, &["mug_green$2".into(), "mug_green$9".into()]);
+    assert_eq!(twins, ["The green mug, which is clean", "The green mug (number 2)"]);
+    assert!(twins.iter().all(|l| !l.contains('$')));
+}
+
+#[wasm_bindgen_test]
+fn the_conversation_log_has_one_wire_turn_per_request() {
+    let question = explained("the green mug");
+    assert!(question.divergence.is_none() && !question.candidates.is_empty(), "{question:?}");
+    let blocked = explained("Why can't you pour into the green mug?");
+    let report = recover_answered(
+        &kitchen(),
+        "Why can't you pour into the green mug?",
+        &[],
+        "But you are holding the thermos!",
+        &mut LexicalOracle::new(),
+        &RecoverOptions::default(),
+    )
+    .unwrap()
+    .report;
+    let first_choice = question.candidates[0].clone();
+    let turns = vec![
+        Turn {
+            answers: vec![first_choice.clone()],
+            asked: vec![Asked { explanation: question.clone(), on_tablet: false, choice: first_choice.clone() }],
+            ..answered(1, "the green mug", blocked.clone())
+        },
+        Turn {
+            rebuttals: vec![
+                Rebuttal {
+                    id: 3,
+                    text: "But you are holding the thermos!".into(),
+                    at: "2026-01-01T00:01:00Z".into(),
+                    outcome: RebuttalOutcome::Done(Box::new(report.clone())),
+                },
+                Rebuttal {
+                    id: 4,
+                    text: "still waiting".into(),
+                    at: "2026-01-01T00:02:00Z".into(),
+                    outcome: RebuttalOutcome::Pending,
+                },
+            ],
+            ..answered(2, "Why can't you pour into the green mug?", blocked.clone())
+        },
+        Turn { reply: Reply::Pending, ..answered(5, "not answered yet", blocked.clone()) },
+    ];
+    let text = conversation_jsonl(&turns, "operator");
+    let lines: Vec<ConversationTurn> = text.lines().map(|l| serde_json::from_str(l).unwrap()).collect();
+    assert_eq!(lines.len(), 4, "{text}");
+    assert_eq!(lines.iter().map(|l| l.id).collect::<Vec<_>>(), [1, 2, 3, 4]);
+    assert_eq!(lines[0].answers, Vec::<String>::new());
+    assert_eq!(lines[0].explanation, question);
+    assert_eq!(lines[1].answers, [first_choice]);
+    assert_eq!(lines[2].kind, TurnKind::Explain);
+    assert_eq!(lines[3].kind, TurnKind::Recover);
+    assert_eq!(lines[3].rebuttal.as_deref(), Some("But you are holding the thermos!"));
+    assert_eq!(lines[3].recovery.as_ref(), Some(&report.recovery));
+    assert!(lines.iter().all(|l| l.who == "operator"));
+    assert!(text.ends_with('\n'));
+}
+
+#[wasm_bindgen_test]
+fn the_event_stream_carries_the_token_as_a_query_parameter() {
+    let client = HttpClient::new("");
+    assert_eq!(client.events_url(), "/api/events");
+    client.set_token(Some("s3cret &=".into()));
+    assert_eq!(client.events_url(), "/api/events?access_token=s3cret%20%26%3D");
+}
+
+// ----- components ------------------------------------------------------------------------------
+
+#[wasm_bindgen_test]
+async fn the_transcript_is_a_log_with_badges_in_words() {
+    let fakes = Fakes::new(kitchen_report("local", true));
+    let (root, ctx) = mount_with(fakes.services(), || view! { <Transcript /> });
+    commands::adopt_scene(ctx, kitchen_report("local", true)).unwrap();
+    let queries = [
+        "Why can't you grasp the pineapple?",
+        "Why can you not grasp the apple?",
+        "Why can you not grasp the purple mug?",
+        "Why can't you pour into the green mug?",
+        "Why can't you cut the apple?",
+    ];
+    let turns: Vec<Turn> = queries.iter().enumerate().map(|(i, q)| answered(i as u64 + 1, q, explained(q))).collect();
+    ctx.store.conversation().set(turns);
+    settle().await;
+    let log = all(&root, "[role=log]");
+    assert_eq!(log.len(), 1, "one transcript with role=log");
+    assert_eq!(log[0].tag_name().to_lowercase(), "ol");
+    assert_eq!(
+        texts(&root, ".badge"),
+        [
+            "I don't know this object",
+            "I can, after all",
+            "I haven't seen it",
+            "something is in the way",
+            "I wasn't trained for this"
+        ]
+    );
+    let shown = log[0].text_content().unwrap();
+    for raw in ["D_GO", "D_SO", "D_SA", "D_GA", "FD", "$", "(grasp"] {
+        assert!(!shown.contains(raw), "the conversation shows `{raw}`: {shown}");
+    }
+    // What would make pouring possible, as numbered steps.
+    assert_eq!(texts(&root, "ol.steps li"), ["Grasp the thermos"]);
+}
+
+#[wasm_bindgen_test]
+async fn a_choice_is_a_button_in_words_and_continues_the_same_turn() {
+    let fakes = Fakes::new(kitchen_report("local", true));
+    let (root, ctx) = mount_with(fakes.services(), || view! { <Shell /> });
+    commands::start(ctx);
+    settle().await;
+    ask(&root, "the green mug").await;
+    let asked = fakes.server.explains.borrow().clone();
+    assert_eq!(asked.len(), 1);
+    let candidates = ctx.store.with_untracked(|p| p.current_explanation().unwrap().candidates.clone());
+    assert!(candidates.len() > 1, "the robot asks back: {candidates:?}");
+    let choices = all(&root, ".choices button");
+    assert_eq!(choices.len(), candidates.len());
+    let names: Vec<String> = choices.iter().map(|b| b.text_content().unwrap()).collect();
+    assert!(names.iter().all(|n| !n.contains('$') && !n.contains('(')), "choices in words: {names:?}");
+    assert!(names.iter().any(|n| n == "Grasp the green mug"), "{names:?}");
+    let index = names.iter().position(|n| n == "Grasp the green mug").unwrap();
+    choices[index].click();
+    settle().await;
+    let requests = fakes.server.explains.borrow().clone();
+    assert_eq!(requests.len(), 2);
+    assert_eq!(requests[1].query, "the green mug");
+    assert_eq!(requests[1].answers, [candidates[index].clone()]);
+    assert_eq!(all(&root, "li.turn").len(), 1, "the same turn continues");
+    assert_eq!(texts(&root, ".person p"), ["the green mug", "Grasp the green mug"]);
+    assert_eq!(texts(&root, ".badge"), ["I can, after all"]);
+}
+
+#[wasm_bindgen_test]
+async fn a_viewer_gets_no_rebuttal_box_and_no_undo_but_an_operator_does() {
+    for (role, may_change) in [("viewer", false), ("operator", true)] {
+        let fakes = Fakes::new(kitchen_report(role, may_change));
+        let (root, ctx) = mount_with(fakes.services(), || view! { <Shell /> });
+        commands::start(ctx);
+        settle().await;
+        ask(&root, "Why can't you pour into the green mug?").await;
+        assert_eq!(texts(&root, ".badge"), ["something is in the way"], "{role}");
+        let rebuttal = labelled_field(&root, "That's not right because...");
+        let undo = all(&root, "button").into_iter().find(|b| b.text_content().unwrap().starts_with("Undo"));
+        assert_eq!(rebuttal.is_some(), may_change, "{role}: the rebuttal box");
+        assert_eq!(undo.is_some(), may_change, "{role}: Undo");
+        assert!(texts(&root, ".role").iter().any(|r| r.starts_with(if may_change { "Operator" } else { "Viewer" })));
+    }
+}
+
+#[wasm_bindgen_test]
+async fn a_rebuttal_is_previewed_on_the_tablet_then_sent() {
+    let fakes = Fakes::new(kitchen_report("operator", true));
+    let (root, ctx) = mount_with(fakes.services(), || view! { <Shell /> });
+    commands::start(ctx);
+    settle().await;
+    ask(&root, "Why can't you pour into the green mug?").await;
+    let field = labelled_field(&root, "That's not right because...").unwrap();
+    type_into(&field, "But you are holding the thermos!");
+    fakes.timer.fire(0);
+    settle().await;
+    let preview = texts(&root, ".preview li").join(" ");
+    assert!(preview.contains("the thermos is grasped"), "{preview}");
+    assert!(fakes.server.recovers.borrow().is_empty(), "a preview sends nothing");
+    button(&root, "Tell the robot").unwrap().click();
+    settle().await;
+    assert_eq!(fakes.server.recovers.borrow().len(), 1);
+    assert_eq!(fakes.server.recovers.borrow()[0].rebuttal, "But you are holding the thermos!");
+    let changed = texts(&root, ".recovery .facts li");
+    assert!(changed.iter().any(|c| c == "The thermos is grasped"), "{changed:?}");
+    assert!(texts(&root, ".recovery .badge").contains(&"I've updated my model".to_owned()));
+}
+
+#[wasm_bindgen_test]
+async fn the_speech_switch_is_remembered() {
+    let mut fakes = Fakes::new(kitchen_report("local", true));
+    fakes.touch_layout = true;
+    let (root, _) = mount_with(fakes.services(), || view! { <SpeechSwitch /> });
+    let switch = all(&root, "[role=switch]").pop().expect("a switch");
+    assert_eq!(switch.get_attribute("aria-checked").as_deref(), Some("true"), "on by default on the tablet");
+    switch.click();
+    settle().await;
+    assert_eq!(switch.get_attribute("aria-checked").as_deref(), Some("false"));
+    assert_eq!(fakes.local.get(SPEECH_KEY).as_deref(), Some("off"));
+    // A new page on the same storage starts switched off.
+    let (again, _) = mount_with(fakes.services(), || view! { <SpeechSwitch /> });
+    let switch = all(&again, "[role=switch]").pop().unwrap();
+    assert_eq!(switch.get_attribute("aria-checked").as_deref(), Some("false"));
+}
+
+#[wasm_bindgen_test]
+async fn answers_are_read_aloud_when_speech_is_on() {
+    let mut fakes = Fakes::new(kitchen_report("local", true));
+    fakes.touch_layout = true;
+    let (root, ctx) = mount_with(fakes.services(), || view! { <Shell /> });
+    commands::start(ctx);
+    settle().await;
+    ask(&root, "Why can you not grasp the apple?").await;
+    let spoken = fakes.speaker.spoken.borrow().clone();
+    assert_eq!(spoken.len(), 1);
+    assert!(spoken[0].starts_with("Actually, I can grasp"), "{spoken:?}");
+    commands::set_speech(ctx, false);
+    ask(&root, "Why can you not grasp the apple?").await;
+    assert_eq!(fakes.speaker.spoken.borrow().len(), 1, "nothing read with speech off");
+}
+
+#[wasm_bindgen_test]
+async fn the_microphone_is_hidden_without_speech_recognition_and_asks_with_it() {
+    let fakes = Fakes::new(kitchen_report("local", true));
+    let (root, _) = mount_with(fakes.services(), || view! { <Shell /> });
+    assert!(button(&root, "Speak").is_none());
+
+    let mut fakes = Fakes::new(kitchen_report("local", true));
+    fakes.listener = Rc::new(FakeListener { available: true, report: RefCell::new(None) });
+    let (root, ctx) = mount_with(fakes.services(), || view! { <Shell /> });
+    commands::start(ctx);
+    settle().await;
+    button(&root, "Speak").expect("a microphone button").click();
+    let heard = fakes.listener.report.borrow().clone().expect("listening");
+    heard(Heard::Words { text: "why can't you pour into the green".into(), is_final: false });
+    heard(Heard::Words { text: "why can't you pour into the green mug".into(), is_final: true });
+    settle().await;
+    let asked = fakes.server.explains.borrow().clone();
+    assert_eq!(asked.len(), 1);
+    assert_eq!(asked[0].query, "why can't you pour into the green mug");
+}
+
+#[wasm_bindgen_test]
+async fn offline_answers_come_from_the_tablet_and_say_so() {
+    let fakes = Fakes::new(kitchen_report("local", true));
+    let (root, ctx) = mount_with(fakes.services(), || view! { <Shell /> });
+    commands::start(ctx);
+    settle().await;
+    fakes.server.online.set(false);
+    ask(&root, "Why can't you pour into the green mug?").await;
+    assert_eq!(texts(&root, ".badge"), ["something is in the way"]);
+    assert_eq!(texts(&root, ".on-tablet"), [ON_TABLET_WORDS]);
+    let banner = texts(&root, ".banner").join(" ");
+    assert!(banner.contains("The robot's server can't be reached"), "{banner}");
+    // No rebuttal can be applied while offline: the server is the only writer.
+    let field = labelled_field(&root, "That's not right because...").unwrap();
+    type_into(&field, "But you are holding the thermos!");
+    button(&root, "Tell the robot").unwrap().click();
+    settle().await;
+    let failed = texts(&root, ".recovery, .failed").join(" ");
+    assert!(failed.contains("nothing was changed"), "{failed}");
+    assert!(button(&root, "Try again").is_some());
+    // Back online, the server answers again and nothing is marked.
+    fakes.server.online.set(true);
+    ask(&root, "Why can you not grasp the apple?").await;
+    assert_eq!(texts(&root, ".on-tablet").len(), 1, "only the offline answer is marked");
+}
+
+#[wasm_bindgen_test]
+async fn a_failed_request_says_so_and_offers_try_again() {
+    let fakes = Fakes::new(kitchen_report("local", true));
+    let (root, ctx) = mount_with(fakes.services(), || view! { <Shell /> });
+    commands::start(ctx);
+    settle().await;
+    *fakes.server.fail_next.borrow_mut() =
+        Some(ClientError::Server { status: 503, message: "the server is busy; try again in a moment".into() });
+    ask(&root, "Why can't you pour into the green mug?").await;
+    let failed = texts(&root, ".failed p").join(" ");
+    assert!(failed.contains("the server is busy"), "{failed}");
+    button(&root, "Try again").expect("Try again").click();
+    settle().await;
+    assert_eq!(texts(&root, ".badge"), ["something is in the way"]);
+    assert_eq!(fakes.server.explains.borrow().len(), 2);
+}
+
+#[wasm_bindgen_test]
+async fn the_event_stream_reconnects_with_backoff_and_then_reloads() {
+    let fakes = Fakes::new(kitchen_report("local", true));
+    let (root, ctx) = mount_with(fakes.services(), || view! { <Shell /> });
+    commands::start(ctx);
+    settle().await;
+    assert_eq!(root.get_attribute("data-ready"), None);
+    assert_eq!(all(&root, ".app[data-ready=true]").len(), 1, "ready once the scene has loaded");
+    assert_eq!(fakes.events.count(), 1);
+    fakes.events.send(StreamSignal::Open);
+    settle().await;
+    assert_eq!(fakes.server.count("scene"), 1, "the first open reloads nothing");
+    for attempt in 1..=4u32 {
+        fakes.events.send(StreamSignal::Error);
+        settle().await;
+        let state = ctx.store.connection().stream().get_untracked();
+        assert_eq!(state, StreamState::Reconnecting { attempt, delay_ms: 1000 << (attempt - 1) });
+        assert_eq!(fakes.events.count(), attempt as usize, "no reconnection before the delay");
+        fakes.timer.fire(1000);
+        settle().await;
+        assert_eq!(fakes.events.count(), attempt as usize + 1);
+    }
+    assert_eq!(fakes.timer.reconnect_delays(), [1000, 2000, 4000, 8000]);
+    fakes.events.send(StreamSignal::Open);
+    settle().await;
+    assert_eq!(ctx.store.connection().stream().get_untracked(), StreamState::Open);
+    assert_eq!(
+        [fakes.server.count("scene"), fakes.server.count("actions"), fakes.server.count("history")],
+        [2, 2, 2],
+        "reloaded after reconnecting"
+    );
+    // The backoff starts again from one second.
+    fakes.events.send(StreamSignal::Error);
+    settle().await;
+    assert_eq!(fakes.timer.reconnect_delays().last(), Some(&1000));
+}
+
+#[wasm_bindgen_test]
+async fn a_change_event_updates_the_world_and_reloads_the_model() {
+    let fakes = Fakes::new(kitchen_report("local", true));
+    let (root, ctx) = mount_with(fakes.services(), || view! { <Shell /> });
+    commands::start(ctx);
+    settle().await;
+    fakes.events.send(StreamSignal::Open);
+    let mut world = commands::world_of(&kitchen_report("local", true));
+    world.state.retain(|s| s != "(closed microwave$5)");
+    world.state.push("(open microwave$5)".into());
+    // The server's scene is the changed one from now on.
+    {
+        let mut report = fakes.server.report.borrow_mut();
+        report.model_version = 1;
+        report.scene.world_model.state = world.state.clone();
+    }
+    let event = serde_json::json!({
+        "type": "change",
+        "model_version": 1,
+        "change": {
+            "id": 1, "kind": "recovery", "who": "operator", "at": "2026-01-01T00:00:00Z",
+            "query": "Why won't you put the green mug in the microwave?", "rebuttal": "But the microwave is open!",
+            "state_changes": [
+                {"op": "del", "literal": "(closed microwave$5)", "reason": "implied"},
+                {"op": "add", "literal": "(open microwave$5)", "reason": "asserted"}
+            ],
+            "added_instances": [], "state_before": [], "state_after": []
+        },
+        "world": world,
+    });
+    fakes.events.send(StreamSignal::Event { name: "change".into(), data: event.to_string() });
+    settle().await;
+    let world_text = texts(&root, ".world li").join(" ");
+    assert!(world_text.contains("The microwave: is open"), "{world_text}");
+    let history = texts(&root, ".history li").join(" ");
+    assert!(history.contains("the microwave is open"), "{history}");
+    assert!(history.contains("But the microwave is open!"), "{history}");
+    assert_eq!(fakes.server.count("scene"), 2, "the scene is fetched again");
+    assert_eq!(fakes.server.count("actions"), 2, "the action graph is fetched again");
+    // A scene report from before the change, arriving late, changes nothing.
+    commands::adopt_scene(ctx, kitchen_report("local", true)).unwrap();
+    settle().await;
+    assert!(texts(&root, ".world li").join(" ").contains("The microwave: is open"));
+}
+
+#[wasm_bindgen_test]
+async fn a_token_is_asked_for_when_the_server_answers_401() {
+    let fakes = Fakes::new(kitchen_report("operator", true));
+    *fakes.server.required_token.borrow_mut() = Some("op-token".into());
+    let (root, ctx) = mount_with(fakes.services(), || view! { <Shell /> });
+    commands::start(ctx);
+    settle().await;
+    let field = labelled_field(&root, "Access token").expect("the login field");
+    assert_eq!(fakes.events.count(), 0, "no event stream without a token");
+    type_into(&field, "op-token");
+    settle().await;
+    button(&root, "Sign in").unwrap().click();
+    settle().await;
+    assert!(labelled_field(&root, "Access token").is_none());
+    assert_eq!(fakes.session.get(commands::TOKEN_KEY).as_deref(), Some("op-token"));
+    assert_eq!(fakes.server.token().as_deref(), Some("op-token"));
+    assert_eq!(fakes.events.count(), 1);
+    assert_eq!(all(&root, ".app[data-ready=true]").len(), 1);
+}
+
+#[wasm_bindgen_test]
+async fn the_panels_name_objects_and_mark_the_one_asked_about() {
+    let fakes = Fakes::new(kitchen_report("local", true));
+    let (root, ctx) = mount_with(fakes.services(), || view! { <Shell /> });
+    commands::start(ctx);
+    settle().await;
+    let scene = texts(&root, "[data-view=scene] li");
+    assert!(scene.contains(&"The green mug".to_owned()), "{scene:?}");
+    assert_eq!(texts(&root, "[data-view=camera] li"), ["The red apple", "The green mug"]);
+    ask(&root, "Why can't you pour into the green mug?").await;
+    let marked = texts(&root, "[data-view=scene] li[aria-current=true]");
+    assert_eq!(marked, ["The green mug asked about"]);
+    let blocked = texts(&root, ".blocked li").join(" ");
+    assert!(blocked.contains("Pour from the thermos into the green mug: because the thermos is not grasped yet"));
+    assert!(!blocked.contains('$'));
+}
