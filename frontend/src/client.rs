@@ -76,9 +76,22 @@ pub trait Api {
     fn explain(&self, request: ExplainRequest) -> ApiFuture<Explanation>;
     fn recover(&self, request: RecoverRequest) -> ApiFuture<RecoverReport>;
     fn undo(&self) -> ApiFuture<UndoReport>;
+    /// The latest camera frame (`GET /api/robot/camera`), as its bytes and content type. Servers
+    /// and fakes without a camera answer that there is none.
+    fn camera_image(&self) -> ApiFuture<CameraImage> {
+        async { Err(ClientError::Refused { status: 404, message: "no camera frame".into() }) }.boxed_local()
+    }
     /// The URL of the event stream, with the token as the `access_token` query parameter
     /// (EventSource cannot set headers).
     fn events_url(&self) -> String;
+}
+
+/// A picture from the robot's camera.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct CameraImage {
+    pub bytes: Vec<u8>,
+    /// `image/jpeg`, `image/png`.
+    pub content_type: String,
 }
 
 /// The real client: HTTP to the server at `base` ("" for the page's own origin).
@@ -141,6 +154,29 @@ async fn send<T: DeserializeOwned>(request: Result<Request, gloo_net::Error>) ->
     })
 }
 
+/// Like [`send`], for an answer that is a picture.
+async fn send_for_image(request: Result<Request, gloo_net::Error>) -> Result<CameraImage, ClientError> {
+    let request = request.map_err(|e| ClientError::Unreadable(e.to_string()))?;
+    let answer = select(Box::pin(request.send()), gloo_timers::future::TimeoutFuture::new(REQUEST_TIMEOUT_MS)).await;
+    let response = match answer {
+        Either::Left((Ok(response), _)) => response,
+        Either::Left((Err(e), _)) => return Err(ClientError::Unreachable(network_words(&e))),
+        Either::Right(_) => {
+            return Err(ClientError::Unreachable(format!("no answer within {} s", REQUEST_TIMEOUT_MS / 1000)));
+        }
+    };
+    let status = response.status();
+    if !response.ok() {
+        return Err(match status {
+            401 => ClientError::Unauthorized,
+            _ => ClientError::Refused { status, message: response.status_text() },
+        });
+    }
+    let content_type = response.headers().get("content-type").unwrap_or_else(|| "image/jpeg".to_owned());
+    let bytes = response.binary().await.map_err(|e| ClientError::Unreadable(e.to_string()))?;
+    Ok(CameraImage { bytes, content_type })
+}
+
 fn network_words(error: &gloo_net::Error) -> String {
     match error {
         gloo_net::Error::JsError(_) => "the network request failed".into(),
@@ -190,6 +226,11 @@ impl Api for HttpClient {
     fn undo(&self) -> ApiFuture<UndoReport> {
         // The undo takes no body; an empty JSON object keeps the content type the server expects.
         self.post("/api/undo", &serde_json::Map::new())
+    }
+
+    fn camera_image(&self) -> ApiFuture<CameraImage> {
+        let request = self.authorised(Request::get(&self.url("/api/robot/camera"))).build();
+        send_for_image(request).boxed_local()
     }
 
     fn events_url(&self) -> String {

@@ -9,7 +9,8 @@ use crate::live;
 use crate::local::{explain_here, scene_of};
 use crate::speech;
 use crate::store::{
-    Asked, Auth, Backend, ConnectionStoreFields, Page, PageStoreFields, Rebuttal, RebuttalOutcome, Reply, Turn,
+    Asked, Auth, Backend, ConnectionStoreFields, Page, PageStoreFields, Rebuttal, RebuttalOutcome, Reply,
+    SuggestedMove, Turn,
 };
 use crate::words::now_rfc3339;
 use futures::future::join;
@@ -238,6 +239,11 @@ pub fn retry(ctx: Ctx, id: u64) {
 /// Sends a turn's query (with its answers) and records the reply. When the server is out of
 /// reach, the core in the browser answers and the reply says so.
 fn send(ctx: Ctx, id: u64) {
+    spawn_local(answer_turn(ctx, id));
+}
+
+/// Sends a turn's query and waits for the reply (see [`send`]).
+async fn answer_turn(ctx: Ctx, id: u64) {
     let Some((query, answers)) = ctx
         .store
         .conversation()
@@ -246,27 +252,25 @@ fn send(ctx: Ctx, id: u64) {
         return;
     };
     let services = ctx.services();
-    spawn_local(async move {
-        let request = ExplainRequest { query: query.clone(), answers: answers.clone() };
-        let reply = match services.api.explain(request).await {
-            Ok(explanation) => {
-                set_online(ctx);
-                Reply::Answered { explanation: Box::new(explanation), on_tablet: false }
-            }
-            Err(error) if error.is_offline() => {
-                set_offline(ctx, &error);
-                answer_here(ctx, &query, &answers)
-            }
-            Err(error) => {
-                note_failure(ctx, &error);
-                Reply::Failed { message: error.to_string() }
-            }
-        };
-        if let Reply::Answered { explanation, .. } = &reply {
-            speak(ctx, &explanation.explanation);
+    let request = ExplainRequest { query: query.clone(), answers: answers.clone() };
+    let reply = match services.api.explain(request).await {
+        Ok(explanation) => {
+            set_online(ctx);
+            Reply::Answered { explanation: Box::new(explanation), on_tablet: false }
         }
-        update_turn(ctx, id, |turn| turn.reply = reply);
-    });
+        Err(error) if error.is_offline() => {
+            set_offline(ctx, &error);
+            answer_here(ctx, &query, &answers)
+        }
+        Err(error) => {
+            note_failure(ctx, &error);
+            Reply::Failed { message: error.to_string() }
+        }
+    };
+    if let Reply::Answered { explanation, .. } = &reply {
+        speak(ctx, &explanation.explanation);
+    }
+    update_turn(ctx, id, |turn| turn.reply = reply);
 }
 
 /// The reply of the core in the browser.
@@ -303,6 +307,57 @@ pub fn rebut(ctx: Ctx, turn_id: u64, text: &str) -> bool {
     true
 }
 
+/// Offers a question for the box to ask in (the box takes it and clears the offer).
+pub fn fill_question(ctx: Ctx, text: &str) {
+    ctx.store.draft().set(Some(text.to_owned()));
+}
+
+/// The question asked about an object the robot missed when no turn is under way.
+pub fn missed_query(object: &str) -> String {
+    format!("Why can't you grasp {object}?")
+}
+
+/// The rebuttal that points the robot to an object it missed ("this is the toy pineapple"),
+/// which the core's recovery grounds as a missed object (`D_SO`, or `FD` when it knows another).
+pub fn missed_rebuttal(object: &str) -> String {
+    format!("this is {object}")
+}
+
+/// Tells the robot it missed an object (operators only): a rebuttal of the current turn, or, when
+/// there is none, of a new question about the object. Answers `false` when nothing was sent.
+pub fn point_out_missed(ctx: Ctx, object: &str) -> bool {
+    if !ctx.store.with_untracked(Page::may_change_model) {
+        return false;
+    }
+    let rebuttal = missed_rebuttal(object);
+    let current = ctx
+        .store
+        .conversation()
+        .with_untracked(|turns| turns.iter().rev().find(|t| t.reply.explanation().is_some()).map(|t| t.id));
+    if let Some(turn_id) = current {
+        return rebut(ctx, turn_id, &rebuttal);
+    }
+    let query = missed_query(object);
+    if check_query(&query).is_err() || check_query(&rebuttal).is_err() {
+        return false;
+    }
+    let id = ctx.next_id();
+    ctx.store.conversation().write().push(Turn {
+        id,
+        query,
+        at: now_rfc3339(),
+        answers: Vec::new(),
+        asked: Vec::new(),
+        reply: Reply::Pending,
+        rebuttals: Vec::new(),
+    });
+    spawn_local(async move {
+        answer_turn(ctx, id).await;
+        rebut(ctx, id, &rebuttal);
+    });
+    true
+}
+
 /// Sends a rebuttal that failed again.
 pub fn retry_rebuttal(ctx: Ctx, turn_id: u64, id: u64) {
     update_turn(ctx, turn_id, |turn| {
@@ -331,6 +386,10 @@ fn send_rebuttal(ctx: Ctx, turn_id: u64, id: u64) {
             Ok(report) => {
                 set_online(ctx);
                 speak(ctx, &report.recovery.explanation);
+                if let Some(movement) = &report.recovery.movement_suggestion {
+                    let from_base = ctx.store.robot().with_untracked(|r| r.as_ref().and_then(|r| r.base));
+                    ctx.store.suggestion().set(Some(SuggestedMove { from_base, base_delta: movement.base_delta }));
+                }
                 if report.recovery.accepted
                     && ctx.store.connection().stream().with_untracked(|s| *s != crate::store::StreamState::Open)
                 {

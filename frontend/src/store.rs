@@ -37,6 +37,26 @@ pub struct Page {
     pub speech_on: bool,
     /// The scene has loaded and the box is answerable.
     pub ready: bool,
+    /// A question the page offers for the box to ask in (a tap on an object); the box takes it
+    /// and clears it.
+    pub draft: Option<String>,
+    /// The wheelchair movement the latest recovery suggested, with the base it was suggested at.
+    pub suggestion: Option<SuggestedMove>,
+}
+
+/// A movement a recovery suggested: `base_delta` (`[dx, dy, dyaw_degrees]` in the robot's frame)
+/// from the base the robot had then. Once the robot has moved it no longer applies.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SuggestedMove {
+    pub from_base: Option<[f64; 3]>,
+    pub base_delta: [f64; 3],
+}
+
+impl SuggestedMove {
+    /// The delta to draw while the robot is still where the movement was suggested.
+    pub fn delta_at(&self, base: Option<[f64; 3]>) -> Option<[f64; 3]> {
+        (self.from_base == base).then_some(self.base_delta)
+    }
 }
 
 /// How the page is connected to the robot's server.

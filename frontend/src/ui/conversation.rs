@@ -18,6 +18,7 @@ use reconcile_core::scene::Scene;
 use reconcile_core::wire::{Explanation, RecoverReport};
 use std::rc::Rc;
 use std::sync::Arc;
+use wasm_bindgen::JsCast;
 
 /// How long typing must pause before the browser's core reads the words.
 pub const DEBOUNCE_MS: u32 = 200;
@@ -576,6 +577,21 @@ pub fn AskBox() -> impl IntoView {
         let typed = typed.clone();
         move |ev: leptos::ev::Event| typed(event_target_value(&ev))
     };
+    // A question offered by a tap on an object: into the box, ready to send or change.
+    {
+        let typed = typed.clone();
+        Effect::new(move |_| {
+            if let Some(question) = ctx.store.draft().get() {
+                ctx.store.draft().set(None);
+                typed(question);
+                if let Some(field) = document().get_element_by_id("ask-input")
+                    && let Ok(field) = field.dyn_into::<web_sys::HtmlElement>()
+                {
+                    let _ = field.focus();
+                }
+            }
+        });
+    }
     let on_keydown = move |ev: leptos::ev::KeyboardEvent| {
         if ev.key() == "Enter" && !ev.shift_key() && !ev.is_composing() {
             ev.prevent_default();

@@ -5,5 +5,6 @@ pub mod app;
 pub mod conversation;
 pub mod panels;
 pub mod researcher;
+pub mod views;
 
 pub use app::App;

@@ -1,10 +1,11 @@
 //! The panels beside the conversation, updated live from the store: the scene and the camera
-//! (plain lists until the next issue draws them), the world model, the action graph and the
+//! (3D views with their objects as buttons), the world model, the action graph and the
 //! change history with Undo for operators.
 
 use crate::commands;
 use crate::ctx::Ctx;
 use crate::store::{PageStoreFields, undo_target};
+use crate::ui::views::{SceneCanvas, TapBox, TapSlot, ViewKind};
 use crate::words::{
     action_words, atom_of, changes_words, class_words, object_words, time_words, unmet_words, who_words, why_words,
 };
@@ -19,20 +20,32 @@ fn focus(ctx: Ctx) -> Option<String> {
     ctx.focus()
 }
 
-/// A list of objects by name, the one asked about marked in words.
-fn object_list(names: Vec<(String, String)>, focus: Option<String>, empty: &'static str) -> AnyView {
-    if names.is_empty() {
+/// An object of a panel's list: its id, its name, and whether the robot's model lacks it.
+#[derive(Debug, Clone, PartialEq, Eq)]
+struct Listed {
+    id: String,
+    name: String,
+    missed: bool,
+}
+
+/// The objects as buttons by name (a tap on one is a tap on the object in the view), the one
+/// asked about marked in words, those the model lacks said so.
+fn object_list(ctx: Ctx, objects: Vec<Listed>, focus: Option<String>, slot: TapSlot, empty: &'static str) -> AnyView {
+    if objects.is_empty() {
         return view! { <p class="muted">{empty}</p> }.into_any();
     }
     view! {
         <ul class="objects">
-            {names
+            {objects
                 .into_iter()
-                .map(|(id, name)| {
+                .map(|Listed { id, name, missed }| {
                     let current = focus.as_deref() == Some(id.as_str());
+                    let name = if missed { format!("{} (not in my model)", capitalise(&name)) } else { capitalise(&name) };
                     view! {
-                        <li class:focus=current aria-current=current.then_some("true")>
-                            {capitalise(&name)}
+                        <li class:focus=current class:missed=missed aria-current=current.then_some("true")>
+                            <button type="button" class="object" on:click=move |_| slot.tapped(ctx, &id)>
+                                {name}
+                            </button>
                             {current.then(|| view! { " " <span class="focus-mark">"asked about"</span> })}
                         </li>
                     }
@@ -43,53 +56,92 @@ fn object_list(names: Vec<(String, String)>, focus: Option<String>, empty: &'sta
     .into_any()
 }
 
-/// The scene as the robot believes it (the 3-D twin view will be drawn here).
+/// The scene as the robot believes it, in 3D (with what it missed as ghosts for those who may see
+/// the twin's truth), and its objects as buttons.
 #[component]
 pub fn ScenePanel() -> impl IntoView {
     let ctx = Ctx::used();
+    let slot = TapSlot::new();
     let list = move || {
         let scene = ctx.store.scene().get();
-        let names: Vec<(String, String)> = ctx.store.world().with(|world| match (world, scene.as_deref()) {
+        let truth_visible = ctx.store.report().with(|r| r.as_ref().is_some_and(|r| r.truth_visible));
+        let objects: Vec<Listed> = ctx.store.world().with(|world| match (world, scene.as_deref()) {
             (Some(world), Some(scene)) => {
-                world.instances.iter().map(|i| (i.id.clone(), instance_name(scene, &i.id, &i.class))).collect()
+                let believed = world.instances.iter().map(|i| Listed {
+                    id: i.id.clone(),
+                    name: instance_name(scene, &i.id, &i.class),
+                    missed: false,
+                });
+                let missed = scene
+                    .twin
+                    .as_ref()
+                    .filter(|_| truth_visible)
+                    .map(|twin| {
+                        twin.truth
+                            .instances
+                            .iter()
+                            .filter(|t| !world.instances.iter().any(|i| i.id == t.id))
+                            .map(|t| Listed { id: t.id.clone(), name: object_words(scene, &t.id), missed: true })
+                            .collect::<Vec<_>>()
+                    })
+                    .unwrap_or_default();
+                believed.chain(missed).collect()
             }
             _ => Vec::new(),
         });
-        object_list(names, focus(ctx), "The robot's model has not loaded yet.")
+        object_list(ctx, objects, focus(ctx), slot, "The robot's model has not loaded yet.")
     };
     view! {
         <section class="panel view-panel" aria-labelledby="scene-title" data-view="scene">
             <h2 id="scene-title">"Scene"</h2>
+            <SceneCanvas kind=ViewKind::Twin taps=slot />
+            <TapBox taps=slot />
             <div class="viewport">
-                <p class="muted">"What the robot believes is here:"</p>
+                <p class="muted">"What the robot believes is here (tap one to ask about it):"</p>
                 {list}
             </div>
         </section>
     }
 }
 
-/// What the robot's camera sees (the camera view will be drawn here).
+/// What the robot's camera sees, drawn from its pose (and its latest picture when it sends
+/// them), and those objects as buttons.
 #[component]
 pub fn CameraPanel() -> impl IntoView {
     let ctx = Ctx::used();
+    let slot = TapSlot::new();
     let list = move || {
         let scene = ctx.store.scene().get();
-        let names: Option<Vec<(String, String)>> = ctx.store.robot().with(|robot| {
+        let objects: Option<Vec<Listed>> = ctx.store.robot().with(|robot| {
             let robot = robot.as_ref()?;
             let scene = scene.as_deref()?;
             if robot.visible.is_empty() && !robot.link.connected {
                 return None;
             }
-            Some(robot.visible.iter().map(|id| (id.clone(), object_words(scene, id))).collect())
+            Some(
+                robot
+                    .visible
+                    .iter()
+                    .map(|id| Listed {
+                        id: id.clone(),
+                        name: object_words(scene, id),
+                        missed: scene.instance(id).is_none(),
+                    })
+                    .collect(),
+            )
         });
-        match names {
+        match objects {
             None => view! { <p class="muted">"No word from the camera: the robot is not connected."</p> }.into_any(),
-            Some(names) => object_list(names, focus(ctx), "The camera sees none of the objects it knows."),
+            Some(objects) => {
+                object_list(ctx, objects, focus(ctx), slot, "The camera sees none of the objects it knows.")
+            }
         }
     };
     view! {
         <section class="panel view-panel" aria-labelledby="camera-title" data-view="camera">
             <h2 id="camera-title">"Camera"</h2>
+            <SceneCanvas kind=ViewKind::Robot taps=slot />
+            <TapBox taps=slot />
             <div class="viewport">
                 <p class="muted">"What the camera sees from where the robot is:"</p>
                 {list}
