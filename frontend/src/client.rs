@@ -6,8 +6,8 @@ use futures::FutureExt;
 use futures::future::{Either, LocalBoxFuture, select};
 use gloo_net::http::{Request, RequestBuilder};
 use reconcile_core::wire::{
-    ActionsReport, ErrorBody, ExplainRequest, Explanation, HealthReport, HistoryReport, RecoverReport, RecoverRequest,
-    SceneReport, UndoReport,
+    ActionsReport, ErrorBody, ExplainRequest, Explanation, HealthReport, HistoryReport, MoveRequest, RecoverReport,
+    RecoverRequest, RobotReport, SceneReport, UndoReport,
 };
 use serde::de::DeserializeOwned;
 use std::cell::RefCell;
@@ -76,6 +76,14 @@ pub trait Api {
     fn explain(&self, request: ExplainRequest) -> ApiFuture<Explanation>;
     fn recover(&self, request: RecoverRequest) -> ApiFuture<RecoverReport>;
     fn undo(&self) -> ApiFuture<UndoReport>;
+    /// Drives the wheelchair's base by `base_delta` in its own frame (`POST /api/robot/move`,
+    /// operators only): the robot as it is afterwards. Fakes without a robot answer that it
+    /// cannot move.
+    fn move_robot(&self, request: MoveRequest) -> ApiFuture<RobotReport> {
+        let _ = request;
+        async { Err(ClientError::Refused { status: 409, message: "this scene has no digital twin to move".into() }) }
+            .boxed_local()
+    }
     /// The latest camera frame (`GET /api/robot/camera`), as its bytes and content type. Servers
     /// and fakes without a camera answer that there is none.
     fn camera_image(&self) -> ApiFuture<CameraImage> {
@@ -226,6 +234,10 @@ impl Api for HttpClient {
     fn undo(&self) -> ApiFuture<UndoReport> {
         // The undo takes no body; an empty JSON object keeps the content type the server expects.
         self.post("/api/undo", &serde_json::Map::new())
+    }
+
+    fn move_robot(&self, request: MoveRequest) -> ApiFuture<RobotReport> {
+        self.post("/api/robot/move", &request)
     }
 
     fn camera_image(&self) -> ApiFuture<CameraImage> {

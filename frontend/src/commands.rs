@@ -17,7 +17,7 @@ use futures::future::join;
 use leptos::prelude::*;
 use leptos::task::spawn_local;
 use reconcile_core::explain::{MAX_ANSWERS, check_query};
-use reconcile_core::wire::{ExplainRequest, RecoverRequest, SceneReport, WorldInstance, WorldReport};
+use reconcile_core::wire::{ExplainRequest, MoveRequest, RecoverRequest, SceneReport, WorldInstance, WorldReport};
 
 /// The session-storage key of the access token.
 pub const TOKEN_KEY: &str = "reconcile.token";
@@ -436,6 +436,48 @@ pub async fn undo(ctx: Ctx) -> Result<(), String> {
             note_failure(ctx, &error);
             Err(error.to_string())
         }
+    }
+}
+
+/// Drives the wheelchair's base by a suggested movement (operators only; the server checks it
+/// too). The robot's new pose goes into the store at once (the `robot` event brings it as well),
+/// so the camera view follows and the suggestion, drawn only from the base it was made at, goes.
+pub async fn drive(ctx: Ctx, base_delta: [f64; 3]) -> Result<(), String> {
+    if !ctx.store.with_untracked(Page::may_change_model) {
+        return Err(DRIVE_OPERATORS_ONLY.to_owned());
+    }
+    let services = ctx.services();
+    match services.api.move_robot(MoveRequest { base_delta }).await {
+        Ok(robot) => {
+            set_online(ctx);
+            ctx.store.connection().robot_link().set(Some(robot.link.clone()));
+            ctx.store.robot().set(Some(robot));
+            Ok(())
+        }
+        Err(error) => {
+            note_failure(ctx, &error);
+            Err(drive_error_words(&error))
+        }
+    }
+}
+
+/// What the page says when only an operator may drive the robot.
+pub const DRIVE_OPERATORS_ONLY: &str = "Only an operator can drive the robot; it did not move.";
+
+/// Why the robot did not move, in words a person can act on.
+pub fn drive_error_words(error: &ClientError) -> String {
+    match error {
+        ClientError::Refused { status: 409, .. } => {
+            "The robot did not move: this scene has no digital twin to drive in.".to_owned()
+        }
+        ClientError::Refused { status: 422, .. } => {
+            "The robot did not move: the server could not read that movement.".to_owned()
+        }
+        ClientError::Server { status: 503, .. } => {
+            "The robot did not move: its link is down, so the movement was not sent.".to_owned()
+        }
+        ClientError::Forbidden(_) => DRIVE_OPERATORS_ONLY.to_owned(),
+        other => format!("The robot did not move. {other}"),
     }
 }
 

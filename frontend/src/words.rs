@@ -7,6 +7,7 @@ use reconcile_core::naming::{Namer, capitalise, join_and};
 use reconcile_core::pddl::Atom;
 use reconcile_core::scene::Scene;
 use reconcile_core::sexpr::parse_literal;
+use reconcile_core::twin::{Pose, Twin};
 use reconcile_core::wire::{ChangeKind, ChangeOp, Divergence, Explanation, HistoryEntry, StateChange};
 
 /// The badge of a divergence, in the robot's words.
@@ -54,6 +55,145 @@ pub fn object_words(scene: &Scene, id: &str) -> String {
         return format!("the {}", namer.class(&truth.class));
     }
     namer.object(id)
+}
+
+/// The names of the objects the page lists and labels, each different from the others where a
+/// class repeats: two green mugs become "the green mug on the table" and "the green mug by the
+/// fridge" (the nearest furniture or obstacle of the twin), else "the green mug on the left" and
+/// "on the right" seen from the robot, else "the first green mug" and "the second green mug".
+/// Objects whose name is their own keep [`object_words`]. Never an id.
+#[derive(Debug, Clone, Default, PartialEq, Eq)]
+pub struct ObjectNames {
+    /// The objects whose plain name is shared, with the name that tells them apart.
+    told_apart: Vec<(String, String)>,
+}
+
+/// Furniture and obstacles are boxes at least this wide (metres); smaller things are not places.
+const LANDMARK_WIDTH: f64 = 0.3;
+/// Two bearings closer than this (degrees) do not tell left from right.
+const SIDE_DEGREES: f64 = 3.0;
+
+impl ObjectNames {
+    /// The names of every object the scene knows (the world model's, then the twin's), told apart
+    /// from `base` (`[x, y, yaw_degrees]`; the twin's own base when `None`).
+    pub fn new(scene: &Scene, base: Option<[f64; 3]>) -> Self {
+        let mut ids: Vec<String> =
+            scene.file.world_model.instances.iter().map(|i| i.id.trim().to_lowercase()).collect();
+        if let Some(twin) = &scene.twin {
+            for instance in &twin.truth.instances {
+                let id = instance.id.trim().to_lowercase();
+                if !ids.contains(&id) {
+                    ids.push(id);
+                }
+            }
+        }
+        let plain: Vec<String> = ids.iter().map(|id| object_words(scene, id)).collect();
+        let twin = scene.twin.as_ref().map(Twin::new);
+        let mut told_apart = Vec::new();
+        let mut done: Vec<&str> = Vec::new();
+        for name in &plain {
+            if done.contains(&name.as_str()) {
+                continue;
+            }
+            done.push(name);
+            let group: Vec<&str> =
+                ids.iter().zip(&plain).filter(|(_, p)| *p == name).map(|(id, _)| id.as_str()).collect();
+            if group.len() < 2 {
+                continue;
+            }
+            let names = twin
+                .as_ref()
+                .and_then(|twin| by_place(scene, twin, &group, name).or_else(|| by_side(twin, base, &group, name)))
+                .unwrap_or_else(|| by_order(&group, name));
+            told_apart.extend(group.iter().map(|id| (*id).to_owned()).zip(names));
+        }
+        ObjectNames { told_apart }
+    }
+
+    /// The name of an object (an instance id of the world model or of the twin).
+    pub fn name(&self, scene: &Scene, id: &str) -> String {
+        let key = id.trim().to_lowercase();
+        match self.told_apart.iter().find(|(known, _)| *known == key) {
+            Some((_, name)) => name.clone(),
+            None => object_words(scene, id),
+        }
+    }
+
+    /// The telling name of an object whose class repeats, if it is one.
+    pub fn told_apart(&self, id: &str) -> Option<&str> {
+        let key = id.trim().to_lowercase();
+        self.told_apart.iter().find(|(known, _)| *known == key).map(|(_, name)| name.as_str())
+    }
+}
+
+/// "the green mug on the table", "the green mug by the fridge": each by the nearest piece of
+/// furniture or obstacle, when that tells every one of them apart.
+fn by_place(scene: &Scene, twin: &Twin, group: &[&str], name: &str) -> Option<Vec<String>> {
+    let namer = namer(scene);
+    let classes: Vec<&str> = group.iter().filter_map(|id| twin.object(id)).map(|o| o.class.as_str()).collect();
+    // Places: obstacles, and the twin's wide objects of another class.
+    let mut places: Vec<(String, [f64; 3], [f64; 3])> = twin
+        .obstacles()
+        .iter()
+        .map(|o| (format!("the {}", namer.symbol_words(&o.name)), o.centre.into(), o.size.into()))
+        .collect();
+    places.extend(
+        twin.objects()
+            .iter()
+            .filter(|o| !classes.contains(&o.class.as_str()) && o.size.x.max(o.size.y) >= LANDMARK_WIDTH)
+            .map(|o| (object_words(scene, &o.id), o.centre.into(), o.size.into())),
+    );
+    let phrases: Vec<String> = group
+        .iter()
+        .map(|id| {
+            let object = twin.object(id)?;
+            let at: [f64; 3] = object.centre.into();
+            let (place, centre, size) = places
+                .iter()
+                .min_by(|a, b| footprint_distance(at, a.1, a.2).total_cmp(&footprint_distance(at, b.1, b.2)))?;
+            let above = footprint_distance(at, *centre, *size) == 0.0 && at[2] >= centre[2] + size[2] / 2.0;
+            Some(if above { format!("{name} on {place}") } else { format!("{name} by {place}") })
+        })
+        .collect::<Option<_>>()?;
+    let distinct = phrases.iter().enumerate().all(|(i, p)| !phrases[..i].contains(p));
+    distinct.then_some(phrases)
+}
+
+/// How far a point is from a box's footprint on the floor (0 above or inside it), metres.
+fn footprint_distance(at: [f64; 3], centre: [f64; 3], size: [f64; 3]) -> f64 {
+    let outside = |axis: usize| ((at[axis] - centre[axis]).abs() - size[axis] / 2.0).max(0.0);
+    outside(0).hypot(outside(1))
+}
+
+/// "the green mug on the left" and "on the right", seen from the robot: for two objects whose
+/// bearings differ.
+fn by_side(twin: &Twin, base: Option<[f64; 3]>, group: &[&str], name: &str) -> Option<Vec<String>> {
+    let [first, second] = group else { return None };
+    let base = base.map(Pose::from_array).unwrap_or_else(|| twin.base());
+    let bearing = |id: &str| {
+        let object = twin.object(id)?;
+        let [dx, dy, _] = base.delta_to(&Pose::new(object.centre.x, object.centre.y, base.yaw_deg));
+        Some(dy.atan2(dx).to_degrees())
+    };
+    let (a, b) = (bearing(first)?, bearing(second)?);
+    if (a - b).abs() < SIDE_DEGREES {
+        return None;
+    }
+    let side = |left: bool| format!("{name} on the {}", if left { "left" } else { "right" });
+    Some(vec![side(a > b), side(b > a)])
+}
+
+/// "the first green mug", "the second green mug", in the order the page knows them.
+fn by_order(group: &[&str], name: &str) -> Vec<String> {
+    const ORDINALS: [&str; 10] =
+        ["first", "second", "third", "fourth", "fifth", "sixth", "seventh", "eighth", "ninth", "tenth"];
+    let bare = name.strip_prefix("the ").unwrap_or(name);
+    (0..group.len())
+        .map(|i| match ORDINALS.get(i) {
+            Some(ordinal) => format!("the {ordinal} {bare}"),
+            None => format!("{name} number {}", i + 1),
+        })
+        .collect()
 }
 
 /// A class as the person would say it, with the article: "the green mug".

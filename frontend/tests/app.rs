@@ -855,11 +855,11 @@ async fn the_panels_name_objects_and_mark_the_one_asked_about() {
     commands::start(ctx);
     settle().await;
     let scene = texts(&root, "[data-view=scene] li");
-    assert!(scene.contains(&"The green mug".to_owned()), "{scene:?}");
-    assert_eq!(texts(&root, "[data-view=camera] li"), ["The red apple", "The green mug"]);
+    assert!(scene.contains(&"The green mug on the table".to_owned()), "{scene:?}");
+    assert_eq!(texts(&root, "[data-view=camera] li"), ["The red apple", "The green mug on the table"]);
     ask(&root, "Why can't you pour into the green mug?").await;
     let marked = texts(&root, "[data-view=scene] li[aria-current=true]");
-    assert_eq!(marked, ["The green mug asked about"]);
+    assert_eq!(marked, ["The green mug on the table asked about"]);
     let blocked = texts(&root, ".blocked li").join(" ");
     assert!(blocked.contains("Pour from the thermos into the green mug: because the thermos is not grasped yet"));
     assert!(!blocked.contains('$'));

@@ -1,7 +1,10 @@
 //! The Scene and Camera panels' 3D views in a real browser (wasm-bindgen-test, headless
 //! Chromium): they mount with a canvas and the objects as buttons, a tap on an object fills the
 //! question or offers "You missed this" and sends the recovery for operators only, and they draw
-//! again on a change and not without one. The fakes are those of `app.rs`, copied.
+//! again on a change and not without one; "Drive there" moves the robot for operators only,
+//! objects of one class are told apart in words, and the camera's picture is shown with the
+//! twin's outlines. The fakes are those of `app.rs`, copied, with a robot that moves and sends
+//! a picture.
 #![allow(clippy::unwrap_used, clippy::expect_used, dead_code, reason = "tests fail loudly; shared fakes")]
 
 use futures::FutureExt;
@@ -12,11 +15,12 @@ use reconcile_core::explain::{ExplainOptions, explain_answered};
 use reconcile_core::lexical::LexicalOracle;
 use reconcile_core::recover::{RecoverOptions, recover_answered};
 use reconcile_core::scene::{Scene, SceneFile};
+use reconcile_core::twin::{Pose, Twin};
 use reconcile_core::wire::{
-    ActionsReport, ExplainRequest, Explanation, HealthReport, HistoryReport, RecoverReport, RecoverRequest,
-    RobotLinkStatus, RobotReport, SceneReport, UndoReport,
+    ActionsReport, ExplainRequest, Explanation, HealthReport, HistoryReport, MoveRequest, RecoverReport,
+    RecoverRequest, RobotLinkStatus, RobotReport, SceneReport, UndoReport,
 };
-use reconcile_frontend::client::{Api, ApiFuture, ClientError};
+use reconcile_frontend::client::{Api, ApiFuture, CameraImage, ClientError};
 use reconcile_frontend::commands;
 use reconcile_frontend::ctx::Ctx;
 use reconcile_frontend::local::scene_of;
@@ -24,9 +28,10 @@ use reconcile_frontend::render::{RobotCamera, SceneData, SceneOptions, Viewport,
 use reconcile_frontend::services::{
     EventStream, Heard, Listener, MemoryStore, Services, Speaker, StreamConnection, StreamSignal, Timer,
 };
-use reconcile_frontend::store::{PageStoreFields, Reply, Turn};
+use reconcile_frontend::store::{PageStoreFields, Rebuttal, RebuttalOutcome, Reply, Turn};
 use reconcile_frontend::ui::app::Shell;
 use reconcile_frontend::ui::views::{TapOffer, tap_offer};
+use reconcile_frontend::words::ObjectNames;
 use std::cell::{Cell, RefCell};
 use std::rc::Rc;
 use std::sync::Arc;
@@ -95,6 +100,9 @@ struct FakeServer {
     token: RefCell<Option<String>>,
     explains: RefCell<Vec<ExplainRequest>>,
     recovers: RefCell<Vec<RecoverRequest>>,
+    moves: RefCell<Vec<MoveRequest>>,
+    /// The picture `GET /api/robot/camera` answers with, if the robot has sent one.
+    camera: RefCell<Option<CameraImage>>,
     calls: RefCell<Vec<&'static str>>,
 }
 
@@ -110,6 +118,8 @@ impl FakeServer {
             token: RefCell::new(None),
             explains: RefCell::default(),
             recovers: RefCell::default(),
+            moves: RefCell::default(),
+            camera: RefCell::default(),
             calls: RefCell::default(),
         })
     }
@@ -193,6 +203,26 @@ impl Api for FakeServer {
     fn undo(&self) -> ApiFuture<UndoReport> {
         self.calls.borrow_mut().push("undo");
         async { Err(ClientError::Refused { status: 409, message: "there is no change to undo".into() }) }.boxed_local()
+    }
+
+    fn move_robot(&self, request: MoveRequest) -> ApiFuture<RobotReport> {
+        self.moves.borrow_mut().push(request.clone());
+        let twin = Twin::new(self.scene.twin.as_ref().unwrap());
+        let base = self.report.borrow().robot.base.map(Pose::from_array).unwrap_or_else(|| twin.base());
+        let moved = base.moved(request.base_delta);
+        self.answer("move", || {
+            let mut report = self.report.borrow_mut();
+            report.robot.base = Some(moved.to_array());
+            report.robot.visible = twin.perceive(moved);
+            report.robot.clone()
+        })
+    }
+
+    fn camera_image(&self) -> ApiFuture<CameraImage> {
+        let image = self.camera.borrow().clone();
+        self.answer("camera", || image)
+            .map(|r| r.and_then(|i| i.ok_or(ClientError::Refused { status: 404, message: "no camera frame".into() })))
+            .boxed_local()
     }
 
     fn events_url(&self) -> String {
@@ -530,10 +560,10 @@ async fn the_views_mount_with_a_canvas_and_the_objects_as_buttons() {
     assert_eq!(all(&root, "[data-view=scene] canvas").len(), 1);
     assert_eq!(all(&root, "[data-view=camera] canvas").len(), 1);
     let scene_buttons = texts(&root, "[data-view=scene] li button");
-    assert!(scene_buttons.contains(&"The green mug".to_owned()), "{scene_buttons:?}");
+    assert!(scene_buttons.contains(&"The green mug on the table".to_owned()), "{scene_buttons:?}");
     assert!(scene_buttons.contains(&"The toy pineapple (not in my model)".to_owned()), "{scene_buttons:?}");
     assert!(scene_buttons.iter().all(|b| !b.contains('$')), "{scene_buttons:?}");
-    assert_eq!(texts(&root, "[data-view=camera] li button"), ["The red apple", "The green mug"]);
+    assert_eq!(texts(&root, "[data-view=camera] li button"), ["The red apple", "The green mug on the table"]);
     // Labels over the views, in words (those that would cover another are left out), ghosts said so.
     let labels = texts(&root, ".view-label");
     assert!(!labels.is_empty() && labels.iter().all(|l| !l.contains('$')), "{labels:?}");
@@ -664,4 +694,237 @@ async fn the_views_draw_again_on_a_change_and_not_without_one() {
     let after = render_counts(&root);
     assert_eq!(after[0], reset[0] + 1, "the twin drew the top-down view");
     assert_eq!(after[1], reset[1], "the camera view did not change");
+}
+
+// ----- Drive there -----------------------------------------------------------------------------------
+
+/// Waits (without a timed assertion) until `ready` holds, letting tasks, timers and the browser run.
+async fn until(what: &str, mut ready: impl FnMut() -> bool) {
+    for _ in 0..300 {
+        settle().await;
+        if ready() {
+            return;
+        }
+        gloo_timers::future::TimeoutFuture::new(10).await;
+    }
+    panic!("never: {what}");
+}
+
+/// The recovery of pointing out the green mug the robot missed, as the core makes it.
+fn missed_mug_recovery() -> RecoverReport {
+    let query = "Why can't you grasp the green mug?";
+    recover_answered(
+        &kitchen(),
+        query,
+        &[],
+        "this is the green mug",
+        &mut LexicalOracle::new(),
+        &RecoverOptions::default(),
+    )
+    .unwrap()
+    .report
+}
+
+#[wasm_bindgen_test]
+async fn drive_there_sends_the_suggested_movement_and_the_robot_follows() {
+    let (fakes, root, ctx) = mounted(kitchen_report("local", true)).await;
+    ask(&root, "Why can't you grasp the green mug?").await;
+    // The green mug the robot missed, by its button in the Scene panel, then confirmed.
+    let missed = all(&root, "[data-view=scene] li button")
+        .into_iter()
+        .find(|b| b.text_content().unwrap_or_default().trim() == "The green mug by the fridge (not in my model)")
+        .expect("the missed green mug is told apart by where it is");
+    missed.click();
+    settle().await;
+    button(&root, "Yes, tell the robot").unwrap().click();
+    until("the recovery's steps", || button(&root, "Drive there").is_some()).await;
+    let suggested = ctx.store.suggestion().get_untracked().expect("the recovery suggested a movement");
+    assert!(!texts(&root, ".recovery .steps li").is_empty());
+    let before = render_counts(&root);
+
+    // The link is down the first time: said in words, with Try again.
+    *fakes.server.fail_next.borrow_mut() =
+        Some(ClientError::Server { status: 503, message: "the robot link is down; the movement was not sent".into() });
+    button(&root, "Drive there").unwrap().click();
+    until("the failure in words", || !texts(&root, ".drive.failed p").is_empty()).await;
+    let said = texts(&root, ".drive.failed p").join(" ");
+    assert!(said.contains("did not move") && said.contains("link is down"), "{said}");
+    assert!(ctx.store.robot().with_untracked(|r| r.as_ref().unwrap().base.is_none()), "nothing moved");
+
+    button(&root, "Try again").unwrap().click();
+    until("the move", || !texts(&root, ".drive.done").is_empty()).await;
+    let moves = fakes.server.moves.borrow().clone();
+    assert_eq!(moves.len(), 2, "{moves:?}");
+    assert_eq!(moves[1].base_delta, suggested.base_delta, "the suggestion's delta is sent");
+    // The store has the robot's new pose: the camera view draws from there, and the suggestion,
+    // drawn only from the base it was made at, no longer applies.
+    let base = ctx.store.robot().with_untracked(|r| r.as_ref().unwrap().base);
+    let expected = Pose::new(0.0, 0.0, 0.0).moved(suggested.base_delta).to_array();
+    assert_eq!(base, Some(expected));
+    assert_eq!(suggested.delta_at(base), None);
+    let after = render_counts(&root);
+    assert!(after.iter().zip(&before).all(|(a, b)| a > b), "both views drew again: {after:?} after {before:?}");
+    assert!(button(&root, "Drive there").is_none(), "it moved once");
+}
+
+#[wasm_bindgen_test]
+async fn a_viewer_gets_no_drive_there() {
+    let (fakes, root, ctx) = mounted(kitchen_report("viewer", false)).await;
+    let recovery = missed_mug_recovery();
+    assert!(recovery.recovery.movement_suggestion.is_some(), "{:?}", recovery.recovery);
+    ctx.store.conversation().write().push(Turn {
+        rebuttals: vec![Rebuttal {
+            id: 2,
+            text: "this is the green mug".into(),
+            at: "2026-01-01T00:00:00Z".into(),
+            outcome: RebuttalOutcome::Done(Box::new(recovery)),
+        }],
+        ..answered(1, "Why can't you grasp the green mug?", explained("Why can't you grasp the green mug?"))
+    });
+    settle().await;
+    assert!(!texts(&root, ".recovery .steps li").is_empty(), "the viewer sees the steps");
+    assert!(button(&root, "Drive there").is_none());
+    assert_eq!(fakes.server.moves.borrow().len(), 0);
+}
+
+// ----- telling objects of one class apart ------------------------------------------------------------
+
+#[wasm_bindgen_test]
+fn two_green_mugs_get_different_names() {
+    let scene = kitchen();
+    let names = ObjectNames::new(&scene, None);
+    // By the nearest furniture or obstacle.
+    assert_eq!(names.name(&scene, "mug_green$2"), "the green mug on the table");
+    assert_eq!(names.name(&scene, "mug_green$8"), "the green mug by the fridge");
+    assert_eq!(names.name(&scene, "red_apple$1"), "the red apple", "an object alone keeps its name");
+
+    // Both on the table: by their side, seen from the robot (the left is +y when it faces +x).
+    let mut file = kitchen_file();
+    let twin = file.twin.as_mut().unwrap();
+    twin.truth.instances.iter_mut().find(|i| i.id == "mug_green$8").unwrap().position = [1.2, -0.4, 0.8];
+    let report = SceneReport { scene: file.clone(), ..kitchen_report("local", true) };
+    let scene = scene_of(&report).unwrap();
+    let names = ObjectNames::new(&scene, None);
+    assert_eq!(names.name(&scene, "mug_green$2"), "the green mug on the left");
+    assert_eq!(names.name(&scene, "mug_green$8"), "the green mug on the right");
+    // Turned round, the sides swap.
+    let names = ObjectNames::new(&scene, Some([2.4, 0.0, 180.0]));
+    assert_eq!(names.name(&scene, "mug_green$2"), "the green mug on the right");
+
+    // No positions (no twin), both in the model: by their order.
+    let mut file = kitchen_file();
+    file.twin = None;
+    let mut extra = file.world_model.instances[1].clone();
+    extra.id = "mug_green$8".into();
+    file.world_model.instances.push(extra);
+    let report = SceneReport { scene: file, ..kitchen_report("local", true) };
+    let scene = scene_of(&report).unwrap();
+    let names = ObjectNames::new(&scene, None);
+    assert_eq!(names.name(&scene, "mug_green$2"), "the first green mug");
+    assert_eq!(names.name(&scene, "mug_green$8"), "the second green mug");
+}
+
+#[wasm_bindgen_test]
+async fn the_panels_and_labels_tell_the_two_green_mugs_apart() {
+    let (_fakes, root, _ctx) = mounted(kitchen_report("local", true)).await;
+    let buttons = texts(&root, "[data-view=scene] li button");
+    let mugs: Vec<&String> = buttons.iter().filter(|b| b.contains("green mug")).collect();
+    assert_eq!(mugs, ["The green mug on the table", "The green mug by the fridge (not in my model)"], "{buttons:?}");
+    let world = texts(&root, ".world li strong");
+    assert!(world.contains(&"The green mug on the table".to_owned()), "{world:?}");
+    // The labels over the views: never the bare class twice, never an id.
+    let labels = texts(&root, ".view-label");
+    let bare = labels.iter().filter(|l| l.starts_with("green mug") && !l.contains(" the ")).count();
+    assert_eq!(bare, 0, "{labels:?}");
+    assert!(labels.iter().all(|l| !l.contains('$')), "{labels:?}");
+}
+
+#[wasm_bindgen_test]
+async fn labels_stay_inside_their_canvas() {
+    let (_fakes, root, _ctx) = mounted(kitchen_report("local", true)).await;
+    // The twin moved (shift-drag) until its objects sit at the canvas's left edge.
+    let twin = canvas_of(&root, "scene");
+    let (width, height) = (f64::from(twin.client_width()), f64::from(twin.client_height()));
+    let drag = |kind: &str, at: [f64; 2]| {
+        let rect = twin.get_bounding_client_rect();
+        let init = web_sys::PointerEventInit::new();
+        init.set_bubbles(true);
+        init.set_pointer_id(3);
+        init.set_is_primary(true);
+        init.set_shift_key(true);
+        init.set_client_x((rect.left() + at[0]).round() as i32);
+        init.set_client_y((rect.top() + at[1]).round() as i32);
+        twin.dispatch_event(&web_sys::PointerEvent::new_with_event_init_dict(kind, &init).unwrap()).unwrap();
+    };
+    drag("pointerdown", [width / 2.0, height / 2.0]);
+    drag("pointermove", [width * 0.25, height / 2.0]);
+    drag("pointermove", [4.0, height / 2.0]);
+    drag("pointerup", [4.0, height / 2.0]);
+    settle().await;
+    for view in ["scene", "camera"] {
+        let canvas = canvas_of(&root, view);
+        let (width, height) = (f64::from(canvas.client_width()), f64::from(canvas.client_height()));
+        let labels = all(&root, &format!("[data-view={view}] .view-label"));
+        assert!(!labels.is_empty(), "the {view} view has labels");
+        for label in labels {
+            // Each label sits centred above its anchor (`left`, `top` in CSS pixels).
+            let style = label.get_attribute("style").unwrap_or_default();
+            let number = |key: &str| -> f64 {
+                let rest = &style[style.find(key).unwrap() + key.len()..];
+                rest.trim_start().split("px").next().unwrap().trim().parse().unwrap()
+            };
+            let (x, y) = (number("left:"), number("top:"));
+            let text_width = label.get_bounding_client_rect().width();
+            let text = label.text_content().unwrap_or_default();
+            assert!(
+                x - text_width / 2.0 >= 0.0 && x + text_width / 2.0 <= width && y >= 24.0 && y <= height,
+                "{text:?} ({text_width} px wide) at {x}, {y} is cut off by the {width} x {height} {view} view"
+            );
+        }
+    }
+}
+
+// ----- the camera's picture --------------------------------------------------------------------------
+
+/// A 64 x 48 grey PNG.
+const TINY_PNG: [u8; 124] = [
+    0x89, 0x50, 0x4e, 0x47, 0x0d, 0x0a, 0x1a, 0x0a, 0x00, 0x00, 0x00, 0x0d, 0x49, 0x48, 0x44, 0x52, 0x00, 0x00, 0x00,
+    0x40, 0x00, 0x00, 0x00, 0x30, 0x08, 0x02, 0x00, 0x00, 0x00, 0x2e, 0x29, 0xeb, 0x48, 0x00, 0x00, 0x00, 0x43, 0x49,
+    0x44, 0x41, 0x54, 0x78, 0xda, 0xed, 0xcf, 0x41, 0x09, 0x00, 0x00, 0x08, 0x04, 0xb0, 0x8b, 0x6e, 0x04, 0x23, 0x18,
+    0xd5, 0x0a, 0x7e, 0x85, 0xc1, 0x0a, 0x2c, 0xd5, 0xf3, 0x5a, 0x04, 0x04, 0x04, 0x04, 0x04, 0x04, 0x04, 0x04, 0x04,
+    0x04, 0x04, 0x04, 0x04, 0x04, 0x04, 0x04, 0x04, 0x04, 0x04, 0x04, 0x04, 0x04, 0x04, 0x04, 0x04, 0x04, 0x04, 0x04,
+    0x04, 0x04, 0x04, 0x04, 0x04, 0x04, 0x04, 0xae, 0x16, 0x1d, 0x56, 0x41, 0x2d, 0xc3, 0xae, 0xaf, 0x9b, 0x00, 0x00,
+    0x00, 0x00, 0x49, 0x45, 0x4e, 0x44, 0xae, 0x42, 0x60, 0x82,
+];
+
+#[wasm_bindgen_test]
+async fn the_camera_panel_shows_the_robots_picture_with_the_outlines() {
+    let mut report = kitchen_report("local", true);
+    report.robot.camera_frames = 1;
+    let fakes = Fakes::new(report);
+    *fakes.server.camera.borrow_mut() =
+        Some(CameraImage { bytes: TINY_PNG.to_vec(), content_type: "image/png".into() });
+    let (root, ctx) = mount_with(fakes.services(), || view! { <Shell /> });
+    commands::start(ctx);
+    until_drawn(&root).await;
+    until("the picture loaded", || {
+        all(&root, "[data-view=camera] img")
+            .first()
+            .and_then(|img| img.dyn_ref::<web_sys::HtmlImageElement>().map(|i| i.complete() && i.natural_width() == 64))
+            .unwrap_or(false)
+    })
+    .await;
+    assert_eq!(fakes.server.count("camera"), 1);
+    let img = all(&root, "[data-view=camera] img").remove(0);
+    let name = img.get_attribute("alt").unwrap_or_default();
+    assert!(name.contains("robot's camera"), "the picture has an accessible name: {name:?}");
+    assert!(img.get_attribute("src").unwrap_or_default().starts_with("blob:"));
+    // The outlines over it, in the picture's own pixels, named in words.
+    until("the outlines", || !all(&root, "[data-view=camera] svg.outlines g.outline").is_empty()).await;
+    let svg = root.query_selector("[data-view=camera] svg.outlines").unwrap().unwrap();
+    assert_eq!(svg.get_attribute("viewBox").as_deref(), Some("0 0 64 48"));
+    let outlined = texts(&root, "[data-view=camera] svg.outlines text");
+    assert!(outlined.iter().any(|t| t.contains("red apple")), "{outlined:?}");
+    assert!(outlined.iter().all(|t| !t.contains('$')), "{outlined:?}");
+    assert!(texts(&root, "[data-view=camera] figcaption").iter().any(|c| c.contains("latest picture")));
 }

@@ -42,11 +42,12 @@ pub fn Shell() -> impl IntoView {
             <main class="layout">
                 <Conversation />
                 <aside class="panels" aria-label="The robot's models">
+                    // The twin across the column, the camera beside the world model under it.
                     <div class="views">
                         <ScenePanel />
                         <CameraPanel />
+                        <WorldPanel />
                     </div>
-                    <WorldPanel />
                     <ActionsPanel />
                     <HistoryPanel />
                     <Researcher />

@@ -8,7 +8,7 @@ use crate::local::{explain_here, preview_rebuttal};
 use crate::services::Heard;
 use crate::store::{Asked, PageStoreFields, Rebuttal, RebuttalOutcome, Reply, Turn, TurnStoreFields};
 use crate::words::{
-    about_words, action_words, badge_kind, badge_words, candidate_labels, changes_words, movement_steps, object_words,
+    ObjectNames, about_words, action_words, badge_kind, badge_words, candidate_labels, changes_words, movement_steps,
 };
 use leptos::html;
 use leptos::prelude::*;
@@ -369,7 +369,11 @@ pub fn RecoveryView(report: RecoverReport) -> impl IntoView {
                         <h3 class="steps-title">"Now in my model"</h3>
                         <ul class="facts">
                             {move || {
-                                named(&|s| added.iter().map(|id| capitalise(&object_words(s, id))).collect())
+                                named(&|s| {
+                                    let base = ctx.store.robot().with(|r| r.as_ref().and_then(|r| r.base));
+                                    let names = ObjectNames::new(s, base);
+                                    added.iter().map(|id| capitalise(&names.name(s, id))).collect()
+                                })
                                     .into_iter()
                                     .map(|w| view! { <li>{w}</li> })
                                     .collect_view()
@@ -386,6 +390,9 @@ pub fn RecoveryView(report: RecoverReport) -> impl IntoView {
                         </ol>
                         {(!m.verified)
                             .then(|| view! { <p class="note">"I could not check this view in my digital twin."</p> })}
+                        <Show when=move || ctx.may_change_model()>
+                            <DriveThere base_delta=m.base_delta />
+                        </Show>
                     }
                 })}
             {(!now_available.is_empty())
@@ -404,6 +411,64 @@ pub fn RecoveryView(report: RecoverReport) -> impl IntoView {
                     }
                 })}
         </div>
+    }
+}
+
+/// Where a "Drive there" stands.
+#[derive(Debug, Clone, PartialEq, Eq)]
+enum Drive {
+    Ready,
+    Moving,
+    Moved,
+    Failed(String),
+}
+
+/// "Drive there" under a suggested movement (operators only): sends the movement to the robot
+/// and says what came of it, with "Try again" when it did not move.
+#[component]
+pub fn DriveThere(base_delta: [f64; 3]) -> impl IntoView {
+    let ctx = Ctx::used();
+    let state = RwSignal::new(Drive::Ready);
+    let go = move || {
+        state.set(Drive::Moving);
+        leptos::task::spawn_local(async move {
+            let outcome = match commands::drive(ctx, base_delta).await {
+                Ok(()) => Drive::Moved,
+                Err(message) => Drive::Failed(message),
+            };
+            let _ = state.try_set(outcome);
+        });
+    };
+    move || match state.get() {
+        Drive::Ready => view! {
+            <div class="drive">
+                <button type="button" class="primary" on:click=move |_| go()>
+                    "Drive there"
+                </button>
+            </div>
+        }
+        .into_any(),
+        Drive::Moving => view! {
+            <p class="drive pending" role="status" aria-busy="true">
+                "Driving there\u{2026}"
+            </p>
+        }
+        .into_any(),
+        Drive::Moved => view! {
+            <p class="drive done" role="status">
+                "I drove there; the camera view shows what I see from here."
+            </p>
+        }
+        .into_any(),
+        Drive::Failed(message) => view! {
+            <div class="drive failed" role="alert">
+                <p>{message}</p>
+                <button type="button" class="secondary" on:click=move |_| go()>
+                    "Try again"
+                </button>
+            </div>
+        }
+        .into_any(),
     }
 }
 

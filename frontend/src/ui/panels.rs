@@ -7,7 +7,8 @@ use crate::ctx::Ctx;
 use crate::store::{PageStoreFields, undo_target};
 use crate::ui::views::{SceneCanvas, TapBox, TapSlot, ViewKind};
 use crate::words::{
-    action_words, atom_of, changes_words, class_words, object_words, time_words, unmet_words, who_words, why_words,
+    ObjectNames, action_words, atom_of, changes_words, class_words, object_words, time_words, unmet_words, who_words,
+    why_words,
 };
 use leptos::prelude::*;
 use leptos::task::spawn_local;
@@ -18,6 +19,12 @@ use reconcile_core::wire::{ChangeKind, HistoryEntry, WorldReport};
 /// The instance the current explanation is about, if any.
 fn focus(ctx: Ctx) -> Option<String> {
     ctx.focus()
+}
+
+/// The objects' names, told apart from where the robot is now (tracked: the robot's base).
+fn names(ctx: Ctx, scene: &Scene) -> ObjectNames {
+    let base = ctx.store.robot().with(|r| r.as_ref().and_then(|r| r.base));
+    ObjectNames::new(scene, base)
 }
 
 /// An object of a panel's list: its id, its name, and whether the robot's model lacks it.
@@ -65,11 +72,12 @@ pub fn ScenePanel() -> impl IntoView {
     let list = move || {
         let scene = ctx.store.scene().get();
         let truth_visible = ctx.store.report().with(|r| r.as_ref().is_some_and(|r| r.truth_visible));
+        let named = scene.as_deref().map(|scene| names(ctx, scene)).unwrap_or_default();
         let objects: Vec<Listed> = ctx.store.world().with(|world| match (world, scene.as_deref()) {
             (Some(world), Some(scene)) => {
                 let believed = world.instances.iter().map(|i| Listed {
                     id: i.id.clone(),
-                    name: instance_name(scene, &i.id, &i.class),
+                    name: instance_name(scene, &named, &i.id, &i.class),
                     missed: false,
                 });
                 let missed = scene
@@ -81,7 +89,7 @@ pub fn ScenePanel() -> impl IntoView {
                             .instances
                             .iter()
                             .filter(|t| !world.instances.iter().any(|i| i.id == t.id))
-                            .map(|t| Listed { id: t.id.clone(), name: object_words(scene, &t.id), missed: true })
+                            .map(|t| Listed { id: t.id.clone(), name: named.name(scene, &t.id), missed: true })
                             .collect::<Vec<_>>()
                     })
                     .unwrap_or_default();
@@ -112,6 +120,7 @@ pub fn CameraPanel() -> impl IntoView {
     let slot = TapSlot::new();
     let list = move || {
         let scene = ctx.store.scene().get();
+        let named = scene.as_deref().map(|scene| names(ctx, scene)).unwrap_or_default();
         let objects: Option<Vec<Listed>> = ctx.store.robot().with(|robot| {
             let robot = robot.as_ref()?;
             let scene = scene.as_deref()?;
@@ -124,7 +133,7 @@ pub fn CameraPanel() -> impl IntoView {
                     .iter()
                     .map(|id| Listed {
                         id: id.clone(),
-                        name: object_words(scene, id),
+                        name: named.name(scene, id),
                         missed: scene.instance(id).is_none(),
                     })
                     .collect(),
@@ -150,9 +159,10 @@ pub fn CameraPanel() -> impl IntoView {
     }
 }
 
-/// An instance by name: through the scene when it has it, else by its class.
-fn instance_name(scene: &Scene, id: &str, class: &str) -> String {
-    if scene.instance(id).is_some() { object_words(scene, id) } else { class_words(scene, class) }
+/// An instance by name: through the scene when it has it (told apart from others of its class),
+/// else by its class.
+fn instance_name(scene: &Scene, names: &ObjectNames, id: &str, class: &str) -> String {
+    if scene.instance(id).is_some() { names.name(scene, id) } else { class_words(scene, class) }
 }
 
 /// The world model: each object and what the robot believes of it.
@@ -162,7 +172,7 @@ pub fn WorldPanel() -> impl IntoView {
     let body = move || {
         let scene = ctx.store.scene().get();
         ctx.store.world().with(|world| match (world, scene.as_deref()) {
-            (Some(world), Some(scene)) => world_view(scene, world, focus(ctx)),
+            (Some(world), Some(scene)) => world_view(scene, &names(ctx, scene), world, focus(ctx)),
             _ => view! { <p class="muted">"Not loaded yet."</p> }.into_any(),
         })
     };
@@ -174,7 +184,7 @@ pub fn WorldPanel() -> impl IntoView {
     }
 }
 
-fn world_view(scene: &Scene, world: &WorldReport, focus: Option<String>) -> AnyView {
+fn world_view(scene: &Scene, names: &ObjectNames, world: &WorldReport, focus: Option<String>) -> AnyView {
     let namer = Namer::new(scene, true);
     let atoms: Vec<_> = world.state.iter().filter_map(|s| atom_of(s)).collect();
     let ids: Vec<&str> = world.instances.iter().map(|i| i.id.as_str()).collect();
@@ -194,9 +204,13 @@ fn world_view(scene: &Scene, world: &WorldReport, focus: Option<String>) -> AnyV
         .instances
         .iter()
         .map(|instance| {
-            let plain = instance_name(scene, &instance.id, &instance.class);
-            let name = capitalise(&plain);
+            let name = capitalise(&instance_name(scene, names, &instance.id, &instance.class));
             // "the green mug is on the table" is said as "is on the table" after the name.
+            let plain = if scene.instance(&instance.id).is_some() {
+                object_words(scene, &instance.id)
+            } else {
+                class_words(scene, &instance.class)
+            };
             let subject = format!("{plain} ");
             let facts: Vec<String> = about(&instance.id)
                 .into_iter()

@@ -13,7 +13,7 @@ use crate::render::{
     label_positions, pick, project, project_unclipped, scene_data,
 };
 use crate::store::PageStoreFields;
-use crate::words::object_words;
+use crate::words::{ObjectNames, object_words};
 use leptos::prelude::*;
 use leptos::task::spawn_local;
 use reconcile_core::naming::{Namer, capitalise};
@@ -74,8 +74,24 @@ pub fn tap_offer(scene: &Scene, id: &str, may_change_model: bool) -> TapOffer {
 /// What the panel says after a tap: an offer waiting for a confirmation, or a note.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub enum TapNote {
-    Missed { object: String },
+    /// `object` is what the robot is told; `shown` what the page shows, told apart from others
+    /// of its class.
+    Missed {
+        object: String,
+        shown: String,
+    },
     Said(String),
+}
+
+/// The labels of objects whose class repeats, told apart in words ("green mug by the fridge").
+fn told_apart(scene: &Scene, mut data: SceneData, base: Option<[f64; 3]>) -> SceneData {
+    let names = ObjectNames::new(scene, base);
+    for item in &mut data.boxes {
+        if let Some(name) = item.id.as_deref().and_then(|id| names.told_apart(id)) {
+            item.label = Some(name.strip_prefix("the ").unwrap_or(name).to_owned());
+        }
+    }
+    data
 }
 
 /// The signals a panel shares with its view: what a tap offered.
@@ -101,7 +117,10 @@ impl TapSlot {
                     "I put \u{201c}{question}\u{201d} in the box to ask in: send it, or change it first."
                 ))
             }
-            TapOffer::Missed { object } => TapNote::Missed { object },
+            TapOffer::Missed { object } => {
+                let base = ctx.store.robot().with_untracked(|r| r.as_ref().and_then(|r| r.base));
+                TapNote::Missed { shown: ObjectNames::new(&scene, base).name(&scene, id), object }
+            }
             TapOffer::Obstacle { name } => {
                 TapNote::Said(capitalise(&format!("that is the {name}: it is in the way, not something I handle.")))
             }
@@ -124,7 +143,7 @@ pub fn TapBox(taps: TapSlot) -> impl IntoView {
     let slot = taps;
     let body = move || match slot.0.get()? {
         TapNote::Said(text) => Some(view! { <p class="tap-note">{text}</p> }.into_any()),
-        TapNote::Missed { object } => {
+        TapNote::Missed { object, shown } => {
             let confirm = {
                 let object = object.clone();
                 move |_| {
@@ -143,7 +162,7 @@ pub fn TapBox(taps: TapSlot) -> impl IntoView {
                 view! {
                     <div class="tap-offer">
                         <p>
-                            <strong>{format!("You missed this: {object}.")}</strong>
+                            <strong>{format!("You missed this: {shown}.")}</strong>
                             " The robot's model does not have it."
                         </p>
                         <div class="tap-actions">
@@ -301,7 +320,7 @@ impl ViewState {
         self.renders += 1;
         match result {
             Ok(()) => {
-                let labels = readable_labels(label_positions(eye.camera(), viewport, data));
+                let labels = readable_labels(label_positions(eye.camera(), viewport, data), viewport);
                 self.drawn = Some((data.clone(), eye, size));
                 Some(Ok((labels, self.renders)))
             }
@@ -384,10 +403,43 @@ fn midpoint(a: [f64; 2], b: [f64; 2]) -> [f64; 2] {
     [(a[0] + b[0]) / 2.0, (a[1] + b[1]) / 2.0]
 }
 
+/// About how wide a label is on the page (CSS pixels): 16 px bold text, about 9.5 px a character,
+/// with its padding and border.
+fn label_width(label: &LabelPosition) -> f32 {
+    label_words(label).chars().count() as f32 * 9.5 + 16.0
+}
+
+/// How tall a label is, and the gap between it and its anchor above which it sits.
+const LABEL_HEIGHT: f32 = 28.0;
+/// The least room kept between a label and the canvas's edge.
+const LABEL_MARGIN: f32 = 4.0;
+
+/// A label's anchor moved so that the whole label lies inside the canvas (it sits centred above
+/// its anchor): a label of an object near the edge is not cut off.
+fn inside(label: &mut LabelPosition, viewport: Viewport) {
+    let (width, height) = (viewport.width as f32, viewport.height as f32);
+    let half = label_width(label) / 2.0;
+    let [x, y] = label.at;
+    let x = if 2.0 * (half + LABEL_MARGIN) >= width {
+        width / 2.0
+    } else {
+        x.clamp(half + LABEL_MARGIN, width - half - LABEL_MARGIN)
+    };
+    let y = if LABEL_HEIGHT + 2.0 * LABEL_MARGIN >= height {
+        LABEL_HEIGHT + LABEL_MARGIN
+    } else {
+        y.clamp(LABEL_HEIGHT + LABEL_MARGIN, height - LABEL_MARGIN)
+    };
+    label.at = [x, y];
+}
+
 /// The labels that can be read: the object asked about first, then believed objects, then
-/// ghosts, then obstacles; a label that would cover one already placed is left out (its object
-/// is still a button in the list).
-fn readable_labels(mut labels: Vec<LabelPosition>) -> Vec<LabelPosition> {
+/// ghosts, then obstacles, each kept inside the canvas; a label that would cover one already
+/// placed is left out (its object is still a button in the list).
+fn readable_labels(mut labels: Vec<LabelPosition>, viewport: Viewport) -> Vec<LabelPosition> {
+    for label in &mut labels {
+        inside(label, viewport);
+    }
     let rank = |style: BoxStyle| match style {
         BoxStyle::Highlighted => 0,
         BoxStyle::Solid => 1,
@@ -395,10 +447,9 @@ fn readable_labels(mut labels: Vec<LabelPosition>) -> Vec<LabelPosition> {
         BoxStyle::Obstacle => 3,
     };
     labels.sort_by_key(|l| rank(l.style));
-    // About 9.5 px a character at 16 px, a line of 24 px, above the anchor.
     let rect = |l: &LabelPosition| {
-        let width = label_words(l).chars().count() as f32 * 9.5 + 16.0;
-        [l.at[0] - width / 2.0, l.at[1] - 28.0, l.at[0] + width / 2.0, l.at[1]]
+        let width = label_width(l);
+        [l.at[0] - width / 2.0, l.at[1] - LABEL_HEIGHT, l.at[0] + width / 2.0, l.at[1]]
     };
     let mut placed: Vec<[f32; 4]> = Vec::new();
     labels
@@ -459,7 +510,7 @@ pub fn SceneCanvas(kind: ViewKind, taps: TapSlot) -> impl IntoView {
             ViewKind::Robot => None,
         };
         let options = SceneOptions { base, highlighted, show_truth, suggested_delta };
-        let data = scene.map(|scene| scene_data(&scene, &options));
+        let data = scene.map(|scene| told_apart(&scene, scene_data(&scene, &options), base));
         if handles.state.try_update_value(|s| s.set_data(data)).unwrap_or(false) {
             handles.data_version.update(|v| *v += 1);
         }
