@@ -1,35 +1,59 @@
-//! Developer and CI entry point: `cargo xtask run | test | demo | lexicon | bench`.
+//! Developer and CI entry point: `cargo xtask run | test | demo | screenshots | measure-web |
+//! lexicon | bench | tidy`.
 //!
 //! One place for what a newcomer and CI do, so the README's two commands stay true on a fresh
-//! machine: every step installs what it needs (a rustup target) and skips what is already there.
+//! machine: every step installs what it needs (a rustup target, Trunk, wasm-bindgen-cli, wasm-opt,
+//! Chromium; see `tools.rs`) and skips what is already there at the right version.
 
 mod lexicon;
+mod tools;
+mod web;
 
 use anyhow::{Context, Result, bail};
 use std::path::{Path, PathBuf};
 use std::process::Command;
+use std::time::{Duration, Instant};
 
 fn main() -> Result<()> {
     let args: Vec<String> = std::env::args().skip(1).collect();
     match args.first().map(String::as_str) {
         Some("run") => {
+            ensure_wasm_target()?;
+            // The web app's tools, but not Chromium: running needs no browser here.
+            web::build(&tools::ensure_web_tools()?)?;
             demo()?;
             serve()
         }
         Some("demo") => demo(),
         Some("test") => test(),
+        Some("build-web") => {
+            ensure_wasm_target()?;
+            web::build(&tools::ensure_web_tools()?)
+        }
+        Some("test-browser") => {
+            ensure_wasm_target()?;
+            let tools = tools::ensure_web_tools()?;
+            tools::ensure_chromium()?;
+            web::browser_tests(&tools)
+        }
+        Some("screenshots") => web::capture(web::Capture::Screenshots),
+        Some("measure-web") => web::capture(web::Capture::Measurements),
         Some("lexicon") => lexicon::run(&args[1..]),
         Some("bench") => bench(&args[1..]),
         Some("tidy") => tidy(),
         _ => {
             eprintln!(
                 "usage: cargo xtask <command>\n\n\
-                 \x20 run       build everything, show the kitchen's explanations, and serve the kitchen twin on 127.0.0.1:8080\n\
-                 \x20 demo      only show the explanations of the kitchen scene\n\
-                 \x20 test      everything CI checks: fmt, clippy (native and wasm32), tests, the core's purity\n\
-                 \x20 bench     run the criterion benchmarks and print their medians\n\
-                 \x20 lexicon   regenerate assets/lexicon/ from WordNet (Debian's wordnet-base)\n\
-                 \x20 tidy      check that every Rust file starts with a //! line"
+                 \x20 run          build everything, show the kitchen's explanations, and serve the kitchen twin with the web app on 127.0.0.1:8080\n\
+                 \x20 demo         only show the explanations of the kitchen scene\n\
+                 \x20 test         everything CI checks: tools, fmt, clippy (native and wasm32), the core's purity, the web build, tests native and in headless Chromium\n\
+                 \x20 build-web    only build the web app into dist/ (trunk build --release, tools installed as needed)\n\
+                 \x20 test-browser only run the web app's tests in headless Chromium\n\
+                 \x20 screenshots  write docs/screenshots/*.png of the web app against a scratch release server\n\
+                 \x20 measure-web  print the release .wasm size (raw, gzip) and the median time to an answerable page\n\
+                 \x20 bench        run the criterion benchmarks and print their medians\n\
+                 \x20 lexicon      regenerate assets/lexicon/ from WordNet (Debian's wordnet-base)\n\
+                 \x20 tidy         check that every Rust file starts with a //! line"
             );
             bail!("unknown or missing command")
         }
@@ -66,6 +90,7 @@ fn output(command: &mut Command) -> Result<String> {
 
 const WASM: &str = "wasm32-unknown-unknown";
 const CORE: &str = "reconcile-core";
+const FRONTEND: &str = "reconcile-frontend";
 /// Crates that do I/O or need an OS: the core must never pull them in for wasm32.
 const DENIED_IN_CORE: &[&str] = &["tokio", "axum", "reqwest", "rusqlite", "hyper", "mio", "sqlx", "socket2"];
 
@@ -77,23 +102,83 @@ fn ensure_wasm_target() -> Result<()> {
     run("rustup target add wasm32-unknown-unknown", Command::new("rustup").args(["target", "add", WASM]))
 }
 
+/// The steps of `cargo xtask test` in order; each is printed as it starts, timed, and summed up
+/// at the end (also when one fails).
 fn test() -> Result<()> {
-    ensure_wasm_target()?;
-    tidy()?;
-    run("cargo fmt --check", cargo().args(["fmt", "--all", "--check"]))?;
-    run(
-        "cargo clippy (native)",
-        cargo().args(["clippy", "--workspace", "--all-targets", "--locked", "--", "-D", "warnings"]),
-    )?;
-    run(
-        "cargo clippy (core, wasm32)",
-        cargo().args(["clippy", "-p", CORE, "--target", WASM, "--locked", "--", "-D", "warnings"]),
-    )?;
-    check_core_purity()?;
-    run("cargo build (core, wasm32)", cargo().args(["build", "-p", CORE, "--target", WASM, "--release", "--locked"]))?;
-    run("cargo test", cargo().args(["test", "--workspace", "--locked"]))?;
+    let mut steps = Steps::default();
+    let result = test_steps(&mut steps);
+    steps.summary();
+    result?;
     eprintln!("\nAll checks passed.");
     Ok(())
+}
+
+fn test_steps(steps: &mut Steps) -> Result<()> {
+    steps.step("wasm32 target", ensure_wasm_target)?;
+    let tools = steps.step("tools", || {
+        let tools = tools::ensure_web_tools()?;
+        tools::ensure_chromium()?;
+        Ok(tools)
+    })?;
+    steps.step("tidy", tidy)?;
+    steps.step("fmt", || run("cargo fmt --check", cargo().args(["fmt", "--all", "--check"])))?;
+    steps.step("clippy (native)", || {
+        run(
+            "cargo clippy --workspace --all-targets (native)",
+            cargo().args(["clippy", "--workspace", "--all-targets", "--locked", "--", "-D", "warnings"]),
+        )
+    })?;
+    steps.step("clippy (wasm32)", || {
+        run(
+            "cargo clippy -p reconcile-core -p reconcile-frontend --all-targets (wasm32)",
+            cargo()
+                .args(["clippy", "-p", CORE, "-p", FRONTEND, "--all-targets", "--target", WASM, "--locked"])
+                .args(["--", "-D", "warnings"]),
+        )
+    })?;
+    steps.step("core purity", || {
+        check_core_purity()?;
+        run(
+            "cargo build (core, wasm32)",
+            cargo().args(["build", "-p", CORE, "--target", WASM, "--release", "--locked"]),
+        )
+    })?;
+    steps.step("web build", || web::build(&tools))?;
+    steps.step("tests (native)", || {
+        run(
+            "cargo test --workspace --exclude reconcile-frontend",
+            cargo().args(["test", "--workspace", "--exclude", FRONTEND, "--locked"]),
+        )
+    })?;
+    steps.step("tests (web app, headless Chromium)", || web::browser_tests(&tools))?;
+    Ok(())
+}
+
+/// The steps run so far and how long each took.
+#[derive(Debug, Default)]
+struct Steps {
+    done: Vec<(String, Duration, bool)>,
+}
+
+impl Steps {
+    fn step<T>(&mut self, name: &str, body: impl FnOnce() -> Result<T>) -> Result<T> {
+        eprintln!("\n######## {name}");
+        let started = Instant::now();
+        let result = body();
+        let took = started.elapsed();
+        eprintln!("######## {name}: {} in {:.1} s", if result.is_ok() { "done" } else { "FAILED" }, took.as_secs_f64());
+        self.done.push((name.to_owned(), took, result.is_ok()));
+        result
+    }
+
+    fn summary(&self) {
+        eprintln!("\nSteps:");
+        for (name, took, passed) in &self.done {
+            eprintln!("  {:>7.1} s  {name}{}", took.as_secs_f64(), if *passed { "" } else { "  FAILED" });
+        }
+        let total: Duration = self.done.iter().map(|(_, took, _)| *took).sum();
+        eprintln!("  {:>7.1} s  total", total.as_secs_f64());
+    }
 }
 
 /// The core crate must stay free of I/O crates on wasm32 (HOUSE_STYLE: rerun's denied deps).
@@ -120,7 +205,7 @@ fn tidy() -> Result<()> {
             for entry in entries.flatten() {
                 let path = entry.path();
                 if path.is_dir() {
-                    if path.file_name().is_some_and(|n| n != "target") {
+                    if path.file_name().is_some_and(|n| n != "target" && n != "node_modules") {
                         stack.push(path);
                     }
                 } else if path.extension().is_some_and(|e| e == "rs") {
@@ -138,7 +223,7 @@ fn tidy() -> Result<()> {
     Ok(())
 }
 
-/// Until the web app exists, `run` shows the explanations of the kitchen scene in a terminal.
+/// Shows the explanations of the kitchen scene in a terminal (before `run` serves the web app).
 fn demo() -> Result<()> {
     run("cargo build --release", cargo().args(["build", "--release", "-p", "reconcile-backend"]))?;
     let binary = root().join("target/release/reconcile");
@@ -171,15 +256,18 @@ fn demo() -> Result<()> {
     Ok(())
 }
 
-/// Serves the kitchen twin with the embedded oracle until interrupted (the web app, once built,
-/// at `/`; the JSON API of CONTRACT section 5 meanwhile).
+/// Serves the kitchen twin with the embedded oracle and the web app (`dist/`) until interrupted.
 fn serve() -> Result<()> {
     let binary = root().join("target/release/reconcile");
     let scene = root().join("assets/scenes/kitchen.json");
     let db = root().join("target/xtask-run.db");
-    println!("\nServing the kitchen twin on http://127.0.0.1:8080 (embedded oracle; Ctrl-C to stop).");
+    // What is printed here must work when pasted into a shell: no apostrophe in the JSON.
+    println!("\nServing the kitchen twin (embedded oracle; Ctrl-C to stop).");
+    println!("\n  Open http://127.0.0.1:8080 in a browser.\n");
+    println!("  Or ask the JSON API:");
     println!(
-        "  curl -s localhost:8080/api/explain -d '{{\"query\": \"why can't you pour into the green mug?\"}}' -H 'content-type: application/json'"
+        "  curl -s http://127.0.0.1:8080/api/explain -H 'content-type: application/json' \\\n    \
+         -d '{{\"query\": \"Why can you not pour into the green mug?\"}}'\n"
     );
     let status = Command::new(&binary)
         .args(["serve", "--oracle", "lexical", "--addr", "127.0.0.1:8080", "--scene"])

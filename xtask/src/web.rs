@@ -1,0 +1,207 @@
+//! The web app's build (`trunk build --release` into `dist/`), its tests in headless Chromium, and
+//! the screenshots and measurements of `e2e/screenshots/` against a release server.
+
+use crate::tools::{self, CHROMEDRIVER, Tools};
+use crate::{cargo, root, run};
+use anyhow::{Context, Result, bail};
+use std::io::{Read, Write};
+use std::net::{Ipv4Addr, SocketAddr, TcpListener, TcpStream};
+use std::path::PathBuf;
+use std::process::{Child, Command, Stdio};
+use std::time::{Duration, Instant};
+
+const WASM: &str = crate::WASM;
+const FRONTEND: &str = "reconcile-frontend";
+const SCREENSHOTS: &str = "e2e/screenshots";
+
+/// Builds the web app into `dist/` with Trunk, offline: Trunk takes the tools from
+/// [`Tools::path`] and fails rather than download one.
+pub fn build(tools: &Tools) -> Result<()> {
+    // Trunk's --offline also makes cargo offline, so fetch every crate first (all targets).
+    run("cargo fetch", cargo().args(["fetch", "--locked"]))?;
+    run("trunk build --release", tools.command("trunk")?.args(["build", "--release", "--offline", "--locked"]))?;
+    for (name, bytes) in wasm_files()? {
+        eprintln!("{name}: {:.2} MB", bytes as f64 / 1e6);
+    }
+    Ok(())
+}
+
+/// The `.wasm` files of `dist/` and their sizes.
+fn wasm_files() -> Result<Vec<(String, u64)>> {
+    let dist = root().join("dist");
+    let mut files = Vec::new();
+    for entry in std::fs::read_dir(&dist).with_context(|| format!("cannot read {}", dist.display()))?.flatten() {
+        let path = entry.path();
+        if path.extension().is_some_and(|e| e == "wasm") {
+            let bytes = entry.metadata().map(|m| m.len()).unwrap_or_default();
+            files.push((tools::relative(&path), bytes));
+        }
+    }
+    if files.is_empty() {
+        bail!("{} holds no .wasm file: did trunk build run?", dist.display());
+    }
+    Ok(files)
+}
+
+/// The frontend's own tests (`frontend/tests/*.rs`, wasm-bindgen-test) in headless Chromium
+/// through ChromeDriver, with the options of `frontend/webdriver.json`.
+pub fn browser_tests(tools: &Tools) -> Result<()> {
+    let runner = tools.resolve("wasm-bindgen-test-runner");
+    run(
+        "cargo test (web app, wasm32, headless Chromium)",
+        cargo()
+            .args(["test", "-p", FRONTEND, "--target", WASM, "--locked"])
+            .env("PATH", tools.path()?)
+            .env("CARGO_TARGET_WASM32_UNKNOWN_UNKNOWN_RUNNER", runner)
+            .env("CHROMEDRIVER", CHROMEDRIVER)
+            // A debug build of the core in the browser is slow; the runner's default is 20 s.
+            .env("WASM_BINDGEN_TEST_TIMEOUT", "300")
+            .env_remove("GECKODRIVER")
+            .env_remove("SAFARIDRIVER"),
+    )
+}
+
+/// What `cargo xtask screenshots` and `measure-web` do.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Capture {
+    Screenshots,
+    Measurements,
+}
+
+/// Builds the web app and the release server, serves the kitchen twin on a free loopback port
+/// from a scratch folder, and runs `e2e/screenshots/screenshots.mjs` against it with Playwright
+/// driving Debian's Chromium.
+pub fn capture(what: Capture) -> Result<()> {
+    let tools = tools::ensure_web_tools()?;
+    tools::ensure_chromium()?;
+    build(&tools)?;
+    run("cargo build --release (server)", cargo().args(["build", "--release", "--locked", "-p", "reconcile-backend"]))?;
+    ensure_node_modules()?;
+    // The screenshots show both roles, so that server has tokens; the load is measured as
+    // `cargo xtask run` serves it, without.
+    let server = Server::start(what == Capture::Screenshots)?;
+    let mut node = Command::new("node");
+    node.current_dir(root()).arg(root().join(SCREENSHOTS).join("screenshots.mjs"));
+    match what {
+        Capture::Screenshots => {
+            node.arg("screenshots").args(["--operator-token", OPERATOR_TOKEN, "--viewer-token", VIEWER_TOKEN])
+        }
+        Capture::Measurements => node.args(["measure", "--runs", "7"]),
+    };
+    node.args(["--base-url", &server.url()])
+        .arg("--out")
+        .arg(root().join("docs/screenshots"))
+        .arg("--dist")
+        .arg(root().join("dist"));
+    let result = run("node e2e/screenshots/screenshots.mjs", &mut node);
+    drop(server);
+    result
+}
+
+/// Installs the script's one dependency, `playwright-core` (which never downloads a browser),
+/// at the locked version when its folder has no `node_modules` yet.
+fn ensure_node_modules() -> Result<()> {
+    let folder = root().join(SCREENSHOTS);
+    if folder.join("node_modules/playwright-core").is_dir() {
+        return Ok(());
+    }
+    run(
+        "npm ci (e2e/screenshots)",
+        Command::new("npm")
+            .current_dir(&folder)
+            .args(["ci", "--no-audit", "--no-fund"])
+            .env("PLAYWRIGHT_SKIP_BROWSER_DOWNLOAD", "1"),
+    )
+    .context("npm (Node 20) is needed for the screenshots")
+}
+
+/// Throwaway tokens of the scratch server, so the screenshots show both roles.
+const OPERATOR_TOKEN: &str = "screenshots-operator";
+const VIEWER_TOKEN: &str = "screenshots-viewer";
+
+/// `target/release/reconcile serve` on a free loopback port with a scratch database and a copy of
+/// the kitchen scene; stopped (by its process id) and its folder removed when dropped.
+struct Server {
+    child: Child,
+    address: SocketAddr,
+    folder: PathBuf,
+}
+
+impl Server {
+    fn start(with_tokens: bool) -> Result<Server> {
+        let folder = std::env::temp_dir().join(format!("reconcile-screenshots-{}", std::process::id()));
+        std::fs::create_dir_all(&folder).with_context(|| format!("cannot create {}", folder.display()))?;
+        let scenes = root().join("assets/scenes");
+        for file in ["kitchen.json", "kitchen.pddl"] {
+            std::fs::copy(scenes.join(file), folder.join(file)).with_context(|| format!("cannot copy {file}"))?;
+        }
+        let address = free_loopback_port()?;
+        eprintln!("\n==> reconcile serve on http://{address} ({})", folder.display());
+        let mut serve = Command::new(root().join("target/release/reconcile"));
+        serve
+            .args(["serve", "--oracle", "lexical", "--addr", &address.to_string()])
+            .arg("--scene")
+            .arg(folder.join("kitchen.json"))
+            .arg("--db")
+            .arg(folder.join("reconcile.db"))
+            .arg("--web-dir")
+            .arg(root().join("dist"))
+            .env_remove("RECONCILE_OPERATOR_TOKEN")
+            .env_remove("RECONCILE_VIEWER_TOKEN")
+            .env_remove("RECONCILE_LLM_URL")
+            .stdin(Stdio::null());
+        if with_tokens {
+            serve.args(["--operator-token", OPERATOR_TOKEN, "--viewer-token", VIEWER_TOKEN]);
+        }
+        let child = serve.spawn().context("cannot start target/release/reconcile serve")?;
+        let mut server = Server { child, address, folder };
+        server.wait_healthy(Duration::from_secs(60))?;
+        Ok(server)
+    }
+
+    fn url(&self) -> String {
+        format!("http://{}", self.address)
+    }
+
+    /// Polls `GET /healthz` until it answers 200 (the server loads the scene and opens the
+    /// database before it listens).
+    fn wait_healthy(&mut self, patience: Duration) -> Result<()> {
+        let started = Instant::now();
+        loop {
+            if let Some(status) = self.child.try_wait().context("cannot watch the server")? {
+                bail!("reconcile serve exited before it was healthy ({status})");
+            }
+            if healthz(self.address).unwrap_or(false) {
+                return Ok(());
+            }
+            if started.elapsed() > patience {
+                bail!("reconcile serve did not answer /healthz within {} s", patience.as_secs());
+            }
+            std::thread::sleep(Duration::from_millis(100));
+        }
+    }
+}
+
+impl Drop for Server {
+    fn drop(&mut self) {
+        let _ = self.child.kill();
+        let _ = self.child.wait();
+        let _ = std::fs::remove_dir_all(&self.folder);
+    }
+}
+
+/// A loopback port nothing listens on right now (the OS picks it; the server binds it next).
+fn free_loopback_port() -> Result<SocketAddr> {
+    let listener = TcpListener::bind((Ipv4Addr::LOCALHOST, 0)).context("cannot bind a loopback port")?;
+    listener.local_addr().context("cannot read the port the OS gave")
+}
+
+/// Whether `GET /healthz` answers 200, by a plain HTTP/1.1 request (no client library needed).
+fn healthz(address: SocketAddr) -> std::io::Result<bool> {
+    let mut stream = TcpStream::connect_timeout(&address, Duration::from_secs(1))?;
+    stream.set_read_timeout(Some(Duration::from_secs(2)))?;
+    write!(stream, "GET /healthz HTTP/1.1\r\nHost: {address}\r\nConnection: close\r\n\r\n")?;
+    let mut head = [0_u8; 12];
+    stream.read_exact(&mut head)?;
+    Ok(head.starts_with(b"HTTP/1.1 200"))
+}
