@@ -124,6 +124,57 @@ async function settle(page) {
   await page.evaluate(() => new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve))));
 }
 
+// How many frames each 3D view has drawn so far, by its kind (twin, robot).
+async function renderCounts(page) {
+  return page.evaluate(() =>
+    Object.fromEntries(
+      [...document.querySelectorAll('canvas[data-renders]')].map((canvas) => [
+        canvas.dataset.kind,
+        Number(canvas.dataset.renders),
+      ]),
+    ),
+  );
+}
+
+// Waits until every 3D view that is shown has drawn again since `before`, then settles.
+async function redrawn(page, before) {
+  await until(
+    () =>
+      page.evaluate(
+        (before) =>
+          [...document.querySelectorAll('canvas[data-renders]')].every(
+            (canvas) =>
+              canvas.closest('.hidden') !== null ||
+              Number(canvas.dataset.renders) > (before[canvas.dataset.kind] ?? 0),
+          ),
+        before,
+      ),
+    'the 3D views to draw again',
+  );
+  await settle(page);
+}
+
+// A screenshot of the whole window made tall enough for the right column to show its Scene and
+// Camera views without scrolling; the window's height is put back afterwards.
+async function shootViews(page, out, name) {
+  const camera = page.getByRole('region', { name: 'Camera', exact: true });
+  const column = page.getByRole('complementary', { name: "The robot's models" });
+  // Clicking in the object list scrolled the column; back to its top, where the Scene view is.
+  const overflow = await column.evaluate((aside, camera) => {
+    aside.scrollTop = 0;
+    return Math.max(0, camera.getBoundingClientRect().bottom - aside.getBoundingClientRect().bottom + 8);
+  }, await camera.elementHandle());
+  const size = page.viewportSize();
+  await page.setViewportSize({ width: size.width, height: size.height + Math.ceil(overflow) });
+  await settle(page);
+  await column.evaluate((aside) => {
+    aside.scrollTop = 0;
+  });
+  await shoot(page, out, name);
+  await page.setViewportSize(size);
+  await settle(page);
+}
+
 async function shoot(page, out, name) {
   const file = path.join(out, name);
   await page.screenshot({ path: file });
@@ -169,6 +220,28 @@ async function screenshots(options) {
     await ask(phone, "Why can't you grasp the pineapple?", 'pineapple');
     checkErrors(phone, 'phone');
     await shoot(phone, out, 'phone.png');
+
+    // An object the robot failed to see: the twin's truth has a second green mug behind the
+    // fridge that the world model lacks. Last, as pointing it out and driving change the model
+    // and the robot's pose that the screenshots above show.
+    const hidden = await openPage(browser, TABLET);
+    await openApp(hidden, options.baseUrl, options.operatorToken);
+    await ask(hidden, "Why can't you grasp the green mug?", 'green mug');
+    const scene = hidden.getByRole('region', { name: 'Scene', exact: true });
+    await scene.getByRole('button', { name: /green mug by the fridge/ }).click();
+    let before = await renderCounts(hidden);
+    await scene.getByRole('button', { name: 'Yes, tell the robot', exact: true }).click();
+    const drive = transcript(hidden).getByRole('button', { name: 'Drive there', exact: true });
+    await drive.last().waitFor();
+    await redrawn(hidden, before);
+    checkErrors(hidden, 'hidden object');
+    await shootViews(hidden, out, 'hidden-before.png');
+    before = await renderCounts(hidden);
+    await drive.last().click();
+    await transcript(hidden).getByText('I drove there', { exact: false }).last().waitFor();
+    await redrawn(hidden, before);
+    checkErrors(hidden, 'hidden object, driven');
+    await shootViews(hidden, out, 'hidden-after.png');
   } finally {
     await browser.close();
   }
