@@ -388,7 +388,11 @@ fn send_rebuttal(ctx: Ctx, turn_id: u64, id: u64) {
                 speak(ctx, &report.recovery.explanation);
                 if let Some(movement) = &report.recovery.movement_suggestion {
                     let from_base = ctx.store.robot().with_untracked(|r| r.as_ref().and_then(|r| r.base));
-                    ctx.store.suggestion().set(Some(SuggestedMove { from_base, base_delta: movement.base_delta }));
+                    ctx.store.suggestion().set(Some(SuggestedMove {
+                        from_base,
+                        base_delta: movement.base_delta,
+                        text: movement.text.clone(),
+                    }));
                 }
                 if report.recovery.accepted
                     && ctx.store.connection().stream().with_untracked(|s| *s != crate::store::StreamState::Open)

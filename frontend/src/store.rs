@@ -45,11 +45,12 @@ pub struct Page {
 }
 
 /// A movement a recovery suggested: `base_delta` (`[dx, dy, dyaw_degrees]` in the robot's frame)
-/// from the base the robot had then. Once the robot has moved it no longer applies.
-#[derive(Debug, Clone, Copy, PartialEq)]
+/// from the base the robot had then, and in words. Once the robot has moved it no longer applies.
+#[derive(Debug, Clone, PartialEq)]
 pub struct SuggestedMove {
     pub from_base: Option<[f64; 3]>,
     pub base_delta: [f64; 3],
+    pub text: String,
 }
 
 impl SuggestedMove {

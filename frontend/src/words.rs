@@ -405,3 +405,43 @@ pub fn time_words(at: &str) -> String {
 pub fn now_rfc3339() -> String {
     js_sys::Date::new_0().to_iso_string().into()
 }
+
+/// What the person typed, as the box it was typed in calls it.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Typed {
+    Question,
+    Rebuttal,
+}
+
+/// Why a question or a rebuttal cannot be sent as it is, in words (the core's own limits), or
+/// `None` when it can. Nothing is sent and the words stay in the box to be fixed.
+pub fn typed_problem(text: &str, what: Typed) -> Option<String> {
+    use reconcile_core::explain::{MAX_QUERY_CHARS, QueryError, check_query};
+    let (empty, thing) = match what {
+        Typed::Question => ("Please type or say a question first.", "A question"),
+        Typed::Rebuttal => ("Please say what is not right first.", "What you tell the robot"),
+    };
+    match check_query(text.trim()) {
+        Ok(()) => None,
+        Err(QueryError::Empty) => Some(empty.to_owned()),
+        Err(QueryError::TooLong { length }) => Some(format!(
+            "That is {} characters long. {thing} can be at most {} characters: please shorten it. Nothing was sent.",
+            thousands(length),
+            thousands(MAX_QUERY_CHARS)
+        )),
+        Err(other) => Some(capitalise(&format!("{other}."))),
+    }
+}
+
+/// `200000` as "200,000".
+pub fn thousands(n: usize) -> String {
+    let digits = n.to_string();
+    let mut out = String::with_capacity(digits.len() + digits.len() / 3);
+    for (i, digit) in digits.chars().enumerate() {
+        if i > 0 && (digits.len() - i).is_multiple_of(3) {
+            out.push(',');
+        }
+        out.push(digit);
+    }
+    out
+}

@@ -19,7 +19,7 @@ use reconcile_frontend::store::{
 };
 use reconcile_frontend::ui::app::{Shell, SpeechSwitch};
 use reconcile_frontend::ui::conversation::{ON_TABLET_WORDS, Transcript};
-use reconcile_frontend::words::{badge_words, candidate_labels};
+use reconcile_frontend::words::{Typed, badge_words, candidate_labels, thousands, typed_problem};
 use std::cell::RefCell;
 use std::rc::Rc;
 use wasm_bindgen_test::{wasm_bindgen_test, wasm_bindgen_test_configure};
@@ -43,6 +43,19 @@ fn badge_words_name_each_divergence() {
     for (divergence, words) in table {
         assert_eq!(badge_words(divergence), words, "{divergence}");
     }
+}
+
+#[wasm_bindgen_test]
+fn what_cannot_be_sent_is_said_in_words_with_the_limit() {
+    assert_eq!(typed_problem("Why can't you grasp the mug?", Typed::Question), None);
+    assert_eq!(typed_problem("  \n ", Typed::Question).as_deref(), Some("Please type or say a question first."));
+    assert_eq!(typed_problem("", Typed::Rebuttal).as_deref(), Some("Please say what is not right first."));
+    let pasted = "a".repeat(200_000);
+    let said = typed_problem(&pasted, Typed::Question).unwrap();
+    assert!(said.starts_with("That is 200,000 characters long. A question can be at most 2,000"), "{said}");
+    assert!(typed_problem(&"b".repeat(2001), Typed::Rebuttal).unwrap().contains("What you tell the robot can be"));
+    assert_eq!(typed_problem(&"c".repeat(2000), Typed::Rebuttal), None);
+    assert_eq!([thousands(0), thousands(999), thousands(1000), thousands(1234567)], ["0", "999", "1,000", "1,234,567"]);
 }
 
 #[wasm_bindgen_test]

@@ -8,7 +8,8 @@ use crate::local::{explain_here, preview_rebuttal};
 use crate::services::Heard;
 use crate::store::{Asked, PageStoreFields, Rebuttal, RebuttalOutcome, Reply, Turn, TurnStoreFields};
 use crate::words::{
-    ObjectNames, about_words, action_words, badge_kind, badge_words, candidate_labels, changes_words, movement_steps,
+    ObjectNames, Typed, about_words, action_words, badge_kind, badge_words, candidate_labels, changes_words,
+    movement_steps, typed_problem,
 };
 use leptos::html;
 use leptos::prelude::*;
@@ -507,8 +508,10 @@ pub fn RebuttalBox(turn_id: u64) -> impl IntoView {
     let ctx = Ctx::used();
     let text = RwSignal::new(String::new());
     let preview = RwSignal::new(None::<Result<RecoverReport, String>>);
+    let problem = RwSignal::new(None::<String>);
     let debounce = Debounce::new();
     let field_id = format!("rebut-{turn_id}");
+    let problem_id = format!("rebut-{turn_id}-problem");
     let update_preview = move || {
         let rebuttal = text.get_untracked();
         let Some((query, answers)) = ctx.store.conversation().with_untracked(|turns| {
@@ -528,12 +531,16 @@ pub fn RebuttalBox(turn_id: u64) -> impl IntoView {
         let debounce = debounce.clone();
         move |ev: leptos::ev::Event| {
             text.set(event_target_value(&ev));
+            problem.set(None);
             debounce.run(ctx, DEBOUNCE_MS, update_preview);
         }
     };
     let submit = move |ev: leptos::ev::SubmitEvent| {
         ev.prevent_default();
-        if commands::rebut(ctx, turn_id, &text.get_untracked()) {
+        let typed = text.get_untracked();
+        if let Some(why) = typed_problem(&typed, Typed::Rebuttal) {
+            problem.set(Some(why));
+        } else if commands::rebut(ctx, turn_id, &typed) {
             text.set(String::new());
             preview.set(None);
         }
@@ -565,11 +572,16 @@ pub fn RebuttalBox(turn_id: u64) -> impl IntoView {
                     prop:value=move || text.get()
                     on:input=on_input
                     placeholder="the microwave is open"
+                    aria-invalid=move || problem.with(Option::is_some).then_some("true")
+                    aria-describedby=problem_id.clone()
                 ></textarea>
                 <button type="submit" class="primary">
                     "Tell the robot"
                 </button>
             </div>
+            <p id=problem_id class="error input-problem" role="alert">
+                {move || problem.get()}
+            </p>
             <div aria-live="polite">{preview_view}</div>
         </form>
     }
@@ -611,6 +623,7 @@ pub fn AskBox() -> impl IntoView {
     let text = RwSignal::new(String::new());
     let about = RwSignal::new(None::<String>);
     let listening = RwSignal::new(false);
+    let problem = RwSignal::new(None::<String>);
     let debounce = Debounce::new();
     let can_listen = services.listener.available();
     let update_about = move || {
@@ -629,11 +642,15 @@ pub fn AskBox() -> impl IntoView {
         let debounce = debounce.clone();
         move |value: String| {
             text.set(value);
+            problem.set(None);
             debounce.run(ctx, DEBOUNCE_MS, update_about);
         }
     };
     let send = move || {
-        if commands::ask(ctx, &text.get_untracked()) {
+        let typed = text.get_untracked();
+        if let Some(why) = typed_problem(&typed, Typed::Question) {
+            problem.set(Some(why));
+        } else if commands::ask(ctx, &typed) {
             text.set(String::new());
             about.set(None);
         }
@@ -701,6 +718,8 @@ pub fn AskBox() -> impl IntoView {
                     prop:value=move || text.get()
                     on:input=on_input
                     on:keydown=on_keydown
+                    aria-invalid=move || problem.with(Option::is_some).then_some("true")
+                    aria-describedby="ask-problem"
                 ></textarea>
                 {can_listen
                     .then(|| {
@@ -719,6 +738,9 @@ pub fn AskBox() -> impl IntoView {
                     "Send"
                 </button>
             </div>
+            <p id="ask-problem" class="error input-problem" role="alert">
+                {move || problem.get()}
+            </p>
             <p class="about" aria-live="polite">
                 {move || about.get()}
             </p>

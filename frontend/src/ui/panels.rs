@@ -99,10 +99,24 @@ pub fn ScenePanel() -> impl IntoView {
         });
         object_list(ctx, objects, focus(ctx), slot, "The robot's model has not loaded yet.")
     };
+    // The suggested movement in words, next to the dashed path the view draws from the same store.
+    let suggestion = move || {
+        let base = ctx.store.robot().with(|r| r.as_ref().and_then(|r| r.base));
+        let movement = ctx.store.suggestion().get().filter(|m| m.delta_at(base).is_some())?;
+        Some(view! {
+            <p class="view-note">
+                {format!(
+                    "Dashed in the scene: the suggested movement ({}), with what the camera would see from there.",
+                    movement.text.trim_end_matches('.'),
+                )}
+            </p>
+        })
+    };
     view! {
         <section class="panel view-panel" aria-labelledby="scene-title" data-view="scene">
             <h2 id="scene-title">"Scene"</h2>
             <SceneCanvas kind=ViewKind::Twin taps=slot />
+            {suggestion}
             <TapBox taps=slot />
             <div class="viewport">
                 <p class="muted">"What the robot believes is here (tap one to ask about it):"</p>
@@ -254,7 +268,8 @@ pub fn ActionsPanel() -> impl IntoView {
             let (Some(actions), Some(scene)) = (actions, scene.as_deref()) else {
                 return view! { <p class="muted">"Not loaded yet."</p> }.into_any();
             };
-            let available: Vec<String> = actions.available.iter().map(|a| capitalise(&action_words(scene, a))).collect();
+            let available: Vec<String> =
+                actions.available.iter().map(|a| capitalise(&action_words(scene, a))).collect();
             let blocked: Vec<(String, String)> = actions
                 .blocked
                 .iter()
@@ -266,16 +281,20 @@ pub fn ActionsPanel() -> impl IntoView {
                 .collect();
             let blocked_count = blocked.len();
             view! {
-                <h3>{format!("I can do now ({})", available.len())}</h3>
+                <h3 id="can-do-title">{format!("I can do now ({})", available.len())}</h3>
                 {if available.is_empty() {
                     view! { <p class="muted">"Nothing right now."</p> }.into_any()
                 } else {
-                    view! { <ul class="actions">{available.into_iter().map(|a| view! { <li>{a}</li> }).collect_view()}</ul> }
+                    view! {
+                        <ul class="actions" aria-labelledby="can-do-title">
+                            {available.into_iter().map(|a| view! { <li>{a}</li> }).collect_view()}
+                        </ul>
+                    }
                         .into_any()
                 }}
                 <details class="blocked">
                     <summary>{format!("Blocked ({blocked_count}), and why")}</summary>
-                    <ul class="actions">
+                    <ul class="actions" aria-label="Blocked, and why">
                         {blocked
                             .into_iter()
                             .map(|(action, reasons)| {
