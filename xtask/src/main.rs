@@ -1,5 +1,5 @@
-//! Developer and CI entry point: `cargo xtask run | test | demo | screenshots | measure-web |
-//! lexicon | bench | tidy`.
+//! Developer and CI entry point: `cargo xtask run | test | test-e2e | demo | screenshots |
+//! measure-web | lexicon | bench | tidy`.
 //!
 //! One place for what a newcomer and CI do, so the README's two commands stay true on a fresh
 //! machine: every step installs what it needs (a rustup target, Trunk, wasm-bindgen-cli, wasm-opt,
@@ -36,6 +36,14 @@ fn main() -> Result<()> {
             tools::ensure_chromium()?;
             web::browser_tests(&tools)
         }
+        Some("test-e2e") => {
+            ensure_wasm_target()?;
+            let tools = tools::ensure_web_tools()?;
+            tools::ensure_chromium()?;
+            web::build(&tools)?;
+            web::build_server()?;
+            web::e2e(&args[1..])
+        }
         Some("screenshots") => web::capture(web::Capture::Screenshots),
         Some("measure-web") => web::capture(web::Capture::Measurements),
         Some("lexicon") => lexicon::run(&args[1..]),
@@ -46,9 +54,10 @@ fn main() -> Result<()> {
                 "usage: cargo xtask <command>\n\n\
                  \x20 run          build everything, show the kitchen's explanations, and serve the kitchen twin with the web app on 127.0.0.1:8080\n\
                  \x20 demo         only show the explanations of the kitchen scene\n\
-                 \x20 test         everything CI checks: tools, fmt, clippy (native and wasm32), the core's purity, the web build, tests native and in headless Chromium\n\
+                 \x20 test         everything CI checks: tools, fmt, clippy (native and wasm32), the core's purity, the web build, tests native and in headless Chromium, the end-to-end flows\n\
                  \x20 build-web    only build the web app into dist/ (trunk build --release, tools installed as needed)\n\
                  \x20 test-browser only run the web app's tests in headless Chromium\n\
+                 \x20 test-e2e     build the web app and the release server and run the end-to-end flows of e2e/ (a filter such as `03` runs one)\n\
                  \x20 screenshots  write docs/screenshots/*.png of the web app against a scratch release server\n\
                  \x20 measure-web  print the release .wasm size (raw, gzip) and the median time to an answerable page\n\
                  \x20 bench        run the criterion benchmarks and print their medians\n\
@@ -151,6 +160,8 @@ fn test_steps(steps: &mut Steps) -> Result<()> {
         )
     })?;
     steps.step("tests (web app, headless Chromium)", || web::browser_tests(&tools))?;
+    steps.step("release server", web::build_server)?;
+    steps.step("tests (end to end, headless Chromium)", || web::e2e(&[]))?;
     Ok(())
 }
 

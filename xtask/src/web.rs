@@ -1,5 +1,6 @@
-//! The web app's build (`trunk build --release` into `dist/`), its tests in headless Chromium, and
-//! the screenshots and measurements of `e2e/screenshots/` against a release server.
+//! The web app's build (`trunk build --release` into `dist/`), its tests in headless Chromium, the
+//! end-to-end suite of `e2e/` (Playwright driving Debian's Chromium against the release server),
+//! and the screenshots and measurements of `e2e/screenshots/` against a release server.
 
 use crate::tools::{self, CHROMEDRIVER, Tools};
 use crate::{cargo, root, run};
@@ -12,6 +13,8 @@ use std::time::{Duration, Instant};
 
 const WASM: &str = crate::WASM;
 const FRONTEND: &str = "reconcile-frontend";
+/// The Node package of the end-to-end suite and the screenshot script (`e2e/package.json`).
+const E2E: &str = "e2e";
 const SCREENSHOTS: &str = "e2e/screenshots";
 
 /// Builds the web app into `dist/` with Trunk, offline: Trunk takes the tools from
@@ -75,7 +78,7 @@ pub fn capture(what: Capture) -> Result<()> {
     let tools = tools::ensure_web_tools()?;
     tools::ensure_chromium()?;
     build(&tools)?;
-    run("cargo build --release (server)", cargo().args(["build", "--release", "--locked", "-p", "reconcile-backend"]))?;
+    build_server()?;
     ensure_node_modules()?;
     // The screenshots show both roles, so that server has tokens; the load is measured as
     // `cargo xtask run` serves it, without.
@@ -98,21 +101,78 @@ pub fn capture(what: Capture) -> Result<()> {
     result
 }
 
-/// Installs the script's one dependency, `playwright-core` (which never downloads a browser),
-/// at the locked version when its folder has no `node_modules` yet.
+/// The release server the end-to-end suite and the screenshots run.
+pub fn build_server() -> Result<()> {
+    run("cargo build --release (server)", cargo().args(["build", "--release", "--locked", "-p", "reconcile-backend"]))
+}
+
+/// Installs `e2e/`'s dependencies (`@playwright/test` and `playwright-core`, which never download
+/// a browser) at their locked versions when `e2e/node_modules` lacks them or holds other versions.
 fn ensure_node_modules() -> Result<()> {
-    let folder = root().join(SCREENSHOTS);
-    if folder.join("node_modules/playwright-core").is_dir() {
+    let folder = root().join(E2E);
+    let lock =
+        std::fs::read_to_string(folder.join("package-lock.json")).context("cannot read e2e/package-lock.json")?;
+    let wanted = locked_version(&lock, "node_modules/@playwright/test");
+    let installed = std::fs::read_to_string(folder.join("node_modules/@playwright/test/package.json"))
+        .ok()
+        .and_then(|manifest| manifest_version(&manifest));
+    if wanted.is_some() && installed == wanted && folder.join("node_modules/playwright-core").is_dir() {
         return Ok(());
     }
     run(
-        "npm ci (e2e/screenshots)",
+        "npm ci (e2e)",
         Command::new("npm")
             .current_dir(&folder)
             .args(["ci", "--no-audit", "--no-fund"])
             .env("PLAYWRIGHT_SKIP_BROWSER_DOWNLOAD", "1"),
     )
-    .context("npm (Node 20) is needed for the screenshots")
+    .context("npm (Node 20) is needed for the end-to-end tests and the screenshots")
+}
+
+/// The `version` of `package` in an npm lock file (`"packages": {"node_modules/x": {"version"}}`).
+fn locked_version(lock: &str, package: &str) -> Option<String> {
+    let value: serde_json::Value = serde_json::from_str(lock).ok()?;
+    value.get("packages")?.get(package)?.get("version")?.as_str().map(str::to_owned)
+}
+
+/// The `version` of a `package.json`.
+fn manifest_version(manifest: &str) -> Option<String> {
+    let value: serde_json::Value = serde_json::from_str(manifest).ok()?;
+    value.get("version")?.as_str().map(str::to_owned)
+}
+
+/// Where the end-to-end suite leaves each flow's end-state screenshot and browser console.
+pub const E2E_OUT: &str = "target/e2e";
+
+/// Runs the end-to-end suite (`e2e/tests/*.spec.mjs`, Playwright's runner) against the release
+/// server and the built web app, which the caller has built. `filter` goes to `playwright test`
+/// (a file name part such as `03`, or `-g <title>`). Fails, never skips, when Chromium cannot
+/// start.
+pub fn e2e(filter: &[String]) -> Result<()> {
+    ensure_node_modules()?;
+    let out = root().join(E2E_OUT);
+    // Only this run's screenshots and consoles: a stale one would tell of another build.
+    if out.is_dir() {
+        std::fs::remove_dir_all(&out).with_context(|| format!("cannot empty {}", out.display()))?;
+    }
+    std::fs::create_dir_all(&out).with_context(|| format!("cannot create {}", out.display()))?;
+    let folder = root().join(E2E);
+    let result = run(
+        "playwright test (e2e, headless Chromium)",
+        Command::new("node")
+            .current_dir(&folder)
+            .arg(folder.join("node_modules/@playwright/test/cli.js"))
+            .arg("test")
+            .args(filter)
+            .env("RECONCILE_BIN", root().join("target/release/reconcile"))
+            .env("RECONCILE_WEB_DIR", root().join("dist"))
+            .env("RECONCILE_E2E_OUT", &out)
+            .env("CHROMIUM", tools::CHROMIUM)
+            .env("PLAYWRIGHT_SKIP_BROWSER_DOWNLOAD", "1")
+            .env_remove("PLAYWRIGHT_BROWSERS_PATH"),
+    );
+    eprintln!("end states and browser consoles: {}/", E2E_OUT);
+    result
 }
 
 /// Throwaway tokens of the scratch server, so the screenshots show both roles.
