@@ -24,6 +24,7 @@ const SCENES: &[(&str, &str, &str)] = &[
         include_str!("../../assets/scenes/living_room.json"),
         include_str!("../../assets/scenes/living_room.pddl"),
     ),
+    ("breakfast", include_str!("../../assets/scenes/breakfast.json"), include_str!("../../assets/scenes/kitchen.pddl")),
 ];
 
 fn load(name: &str, json: &str, pddl: &str) -> Scene {

@@ -99,7 +99,17 @@ fn picking_agrees_with_perception_on_the_bundled_scenes() {
     let scenes = [
         ("kitchen", include_str!("../../assets/scenes/kitchen.json")),
         ("living room", include_str!("../../assets/scenes/living_room.json")),
+        ("breakfast", include_str!("../../assets/scenes/breakfast.json")),
     ];
+    let bundled_files = std::fs::read_dir(concat!(env!("CARGO_MANIFEST_DIR"), "/../assets/scenes"))
+        .unwrap()
+        .filter(|entry| entry.as_ref().unwrap().path().extension().is_some_and(|e| e == "json"))
+        .count();
+    assert_eq!(
+        bundled_files,
+        scenes.len(),
+        "a scene in assets/scenes/ is missing from this test (and from frontend/tests/render.rs)"
+    );
     let mut checked = (0, 0);
     for (scene, text) in scenes {
         let twin = bundled(text);
