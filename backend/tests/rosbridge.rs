@@ -103,6 +103,9 @@ async fn the_ros_bridge_adopts_the_robots_model_moves_it_and_survives_a_dropped_
     let frame = b"\xff\xd8\xff\xe0 a tiny jpeg";
     let encoded = base64::engine::general_purpose::STANDARD.encode(frame);
     publish(&mut robot, "/camera/image/compressed", json!({"header": {}, "format": "jpeg", "data": encoded})).await;
+    // The pages hear of the frame (and fetch it): a `robot` event with the frame counted.
+    let announced = events.until("robot").await;
+    assert_eq!(announced["robot"]["camera_frames"], 1, "{announced}");
     publish(&mut robot, "/reconcile/world_model", json!({"data": message.to_string()})).await;
     let change = events.until("change").await;
     assert_eq!(change["change"]["kind"], "robot");
@@ -117,6 +120,9 @@ async fn the_ros_bridge_adopts_the_robots_model_moves_it_and_survives_a_dropped_
         ops,
         [("del".to_owned(), "(closed microwave$5)".to_owned()), ("add".into(), "(open microwave$5)".into())]
     );
+    // It said it stands elsewhere: the pages hear of the new base.
+    let moved = events.until("robot").await;
+    assert_eq!(moved["robot"]["base"], json!([0.5, 0.0, 10.0]), "{moved}");
     let (_, answer) = post(&server.url("/api/explain"), None, json!({"query": QUERY})).await;
     assert_eq!(answer["divergence"], "FD", "{answer}");
 

@@ -21,7 +21,7 @@ use reconcile_core::wire::{ROBOT_WORLD_FORMAT, RobotLinkStatus, RobotReport, Rob
 use serde_json::{Value, json};
 use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
 use std::sync::{Arc, Mutex};
-use std::time::Duration;
+use std::time::{Duration, Instant};
 use tokio::sync::mpsc::{self, UnboundedReceiver, UnboundedSender};
 use tokio_tungstenite::tungstenite::Message;
 
@@ -59,6 +59,51 @@ struct Shared {
     base: Mutex<Option<[f64; 3]>>,
     camera: Mutex<Option<CameraFrame>>,
     frames: AtomicU64,
+    /// When a camera frame was last announced to the pages (a `robot` event).
+    frame_announced: Mutex<Option<Instant>>,
+    /// An announcement of the newest frame is scheduled.
+    frame_pending: AtomicBool,
+}
+
+/// A camera frame is announced (a `robot` event, on which pages fetch the picture) at most this
+/// often: a frame sooner than that after the last announcement is announced when the interval
+/// ends, with whatever frame is newest then.
+const FRAME_EVENT_INTERVAL: Duration = Duration::from_millis(500);
+
+impl Shared {
+    fn report(&self) -> RobotReport {
+        RobotReport {
+            link: lock(&self.status).clone(),
+            base: *lock(&self.base),
+            visible: Vec::new(),
+            camera_frames: self.frames.load(Ordering::Relaxed),
+        }
+    }
+
+    /// A frame arrived: announce it now, or when the interval since the last announcement ends.
+    fn frame_arrived(self: &Arc<Self>, updates: &UnboundedSender<LinkUpdate>) {
+        let now = Instant::now();
+        let mut last = lock(&self.frame_announced);
+        match *last {
+            Some(at) if now.duration_since(at) < FRAME_EVENT_INTERVAL => {
+                if !self.frame_pending.swap(true, Ordering::AcqRel) {
+                    let wait = FRAME_EVENT_INTERVAL - now.duration_since(at);
+                    let (shared, updates) = (Arc::clone(self), updates.clone());
+                    tokio::spawn(async move {
+                        tokio::time::sleep(wait).await;
+                        *lock(&shared.frame_announced) = Some(Instant::now());
+                        shared.frame_pending.store(false, Ordering::Release);
+                        let _ = updates.send(LinkUpdate::Robot(shared.report()));
+                    });
+                }
+            }
+            _ => {
+                *last = Some(now);
+                drop(last);
+                let _ = updates.send(LinkUpdate::Robot(self.report()));
+            }
+        }
+    }
 }
 
 fn lock<T>(mutex: &Mutex<T>) -> std::sync::MutexGuard<'_, T> {
@@ -90,6 +135,8 @@ impl RosbridgeLink {
             base: Mutex::new(None),
             camera: Mutex::new(None),
             frames: AtomicU64::new(0),
+            frame_announced: Mutex::new(None),
+            frame_pending: AtomicBool::new(false),
         });
         let (outgoing, outgoing_queue) = mpsc::unbounded_channel();
         let move_topic = config.move_topic.clone();
@@ -104,12 +151,7 @@ impl RobotLink for RosbridgeLink {
     }
 
     fn report(&self) -> RobotReport {
-        RobotReport {
-            link: self.status(),
-            base: *lock(&self.shared.base),
-            visible: Vec::new(),
-            camera_frames: self.shared.frames.load(Ordering::Relaxed),
-        }
+        self.shared.report()
     }
 
     fn move_base(&self, [dx, dy, dyaw_deg]: [f64; 3]) -> Result<RobotReport, LinkError> {
@@ -183,7 +225,7 @@ type Socket = tokio_tungstenite::WebSocketStream<tokio_tungstenite::MaybeTlsStre
 /// One connection: subscribe and advertise, then forward both ways. Answers why it ended.
 async fn session(
     config: &RosbridgeConfig,
-    shared: &Shared,
+    shared: &Arc<Shared>,
     updates: &UnboundedSender<LinkUpdate>,
     outgoing: &mut UnboundedReceiver<String>,
     socket: Socket,
@@ -218,7 +260,7 @@ async fn session(
 }
 
 /// Handles one rosbridge message from the robot.
-fn receive(config: &RosbridgeConfig, shared: &Shared, updates: &UnboundedSender<LinkUpdate>, text: &str) {
+fn receive(config: &RosbridgeConfig, shared: &Arc<Shared>, updates: &UnboundedSender<LinkUpdate>, text: &str) {
     let Ok(message) = serde_json::from_str::<Value>(text) else {
         tracing::warn!("the robot sent something that is not JSON; ignored");
         return;
@@ -235,10 +277,12 @@ fn receive(config: &RosbridgeConfig, shared: &Shared, updates: &UnboundedSender<
         match serde_json::from_str::<RobotWorldMessage>(data) {
             Ok(world) if world.format == ROBOT_WORLD_FORMAT => {
                 lock(&shared.status).last_model_at = Some(super::super::store::now_rfc3339());
-                if let Some(base) = world.base {
-                    *lock(&shared.base) = Some(base);
-                }
+                let moved = world.base.is_some_and(|base| lock(&shared.base).replace(base) != Some(base));
                 let _ = updates.send(LinkUpdate::World(world));
+                if moved {
+                    // The pages draw the robot where it now says it stands.
+                    let _ = updates.send(LinkUpdate::Robot(shared.report()));
+                }
             }
             Ok(world) => tracing::warn!(format = %world.format, "a world model of an unknown format; ignored"),
             Err(e) => tracing::warn!(error = %e, "a world-model message that does not read; ignored"),
@@ -254,6 +298,7 @@ fn receive(config: &RosbridgeConfig, shared: &Shared, updates: &UnboundedSender<
             Some(data) => {
                 *lock(&shared.camera) = Some(CameraFrame { format, data });
                 shared.frames.fetch_add(1, Ordering::Relaxed);
+                shared.frame_arrived(updates);
             }
             None => tracing::warn!("a camera frame whose data does not decode; ignored"),
         }
