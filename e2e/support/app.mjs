@@ -33,15 +33,15 @@ export const test = base.extend({
   },
 
   /**
-   * `open(name, { token })` opens the app in a fresh browser context (its own storage, as another
+   * `open(name, { token, viewport, touch })` opens the app in a fresh browser context (its own storage, as another
    * browser would be) and waits until a question can be asked. At the end every page opened is
    * photographed into `target/e2e/<flow>[-<name>].png` and its console kept next to it, and a page
    * that threw (a Rust panic included) fails the test.
    */
   app: async ({ browser, server }, use, testInfo) => {
     const pages = [];
-    const open = async (name, { token = null, viewport = TABLET } = {}) => {
-      const context = await browser.newContext({ viewport });
+    const open = async (name, { token = null, viewport = TABLET, touch = false } = {}) => {
+      const context = await browser.newContext({ viewport, hasTouch: touch });
       const page = await context.newPage();
       const record = { name, page, context, console: [], thrown: [] };
       page.on('console', (message) => record.console.push(`[${message.type()}] ${message.text()}`));

@@ -47,9 +47,10 @@ export class Server {
   /**
    * Starts `reconcile serve`. Options: `scene` (a name in assets/scenes, default the kitchen),
    * `tokens` ({operator, viewer}) or none (loopback without tokens: an operator), `llmUrl` (then
-   * the language-model oracle, `RECONCILE_LLM_URL`), `log` (a file the server's output goes to).
+   * the language-model oracle, `RECONCILE_LLM_URL`), `robotUrl` (then a robot behind rosbridge at
+   * that WebSocket address), `log` (a file the server's output goes to).
    */
-  static async start({ scene = 'kitchen', tokens = null, llmUrl = null, log = null } = {}) {
+  static async start({ scene = 'kitchen', tokens = null, llmUrl = null, robotUrl = null, log = null } = {}) {
     const folder = fs.mkdtempSync(path.join(os.tmpdir(), 'reconcile-e2e-'));
     const server = new Server();
     server.folder = folder;
@@ -57,6 +58,7 @@ export class Server {
     server.db = path.join(folder, 'reconcile.db');
     server.tokens = tokens;
     server.llmUrl = llmUrl;
+    server.robotUrl = robotUrl;
     server.log = log;
     server.port = await freePort();
     server.url = `http://127.0.0.1:${server.port}`;
@@ -75,6 +77,7 @@ export class Server {
     for (const name of Object.keys(env)) {
       if (name.startsWith('RECONCILE_')) delete env[name];
     }
+    if (this.robotUrl) args.push('--robot', 'rosbridge', '--rosbridge-url', this.robotUrl, '--rosbridge-max-backoff-ms', '200');
     if (this.tokens) args.push('--operator-token', this.tokens.operator, '--viewer-token', this.tokens.viewer);
     if (this.llmUrl) {
       args.push('--oracle', 'llm');

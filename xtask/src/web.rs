@@ -107,16 +107,20 @@ pub fn build_server() -> Result<()> {
 }
 
 /// Installs `e2e/`'s dependencies (`@playwright/test` and `playwright-core`, which never download
-/// a browser) at their locked versions when `e2e/node_modules` lacks them or holds other versions.
+/// a browser, and `ws` for the scripted robot) at their locked versions, unless every package of
+/// the lock file is already in `e2e/node_modules` at its version.
 fn ensure_node_modules() -> Result<()> {
     let folder = root().join(E2E);
     let lock =
         std::fs::read_to_string(folder.join("package-lock.json")).context("cannot read e2e/package-lock.json")?;
-    let wanted = locked_version(&lock, "node_modules/@playwright/test");
-    let installed = std::fs::read_to_string(folder.join("node_modules/@playwright/test/package.json"))
-        .ok()
-        .and_then(|manifest| manifest_version(&manifest));
-    if wanted.is_some() && installed == wanted && folder.join("node_modules/playwright-core").is_dir() {
+    let locked = locked_packages(&lock).context("e2e/package-lock.json lists no packages")?;
+    let installed = |(path, version): &(String, String)| {
+        std::fs::read_to_string(folder.join(path).join("package.json"))
+            .ok()
+            .and_then(|manifest| manifest_version(&manifest))
+            .is_some_and(|found| &found == version)
+    };
+    if locked.iter().all(installed) {
         return Ok(());
     }
     run(
@@ -129,10 +133,19 @@ fn ensure_node_modules() -> Result<()> {
     .context("npm (Node 20) is needed for the end-to-end tests and the screenshots")
 }
 
-/// The `version` of `package` in an npm lock file (`"packages": {"node_modules/x": {"version"}}`).
-fn locked_version(lock: &str, package: &str) -> Option<String> {
+/// Every required package of an npm lock file (`"packages": {"node_modules/x": {"version"}}`) as
+/// its folder and version; `None` when there is none.
+fn locked_packages(lock: &str) -> Option<Vec<(String, String)>> {
     let value: serde_json::Value = serde_json::from_str(lock).ok()?;
-    value.get("packages")?.get(package)?.get("version")?.as_str().map(str::to_owned)
+    let packages: Vec<(String, String)> = value
+        .get("packages")?
+        .as_object()?
+        .iter()
+        // An optional package (another platform's) may rightly be absent.
+        .filter(|(path, entry)| path.starts_with("node_modules/") && entry.get("optional").is_none())
+        .filter_map(|(path, entry)| Some((path.clone(), entry.get("version")?.as_str()?.to_owned())))
+        .collect();
+    (!packages.is_empty()).then_some(packages)
 }
 
 /// The `version` of a `package.json`.
