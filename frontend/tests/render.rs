@@ -395,51 +395,68 @@ fn median(mut times: Vec<f64>) -> f64 {
 #[wasm_bindgen_test]
 async fn frame_times() {
     let performance = web_sys::window().unwrap().performance().unwrap();
-    let (width, height) = (640, 480);
+    // A 640x480 view at full resolution, and the drawing buffer the page gives it on this adapter
+    // (on a software one, SOFTWARE_SCALE of it).
+    let probe = Renderer::with_backend(canvas(640, 480), BackendChoice::WebGl2).await.unwrap();
+    let scale = probe.pixels_per_css_pixel(1.0);
+    console_log!(
+        "adapter: {}; software: {}; drawing buffer per CSS pixel: {scale}",
+        probe.adapter_name(),
+        probe.software()
+    );
+    drop(probe);
+    let mut sizes = vec![(640_u32, 480_u32)];
+    if scale < 1.0 {
+        sizes.push(((640.0 * scale).round() as u32, (480.0 * scale).round() as u32));
+    }
     for name in ["kitchen", "2000 boxes"] {
         let start = performance.now();
         let core = if name == "kitchen" { kitchen() } else { generated(2000) };
         let scene = scene_data(&core, &truth_shown());
         console_log!("{name}: scene and scene data built in {:.0} ms", performance.now() - start);
-        idle().await;
-        let canvas = canvas(width, height);
-        let mut renderer = Renderer::with_backend(canvas.clone(), BackendChoice::WebGl2).await.unwrap();
-        let start = performance.now();
-        renderer.update(&scene);
-        let update = performance.now() - start;
-        let robot = RobotCamera::of(&scene).unwrap();
-        let around = OrbitCamera::framing(&scene);
-        for (view, camera) in [("robot", &robot as &dyn ViewCamera), ("around", &around)] {
-            // Once to warm up (shader compilation), then timed.
-            renderer.render(camera).unwrap();
-            let (mut submit, mut finished) = (Vec::new(), Vec::new());
-            for _ in 0..25 {
-                let start = performance.now();
+        for &(width, height) in &sizes {
+            idle().await;
+            let canvas = canvas(width, height);
+            let mut renderer = Renderer::with_backend(canvas.clone(), BackendChoice::WebGl2).await.unwrap();
+            let start = performance.now();
+            renderer.update(&scene);
+            let update = performance.now() - start;
+            let robot = RobotCamera::of(&scene).unwrap();
+            let mut away = robot;
+            away.pose.yaw_deg += 180.0;
+            let around = OrbitCamera::framing(&scene);
+            for (view, camera) in [("robot", &robot as &dyn ViewCamera), ("around", &around), ("away", &away)] {
+                // Once to warm up (shader compilation), then timed.
                 renderer.render(camera).unwrap();
-                let submitted = performance.now();
-                // Reading one pixel back waits for the frame to be drawn.
-                read_one_pixel(&canvas);
-                submit.push(submitted - start);
-                finished.push(performance.now() - start);
-                // Each frame in a task of its own, as the page draws them.
-                idle().await;
+                let (mut submit, mut finished) = (Vec::new(), Vec::new());
+                for _ in 0..25 {
+                    let start = performance.now();
+                    renderer.render(camera).unwrap();
+                    let submitted = performance.now();
+                    // Reading one pixel back waits for the frame to be drawn.
+                    read_one_pixel(&canvas);
+                    submit.push(submitted - start);
+                    finished.push(performance.now() - start);
+                    // Each frame in a task of its own, as the page draws them.
+                    idle().await;
+                }
+                // What the read-back alone costs, to tell it apart from drawing.
+                let mut reading = Vec::new();
+                for _ in 0..9 {
+                    let start = performance.now();
+                    read_one_pixel(&canvas);
+                    reading.push(performance.now() - start);
+                    idle().await;
+                }
+                console_log!(
+                    "frame time, {name} ({} boxes), {view} view, {width}x{height}: median {:.2} ms to submit, {:.2} ms drawn and read back (reading back alone {:.2} ms; update {:.2} ms)",
+                    scene.boxes.len(),
+                    median(submit),
+                    median(finished),
+                    median(reading),
+                    update
+                );
             }
-            // What the read-back alone costs, to tell it apart from drawing.
-            let mut reading = Vec::new();
-            for _ in 0..9 {
-                let start = performance.now();
-                read_one_pixel(&canvas);
-                reading.push(performance.now() - start);
-                idle().await;
-            }
-            console_log!(
-                "frame time, {name} ({} boxes), {view} view, {width}x{height}: median {:.2} ms to submit, {:.2} ms drawn and read back (reading back alone {:.2} ms; update {:.2} ms)",
-                scene.boxes.len(),
-                median(submit),
-                median(finished),
-                median(reading),
-                update
-            );
         }
     }
 }

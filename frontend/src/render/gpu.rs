@@ -9,7 +9,6 @@ use bytemuck::{Pod, Zeroable};
 use std::borrow::Cow;
 use std::fmt;
 use std::sync::Arc;
-use wgpu::util::DeviceExt;
 
 /// Which graphics interface to ask the browser for.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -79,23 +78,24 @@ struct GrowingBuffer {
     buffer: wgpu::Buffer,
     capacity: u64,
     label: &'static str,
+    usage: wgpu::BufferUsages,
 }
 
 impl GrowingBuffer {
-    fn new(device: &wgpu::Device, label: &'static str, capacity: u64) -> Self {
+    fn new(device: &wgpu::Device, label: &'static str, usage: wgpu::BufferUsages, capacity: u64) -> Self {
         let buffer = device.create_buffer(&wgpu::BufferDescriptor {
             label: Some(label),
             size: capacity,
-            usage: wgpu::BufferUsages::VERTEX | wgpu::BufferUsages::COPY_DST,
+            usage: usage | wgpu::BufferUsages::COPY_DST,
             mapped_at_creation: false,
         });
-        GrowingBuffer { buffer, capacity, label }
+        GrowingBuffer { buffer, capacity, label, usage }
     }
 
     fn write(&mut self, device: &wgpu::Device, queue: &wgpu::Queue, bytes: &[u8]) {
         let needed = bytes.len() as u64;
         if needed > self.capacity {
-            *self = GrowingBuffer::new(device, self.label, needed.next_power_of_two());
+            *self = GrowingBuffer::new(device, self.label, self.usage, needed.next_power_of_two());
         }
         if !bytes.is_empty() {
             queue.write_buffer(&self.buffer, 0, bytes);
@@ -103,12 +103,16 @@ impl GrowingBuffer {
     }
 }
 
+/// The share of the resolution a software adapter draws at (see
+/// [`Renderer::pixels_per_css_pixel`]): 0.75 draws 56 % of the pixels.
+pub const SOFTWARE_SCALE: f64 = 0.75;
+
 /// Draws scene data into one canvas.
 #[derive(Debug)]
 pub struct Renderer {
     // Kept alive for as long as the renderer draws (dropping them ends rendering).
     _instance: wgpu::Instance,
-    _adapter: wgpu::Adapter,
+    adapter: wgpu::Adapter,
     surface: wgpu::Surface<'static>,
     device: wgpu::Device,
     queue: wgpu::Queue,
@@ -122,11 +126,26 @@ pub struct Renderer {
     opaque_pipeline: wgpu::RenderPipeline,
     translucent_pipeline: wgpu::RenderPipeline,
     line_pipeline: wgpu::RenderPipeline,
-    cube: wgpu::Buffer,
-    cube_indices: wgpu::Buffer,
+    /// The cube's corners and the 36 indices of its triangles, for each box.
+    cube: (Vec<[f32; 3]>, Vec<u16>),
     boxes: GrowingBuffer,
     segments: GrowingBuffer,
     counts: Counts,
+    /// The boxes of the last update, in the order [`mesh::geometry`] gives, and the eye they were
+    /// last sorted and uploaded for.
+    instances: Vec<BoxInstance>,
+    sorted_for: Option<[f32; 3]>,
+    box_indices: GrowingBuffer,
+}
+
+/// A box's corner with the box's own values: boxes are drawn as one list of triangles, not as
+/// instances of one cube (a software rasteriser such as SwiftShader runs an instanced draw once
+/// per instance, which made 2000 boxes cost 40 ms before a pixel was drawn).
+#[repr(C)]
+#[derive(Debug, Clone, Copy, Pod, Zeroable)]
+struct BoxVertex {
+    corner: [f32; 3],
+    instance: BoxInstance,
 }
 
 #[derive(Debug, Clone, Copy, Default)]
@@ -237,23 +256,14 @@ impl Renderer {
         let translucent_pipeline = pipelines.boxes("translucent boxes", true);
         let line_pipeline = pipelines.lines();
 
-        let (cube_vertices, cube_indices) = mesh::cube();
-        let cube = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
-            label: Some("cube"),
-            contents: bytemuck::cast_slice(&cube_vertices),
-            usage: wgpu::BufferUsages::VERTEX,
-        });
-        let cube_indices = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
-            label: Some("cube indices"),
-            contents: bytemuck::cast_slice(&cube_indices),
-            usage: wgpu::BufferUsages::INDEX,
-        });
-        let boxes = GrowingBuffer::new(&device, "box instances", 64 * size_of::<BoxInstance>() as u64);
-        let segments = GrowingBuffer::new(&device, "segments", 1024 * size_of::<Segment>() as u64);
+        let vertex = wgpu::BufferUsages::VERTEX;
+        let boxes = GrowingBuffer::new(&device, "box vertices", vertex, 64 * 8 * size_of::<BoxVertex>() as u64);
+        let box_indices = GrowingBuffer::new(&device, "box indices", wgpu::BufferUsages::INDEX, 64 * 36 * 4);
+        let segments = GrowingBuffer::new(&device, "segment vertices", vertex, 1024 * 6 * size_of::<Segment>() as u64);
         let depth = depth_view(&device, width, height);
         Ok(Renderer {
             _instance: instance,
-            _adapter: adapter,
+            adapter,
             surface,
             device,
             queue,
@@ -267,17 +277,41 @@ impl Renderer {
             opaque_pipeline,
             translucent_pipeline,
             line_pipeline,
-            cube,
-            cube_indices,
+            cube: mesh::cube(),
+            box_indices,
             boxes,
             segments,
             counts: Counts::default(),
+            instances: Vec::new(),
+            sorted_for: None,
         })
     }
 
     /// The graphics interface in use.
     pub fn backend(&self) -> Backend {
         self.backend
+    }
+
+    /// The graphics adapter as the browser names it (e.g. "ANGLE (Google, Vulkan 1.3.0
+    /// (SwiftShader Device ...))"), and its kind.
+    pub fn adapter_name(&self) -> String {
+        let info = self.adapter.get_info();
+        format!("{} ({:?}, {})", info.name, info.device_type, info.driver)
+    }
+
+    /// Whether the adapter draws on the CPU (SwiftShader, llvmpipe): a device without a usable GPU.
+    pub fn software(&self) -> bool {
+        let info = self.adapter.get_info();
+        let named = format!("{} {} {}", info.name, info.driver, info.driver_info).to_lowercase();
+        info.device_type == wgpu::DeviceType::Cpu
+            || ["swiftshader", "llvmpipe", "softpipe", "software"].iter().any(|s| named.contains(s))
+    }
+
+    /// How many drawing-buffer pixels a view gives each CSS pixel, for a device pixel ratio: the
+    /// ratio itself on a GPU; on a software adapter at most 1, times [`SOFTWARE_SCALE`], so a
+    /// device without a GPU keeps a usable frame rate (the browser scales the picture up).
+    pub fn pixels_per_css_pixel(&self, device_pixel_ratio: f64) -> f64 {
+        if self.software() { device_pixel_ratio.min(1.0) * SOFTWARE_SCALE } else { device_pixel_ratio }
     }
 
     /// The drawing buffer's size, pixels.
@@ -302,10 +336,49 @@ impl Renderer {
     /// Takes new scene data; it is drawn by the next [`Renderer::render`].
     pub fn update(&mut self, scene: &SceneData) {
         let Geometry { boxes, opaque, segments } = mesh::geometry(scene);
-        self.boxes.write(&self.device, &self.queue, bytemuck::cast_slice(&boxes));
-        self.segments.write(&self.device, &self.queue, bytemuck::cast_slice(&segments));
+        // Each segment's quad as six vertices of its own (the line shader tells them apart by
+        // their index).
+        let segment_vertices: Vec<Segment> = segments.iter().flat_map(|s| [*s; 6]).collect();
+        self.segments.write(&self.device, &self.queue, bytemuck::cast_slice(&segment_vertices));
+        let vertices: Vec<BoxVertex> = boxes
+            .iter()
+            .flat_map(|instance| self.cube.0.iter().map(|&corner| BoxVertex { corner, instance: *instance }))
+            .collect();
+        self.boxes.write(&self.device, &self.queue, bytemuck::cast_slice(&vertices));
         let count = |n: usize| u32::try_from(n).unwrap_or(u32::MAX);
         self.counts = Counts { boxes: count(boxes.len()), opaque: count(opaque), segments: count(segments.len()) };
+        // The order they are drawn in is set by the next render, for its eye.
+        self.instances = boxes;
+        self.sorted_for = None;
+    }
+
+    /// Orders the boxes' triangles for `eye`, unless they already are: the opaque boxes nearest
+    /// first (the depth test then rejects what they hide before it is shaded), the floor after
+    /// them, the translucent ones farthest first (so they blend over what is behind them).
+    fn sort_for(&mut self, eye: [f32; 3]) {
+        if self.sorted_for == Some(eye) {
+            return;
+        }
+        let opaque = usize::try_from(self.counts.opaque).unwrap_or(usize::MAX).min(self.instances.len());
+        let distance = |i: &usize| (0..3).map(|k| (self.instances[*i].centre[k] - eye[k]).powi(2)).sum::<f32>();
+        // The floor is the last of the opaque boxes and stays there.
+        let mut near = (0..opaque.saturating_sub(1)).collect::<Vec<_>>();
+        near.sort_by(|a, b| distance(a).total_cmp(&distance(b)));
+        let mut far = (opaque..self.instances.len()).collect::<Vec<_>>();
+        far.sort_by(|a, b| distance(b).total_cmp(&distance(a)));
+        let floor = opaque.checked_sub(1);
+        let corners = u32::try_from(self.cube.0.len()).unwrap_or(8);
+        let indices: Vec<u32> = near
+            .into_iter()
+            .chain(floor)
+            .chain(far)
+            .flat_map(|b| {
+                let first = u32::try_from(b).unwrap_or(u32::MAX / 8) * corners;
+                self.cube.1.iter().map(move |&k| first + u32::from(k))
+            })
+            .collect();
+        self.box_indices.write(&self.device, &self.queue, bytemuck::cast_slice(&indices));
+        self.sorted_for = Some(eye);
     }
 
     /// Draws one frame of the last scene data from the camera.
@@ -324,6 +397,7 @@ impl Renderer {
         let (width, height) = (self.config.width as f32, self.config.height as f32);
         let clip_from_world = camera.clip_from_world(f64::from(width) / f64::from(height)).cast::<f32>();
         let eye = camera.eye().cast::<f32>();
+        self.sort_for([eye.x, eye.y, eye.z]);
         let light = nalgebra::Vector3::new(-0.5_f32, -0.2, 0.84).normalize();
         let globals = Globals {
             clip_from_world: clip_from_world.into(),
@@ -357,20 +431,20 @@ impl Renderer {
             pass.set_bind_group(0, &self.bind_group, &[]);
             let Counts { boxes, opaque, segments } = self.counts;
             if boxes > 0 {
-                pass.set_vertex_buffer(0, self.cube.slice(..));
-                pass.set_vertex_buffer(1, self.boxes.buffer.slice(..));
-                pass.set_index_buffer(self.cube_indices.slice(..), wgpu::IndexFormat::Uint16);
+                pass.set_vertex_buffer(0, self.boxes.buffer.slice(..));
+                pass.set_index_buffer(self.box_indices.buffer.slice(..), wgpu::IndexFormat::Uint32);
+                let per_box = u32::try_from(self.cube.1.len()).unwrap_or(36);
                 pass.set_pipeline(&self.opaque_pipeline);
-                pass.draw_indexed(0..36, 0, 0..opaque);
+                pass.draw_indexed(0..opaque * per_box, 0, 0..1);
                 if boxes > opaque {
                     pass.set_pipeline(&self.translucent_pipeline);
-                    pass.draw_indexed(0..36, 0, opaque..boxes);
+                    pass.draw_indexed(opaque * per_box..boxes * per_box, 0, 0..1);
                 }
             }
             if segments > 0 {
                 pass.set_pipeline(&self.line_pipeline);
                 pass.set_vertex_buffer(0, self.segments.buffer.slice(..));
-                pass.draw(0..6, 0..segments);
+                pass.draw(0..segments * 6, 0..1);
             }
         }
         self.queue.submit(Some(encoder.finish()));
@@ -484,23 +558,16 @@ impl Pipelines<'_> {
     /// Box faces with their outlines: opaque ones write depth; translucent ones (ghosts) blend and
     /// do not.
     fn boxes(&self, label: &str, translucent: bool) -> wgpu::RenderPipeline {
-        const CUBE: [wgpu::VertexAttribute; 2] = wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x3];
-        // The shading and the outline's width and dash are read as one vector with the padding.
-        const INSTANCE: [wgpu::VertexAttribute; 5] = wgpu::vertex_attr_array![
-            2 => Float32x3, 3 => Float32x3, 4 => Float32x4, 5 => Float32x4, 6 => Float32x4
+        // The corner, then the box's values; the shading and the outline's width and dash are read
+        // as one vector with the padding.
+        const VERTEX: [wgpu::VertexAttribute; 6] = wgpu::vertex_attr_array![
+            0 => Float32x3, 2 => Float32x3, 3 => Float32x3, 4 => Float32x4, 5 => Float32x4, 6 => Float32x4
         ];
-        let buffers = [
-            Some(wgpu::VertexBufferLayout {
-                array_stride: 6 * 4,
-                step_mode: wgpu::VertexStepMode::Vertex,
-                attributes: &CUBE,
-            }),
-            Some(wgpu::VertexBufferLayout {
-                array_stride: size_of::<BoxInstance>() as u64,
-                step_mode: wgpu::VertexStepMode::Instance,
-                attributes: &INSTANCE,
-            }),
-        ];
+        let buffers = [Some(wgpu::VertexBufferLayout {
+            array_stride: size_of::<BoxVertex>() as u64,
+            step_mode: wgpu::VertexStepMode::Vertex,
+            attributes: &VERTEX,
+        })];
         // Translucent boxes show their back faces too, so their hidden edges show through.
         let (cull, blend) = if translucent { (None, Some(BLEND)) } else { (Some(wgpu::Face::Back), None) };
         self.pipeline(label, ("box_vertex", "box_fragment"), &buffers, cull, blend, !translucent)
@@ -513,7 +580,7 @@ impl Pipelines<'_> {
         ];
         let buffers = [Some(wgpu::VertexBufferLayout {
             array_stride: size_of::<Segment>() as u64,
-            step_mode: wgpu::VertexStepMode::Instance,
+            step_mode: wgpu::VertexStepMode::Vertex,
             attributes: &SEGMENT,
         })];
         self.pipeline("lines", ("line_vertex", "line_fragment"), &buffers, None, Some(BLEND), false)

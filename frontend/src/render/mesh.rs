@@ -43,8 +43,8 @@ pub(crate) struct Segment {
     pub colour: [f32; 4],
 }
 
-/// The boxes to draw: the floor first, then the opaque ones, then the translucent ones (drawn
-/// without writing depth).
+/// The boxes to draw: the opaque ones, then the floor, then the translucent ones (drawn without
+/// writing depth).
 #[derive(Debug, Clone, Default, PartialEq)]
 pub(crate) struct Geometry {
     pub boxes: Vec<BoxInstance>,
@@ -71,9 +71,11 @@ const FOOTPRINT_RADIUS: f64 = 0.35;
 /// What one `update` uploads.
 pub(crate) fn geometry(scene: &SceneData) -> Geometry {
     let mut boxes = Vec::with_capacity(scene.boxes.len() + 1);
-    boxes.push(floor_instance(&scene.grid));
     let translucent = |b: &BoxItem| b.style == BoxStyle::Ghost || b.colour.0[3] < 1.0;
     boxes.extend(scene.boxes.iter().filter(|b| !translucent(b)).map(box_instance));
+    // The floor after the opaque boxes: where a box already stands, the depth test rejects the
+    // floor's fragments before they are shaded (a software rasteriser shades each one it keeps).
+    boxes.push(floor_instance(&scene.grid));
     let opaque = boxes.len();
     boxes.extend(scene.boxes.iter().filter(|b| translucent(b)).map(box_instance));
 
@@ -200,25 +202,27 @@ fn robot_lines(robot: &RobotMarker, pose: &Pose, dash: f32, out: &mut Vec<Segmen
 
 /// The unit cube: 24 vertices (position with corners at ±0.5, then outward normal; four to a
 /// face, so each face has its own normal) and 36 indices, counter-clockwise seen from outside.
-pub(crate) fn cube() -> (Vec<[f32; 6]>, Vec<u16>) {
-    let mut vertices = Vec::with_capacity(24);
+pub(crate) fn cube() -> (Vec<[f32; 3]>, Vec<u16>) {
+    // The eight corners, corner `i` at +0.5 along each axis whose bit is set in `i`: shared by the
+    // faces that meet there, so a software rasteriser shades eight vertices a box, not 24 (the
+    // box shader finds each fragment's face and normal from its position in the box).
+    let vertices: Vec<[f32; 3]> =
+        (0..8_u16).map(|i| [0, 1, 2].map(|axis| if i & (1 << axis) == 0 { -0.5 } else { 0.5 })).collect();
+    let index = |p: [f32; 3]| (0..3).filter(|&axis| p[axis] > 0.0).map(|axis| 1_u16 << axis).sum::<u16>();
     let mut indices = Vec::with_capacity(36);
     for axis in 0..3 {
         for sign in [-1.0_f32, 1.0] {
-            let mut normal = [0.0_f32; 3];
-            normal[axis] = sign;
-            // Two axes spanning the face, ordered so that u × v points along the normal.
+            // Two axes spanning the face, ordered so that u × v points out of the box.
             let (u_axis, v_axis) = ((axis + 1) % 3, (axis + 2) % 3);
             let corner = |u: f32, v: f32| {
                 let mut p = [0.0_f32; 3];
                 p[axis] = 0.5 * sign;
                 p[u_axis] = u * 0.5;
                 p[v_axis] = v * 0.5 * sign;
-                [p[0], p[1], p[2], normal[0], normal[1], normal[2]]
+                index(p)
             };
-            let first = vertices.len() as u16;
-            vertices.extend([corner(-1.0, -1.0), corner(1.0, -1.0), corner(1.0, 1.0), corner(-1.0, 1.0)]);
-            indices.extend([0, 1, 2, 0, 2, 3].map(|k| first + k));
+            let face = [corner(-1.0, -1.0), corner(1.0, -1.0), corner(1.0, 1.0), corner(-1.0, 1.0)];
+            indices.extend([0, 1, 2, 0, 2, 3].map(|k| face[k]));
         }
     }
     (vertices, indices)

@@ -30,7 +30,7 @@ mod scene;
 
 pub use camera::{OrbitCamera, RobotCamera, ViewCamera, Viewport, project, project_unclipped, ray};
 pub use data::{BoxItem, BoxStyle, Grid, Rgba, RobotMarker, SceneData, Suggestion};
-pub use gpu::{Backend, BackendChoice, CLEAR_RGB8, RenderError, Renderer};
+pub use gpu::{Backend, BackendChoice, CLEAR_RGB8, RenderError, Renderer, SOFTWARE_SCALE};
 pub use pick::pick;
 pub use scene::{SceneOptions, scene_data};
 

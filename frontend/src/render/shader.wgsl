@@ -30,20 +30,22 @@ fn to_target(linear: vec3<f32>) -> vec3<f32> {
 
 struct BoxOut {
     @builtin(position) clip: vec4<f32>,
-    @location(0) colour: vec4<f32>,
+    // The box's colour and its outline's, in linear light (converted once per vertex, not per
+    // fragment: a software rasteriser pays for every pow).
+    @location(0) @interpolate(flat) colour: vec4<f32>,
     @location(1) world: vec3<f32>,
-    @location(2) light: f32,
-    // Where on its face the fragment is: each coordinate -1 to 1 across the face.
-    @location(3) face: vec2<f32>,
-    @location(4) @interpolate(flat) outline: vec4<f32>,
+    // Where in the box the fragment is: each coordinate -1 to 1 across it. The face a fragment
+    // is on, and so its normal, is the coordinate at 1 or -1 (a box's corners are shared by its
+    // faces, so they carry no normal).
+    @location(2) local: vec3<f32>,
+    @location(3) @interpolate(flat) outline: vec4<f32>,
     // x: shading, y: outline width in pixels, z: dash length in pixels.
-    @location(5) @interpolate(flat) style: vec3<f32>,
+    @location(4) @interpolate(flat) style: vec3<f32>,
 };
 
 @vertex
 fn box_vertex(
     @location(0) corner: vec3<f32>,
-    @location(1) normal: vec3<f32>,
     @location(2) centre: vec3<f32>,
     @location(3) size: vec3<f32>,
     @location(4) colour: vec4<f32>,
@@ -53,34 +55,42 @@ fn box_vertex(
     var out: BoxOut;
     let world = centre + corner * size;
     out.clip = globals.clip_from_world * vec4<f32>(world, 1.0);
-    out.colour = colour;
+    out.colour = vec4<f32>(to_linear(colour.rgb), colour.a);
     out.world = world;
-    // Ambient plus one directional light; faces turned away keep the ambient part.
-    out.light = 0.55 + 0.45 * max(dot(normal, globals.light.xyz), 0.0);
-    // The two coordinates across the face (the corner's components other than the normal's).
-    var face = corner.xy;
-    if abs(normal.x) > 0.5 {
-        face = corner.yz;
-    } else if abs(normal.y) > 0.5 {
-        face = corner.zx;
-    }
-    out.face = face * 2.0;
-    out.outline = outline;
+    out.local = corner * 2.0;
+    out.outline = vec4<f32>(to_linear(outline.rgb), outline.a);
     out.style = style.xyz;
     return out;
 }
 
 @fragment
 fn box_fragment(in: BoxOut) -> @location(0) vec4<f32> {
+    // How much the box coordinates change per pixel (taken before any branch: derivatives need
+    // uniform control flow), then the face: the two coordinates across it, as the corners of a
+    // face with its own vertices would give them.
+    let per_pixel_3 = max(fwidth(in.local), vec3<f32>(1e-6));
+    let a = abs(in.local);
+    var face = in.local.xy;
+    var per_pixel = per_pixel_3.xy;
+    var normal = vec3<f32>(0.0, 0.0, sign(in.local.z));
+    if a.x >= a.y && a.x >= a.z {
+        face = in.local.yz;
+        per_pixel = per_pixel_3.yz;
+        normal = vec3<f32>(sign(in.local.x), 0.0, 0.0);
+    } else if a.y >= a.z {
+        face = in.local.zx;
+        per_pixel = per_pixel_3.zx;
+        normal = vec3<f32>(0.0, sign(in.local.y), 0.0);
+    }
     // How far the fragment is from its face's nearest edge, in pixels, and how far along that
-    // edge (for dashes): the face coordinates' change per pixel turns them into pixels.
-    let per_pixel = max(fwidth(in.face), vec2<f32>(1e-6));
-    let to_edge = (vec2<f32>(1.0) - abs(in.face)) / per_pixel;
+    // edge (for dashes).
+    let to_edge = (vec2<f32>(1.0) - abs(face)) / per_pixel;
     let edge = min(to_edge.x, to_edge.y);
-    let along = select(in.face.x / per_pixel.x, in.face.y / per_pixel.y, to_edge.x < to_edge.y);
+    let along = select(face.x / per_pixel.x, face.y / per_pixel.y, to_edge.x < to_edge.y);
 
-    var base = to_linear(in.colour.rgb);
-    var light = in.light;
+    var base = in.colour.rgb;
+    // Ambient plus one directional light; faces turned away keep the ambient part.
+    var light = 0.55 + 0.45 * max(dot(normal, globals.light.xyz), 0.0);
     let shading = in.style.x;
     if shading > 1.5 {
         // The floor: lit evenly.
@@ -102,14 +112,14 @@ fn box_fragment(in: BoxOut) -> @location(0) vec4<f32> {
     if width <= 0.0 || (dash > 0.0 && fract(along / (2.0 * dash)) > 0.5) {
         coverage = 0.0;
     }
-    let outline = vec4<f32>(to_linear(in.outline.rgb), in.outline.a);
-    colour = mix(colour, outline, coverage);
+    colour = mix(colour, in.outline, coverage);
     return vec4<f32>(to_target(colour.rgb), colour.a);
 }
 
 struct LineOut {
     @builtin(position) clip: vec4<f32>,
-    @location(0) colour: vec4<f32>,
+    // Already as the target takes it (sRGB in, sRGB out, or linear for an sRGB target).
+    @location(0) @interpolate(flat) colour: vec4<f32>,
     // Pixels along the segment and across it from its middle, times w (see the header).
     @location(1) along_w: f32,
     @location(2) across_w: f32,
@@ -120,7 +130,7 @@ struct LineOut {
 
 @vertex
 fn line_vertex(
-    @builtin(vertex_index) vertex: u32,
+    @builtin(vertex_index) vertex_index: u32,
     @location(0) a: vec3<f32>,
     @location(1) width: f32,
     @location(2) b: vec3<f32>,
@@ -128,6 +138,8 @@ fn line_vertex(
     @location(4) colour: vec4<f32>,
 ) -> LineOut {
     var out: LineOut;
+    // Each segment is six vertices of its own.
+    let vertex = vertex_index % 6u;
     // Two triangles: vertices 0..6 are (end, side) = (a,-) (b,-) (b,+) (a,-) (b,+) (a,+).
     let at_b = vertex == 1u || vertex == 2u || vertex == 4u;
     let end = select(0.0, 1.0, at_b);
@@ -165,7 +177,7 @@ fn line_vertex(
     let offset = normal * side * reach + direction * (end * 2.0 - 1.0) * reach;
     clip = vec4<f32>(clip.xy + offset / half_viewport * clip.w, clip.zw);
     out.clip = clip;
-    out.colour = colour;
+    out.colour = vec4<f32>(to_target(to_linear(colour.rgb)), colour.a);
     out.along_w = (end * length_px + (end * 2.0 - 1.0) * reach) * clip.w;
     out.across_w = side * reach * clip.w;
     out.w = clip.w;
@@ -185,5 +197,5 @@ fn line_fragment(in: LineOut) -> @location(0) vec4<f32> {
     if coverage <= 0.0 {
         discard;
     }
-    return vec4<f32>(to_target(to_linear(in.colour.rgb)), in.colour.a * coverage);
+    return vec4<f32>(in.colour.rgb, in.colour.a * coverage);
 }

@@ -264,7 +264,8 @@ impl ViewState {
     }
 
     fn device_size(&self) -> [u32; 2] {
-        let device = |css: f64| (css * self.dpr).round().clamp(1.0, 8192.0) as u32;
+        let scale = self.renderer.as_ref().map_or(self.dpr, |r| r.pixels_per_css_pixel(self.dpr));
+        let device = |css: f64| (css * scale).round().clamp(1.0, 8192.0) as u32;
         [device(self.css[0]), device(self.css[1])]
     }
 
@@ -403,10 +404,11 @@ fn midpoint(a: [f64; 2], b: [f64; 2]) -> [f64; 2] {
     [(a[0] + b[0]) / 2.0, (a[1] + b[1]) / 2.0]
 }
 
-/// About how wide a label is on the page (CSS pixels): 16 px bold text, about 9.5 px a character,
-/// with its padding and border.
+/// About how wide a label is on the page (CSS pixels): 16 px bold text, about 11 px a character
+/// (the stylesheet's sans-serif is DejaVu Sans on Debian's Chromium: "microwave" measured 113 px
+/// in its bold), with its padding and border.
 fn label_width(label: &LabelPosition) -> f32 {
-    label_words(label).chars().count() as f32 * 9.5 + 16.0
+    label_words(label).chars().count() as f32 * 11.0 + 18.0
 }
 
 /// How tall a label is, and the gap between it and its anchor above which it sits.

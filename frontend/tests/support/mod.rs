@@ -365,8 +365,16 @@ impl Fakes {
 
 // ----- mounting --------------------------------------------------------------------------------------
 
+/// A fresh element to mount on, on a page that has the app's own stylesheet (once), so views
+/// are laid out as in the app: a canvas's size comes from its box, never from its drawing buffer.
 pub fn fresh_element() -> web_sys::HtmlElement {
     let document = document();
+    if document.get_element_by_id("app-style").is_none() {
+        let style = document.create_element("style").unwrap();
+        style.set_id("app-style");
+        style.set_text_content(Some(include_str!("../../style.css")));
+        document.head().unwrap().append_child(&style).unwrap();
+    }
     let element = document.create_element("div").unwrap();
     document.body().unwrap().append_child(&element).unwrap();
     element.unchecked_into()
