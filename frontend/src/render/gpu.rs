@@ -134,7 +134,10 @@ pub struct Renderer {
     /// The boxes of the last update, in the order [`mesh::geometry`] gives, and the eye they were
     /// last sorted and uploaded for.
     instances: Vec<BoxInstance>,
-    sorted_for: Option<[f32; 3]>,
+    sorted_for: Option<[f32; 16]>,
+    /// How many of the boxes the index buffer holds now (those in the view), and how many of
+    /// those are opaque.
+    drawn: (u32, u32),
     box_indices: GrowingBuffer,
 }
 
@@ -150,7 +153,6 @@ struct BoxVertex {
 
 #[derive(Debug, Clone, Copy, Default)]
 struct Counts {
-    boxes: u32,
     opaque: u32,
     segments: u32,
 }
@@ -284,6 +286,7 @@ impl Renderer {
             counts: Counts::default(),
             instances: Vec::new(),
             sorted_for: None,
+            drawn: (0, 0),
         })
     }
 
@@ -346,27 +349,35 @@ impl Renderer {
             .collect();
         self.boxes.write(&self.device, &self.queue, bytemuck::cast_slice(&vertices));
         let count = |n: usize| u32::try_from(n).unwrap_or(u32::MAX);
-        self.counts = Counts { boxes: count(boxes.len()), opaque: count(opaque), segments: count(segments.len()) };
+        self.counts = Counts { opaque: count(opaque), segments: count(segments.len()) };
         // The order they are drawn in is set by the next render, for its eye.
         self.instances = boxes;
         self.sorted_for = None;
     }
 
-    /// Orders the boxes' triangles for `eye`, unless they already are: the opaque boxes nearest
-    /// first (the depth test then rejects what they hide before it is shaded), the floor after
-    /// them, the translucent ones farthest first (so they blend over what is behind them).
-    fn sort_for(&mut self, eye: [f32; 3]) {
-        if self.sorted_for == Some(eye) {
+    /// Orders the triangles of the boxes in view for a camera (its eye and `clip_from_world`),
+    /// unless they already are: a box wholly outside the view is left out, the opaque boxes are
+    /// drawn nearest first (the depth test then rejects what they hide before it is shaded), the
+    /// floor after them, the translucent ones farthest first (so they blend over what is behind).
+    fn sort_for(&mut self, eye: [f32; 3], clip_from_world: &nalgebra::Matrix4<f32>) {
+        let key: [f32; 16] = clip_from_world.as_slice().try_into().unwrap_or([0.0; 16]);
+        if self.sorted_for == Some(key) {
             return;
         }
         let opaque = usize::try_from(self.counts.opaque).unwrap_or(usize::MAX).min(self.instances.len());
         let distance = |i: &usize| (0..3).map(|k| (self.instances[*i].centre[k] - eye[k]).powi(2)).sum::<f32>();
+        let in_view = |i: &usize| in_view(clip_from_world, &self.instances[*i]);
         // The floor is the last of the opaque boxes and stays there.
-        let mut near = (0..opaque.saturating_sub(1)).collect::<Vec<_>>();
+        let mut near = (0..opaque.saturating_sub(1)).filter(in_view).collect::<Vec<_>>();
         near.sort_by(|a, b| distance(a).total_cmp(&distance(b)));
-        let mut far = (opaque..self.instances.len()).collect::<Vec<_>>();
+        let mut far = (opaque..self.instances.len()).filter(in_view).collect::<Vec<_>>();
         far.sort_by(|a, b| distance(b).total_cmp(&distance(a)));
         let floor = opaque.checked_sub(1);
+        let count = |n: usize| u32::try_from(n).unwrap_or(u32::MAX);
+        self.drawn = (
+            count(near.len() + far.len() + usize::from(floor.is_some())),
+            count(near.len() + usize::from(floor.is_some())),
+        );
         let corners = u32::try_from(self.cube.0.len()).unwrap_or(8);
         let indices: Vec<u32> = near
             .into_iter()
@@ -378,7 +389,7 @@ impl Renderer {
             })
             .collect();
         self.box_indices.write(&self.device, &self.queue, bytemuck::cast_slice(&indices));
-        self.sorted_for = Some(eye);
+        self.sorted_for = Some(key);
     }
 
     /// Draws one frame of the last scene data from the camera.
@@ -397,7 +408,7 @@ impl Renderer {
         let (width, height) = (self.config.width as f32, self.config.height as f32);
         let clip_from_world = camera.clip_from_world(f64::from(width) / f64::from(height)).cast::<f32>();
         let eye = camera.eye().cast::<f32>();
-        self.sort_for([eye.x, eye.y, eye.z]);
+        self.sort_for([eye.x, eye.y, eye.z], &clip_from_world);
         let light = nalgebra::Vector3::new(-0.5_f32, -0.2, 0.84).normalize();
         let globals = Globals {
             clip_from_world: clip_from_world.into(),
@@ -429,7 +440,8 @@ impl Renderer {
                 multiview_mask: None,
             });
             pass.set_bind_group(0, &self.bind_group, &[]);
-            let Counts { boxes, opaque, segments } = self.counts;
+            let Counts { segments, .. } = self.counts;
+            let (boxes, opaque) = self.drawn;
             if boxes > 0 {
                 pass.set_vertex_buffer(0, self.boxes.buffer.slice(..));
                 pass.set_index_buffer(self.box_indices.buffer.slice(..), wgpu::IndexFormat::Uint32);
@@ -451,6 +463,29 @@ impl Renderer {
         self.queue.present(frame);
         Ok(())
     }
+}
+
+/// Whether any part of a box may be in the view of `clip_from_world`: false only when all its
+/// corners lie beyond one same plane of the view's frustum (wgpu's clip space: x and y within
+/// ±w, z within 0..w).
+fn in_view(clip_from_world: &nalgebra::Matrix4<f32>, b: &BoxInstance) -> bool {
+    let corners = (0..8).map(|i: u8| {
+        let corner = nalgebra::Vector4::new(
+            b.centre[0] + if i & 1 == 0 { -0.5 } else { 0.5 } * b.size[0],
+            b.centre[1] + if i & 2 == 0 { -0.5 } else { 0.5 } * b.size[1],
+            b.centre[2] + if i & 4 == 0 { -0.5 } else { 0.5 } * b.size[2],
+            1.0,
+        );
+        clip_from_world * corner
+    });
+    let mut outside = [true; 6];
+    for c in corners {
+        let beyond = [c.x < -c.w, c.x > c.w, c.y < -c.w, c.y > c.w, c.z < 0.0, c.z > c.w];
+        for (all, now) in outside.iter_mut().zip(beyond) {
+            *all &= now;
+        }
+    }
+    !outside.iter().any(|&all| all)
 }
 
 /// [`CLEAR_RGB8`] as the target takes it: linear light for an sRGB target (which encodes it),
