@@ -501,8 +501,27 @@ async fn the_camera_panel_shows_the_robots_picture_with_the_outlines() {
     until("the outlines", || !all(&root, "[data-view=camera] svg.outlines g.outline").is_empty()).await;
     let svg = root.query_selector("[data-view=camera] svg.outlines").unwrap().unwrap();
     assert_eq!(svg.get_attribute("viewBox").as_deref(), Some("0 0 64 48"));
-    let outlined = texts(&root, "[data-view=camera] svg.outlines text");
+    // Their labels at the page's label size over the picture, inside it, none covering another.
+    until("the outlines' labels", || !all(&root, "[data-view=camera] .picture-box .view-label").is_empty()).await;
+    let outlined = texts(&root, "[data-view=camera] .picture-box .view-label");
     assert!(outlined.iter().any(|t| t.contains("red apple")), "{outlined:?}");
     assert!(outlined.iter().all(|t| !t.contains('$')), "{outlined:?}");
+    let picture = img.get_bounding_client_rect();
+    let boxes: Vec<web_sys::DomRect> = all(&root, "[data-view=camera] .picture-box .view-label")
+        .iter()
+        .map(|l| l.get_bounding_client_rect())
+        .collect();
+    for (i, a) in boxes.iter().enumerate() {
+        assert!(a.height() >= 16.0, "a label is at least 16 px tall: {}", a.height());
+        assert!(
+            a.left() >= picture.left() - 0.5 && a.right() <= picture.right() + 0.5,
+            "{outlined:?}: label {i} inside the picture"
+        );
+        for b in &boxes[i + 1..] {
+            let apart =
+                a.right() <= b.left() || b.right() <= a.left() || a.bottom() <= b.top() || b.bottom() <= a.top();
+            assert!(apart, "{outlined:?}: labels overlap");
+        }
+    }
     assert!(texts(&root, "[data-view=camera] figcaption").iter().any(|c| c.contains("latest picture")));
 }

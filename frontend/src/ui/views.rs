@@ -755,12 +755,38 @@ pub fn SceneCanvas(kind: ViewKind, taps: TapSlot) -> impl IntoView {
     }
 }
 
-/// A box outlined on the camera's picture, in the picture's pixels.
+/// A box outlined on the camera's picture, in the picture's pixels, with its box's id and label.
 #[derive(Debug, Clone, PartialEq)]
 struct Outline {
     rect: [f64; 4],
     style: BoxStyle,
+    id: Option<String>,
     label: String,
+}
+
+/// The outlines' labels where the picture is shown `shown` CSS pixels wide and high: each
+/// centred above its outline, at the page's label size however large the picture is, kept
+/// inside the picture and left out where it would cover one already placed (the object asked
+/// about first), as the 3D views place theirs.
+fn outline_labels(outlines: &[Outline], picture: [f64; 2], shown: [f64; 2]) -> Vec<LabelPosition> {
+    if picture[0] <= 0.0 || picture[1] <= 0.0 || shown[0] < 1.0 || shown[1] < 1.0 {
+        return Vec::new();
+    }
+    let (sx, sy) = (shown[0] / picture[0], shown[1] / picture[1]);
+    let labels = outlines
+        .iter()
+        .filter(|o| !o.label.is_empty())
+        .map(|o| {
+            let [x, y, w, _] = o.rect;
+            LabelPosition {
+                id: o.id.clone(),
+                text: o.label.clone(),
+                style: o.style,
+                at: [((x + w / 2.0) * sx) as f32, (y * sy) as f32],
+            }
+        })
+        .collect();
+    readable_labels(labels, Viewport::new(shown[0], shown[1]))
 }
 
 /// The outlines of the twin's objects on a picture of that size, by the same projection as the
@@ -791,8 +817,12 @@ fn outlines(data: &SceneData, size: [f64; 2]) -> Vec<Outline> {
             let (x0, y0) = (lo[0].clamp(0.0, size[0]), lo[1].clamp(0.0, size[1]));
             let (x1, y1) = (hi[0].clamp(0.0, size[0]), hi[1].clamp(0.0, size[1]));
             let label = b.label.clone().unwrap_or_default();
-            let label = if b.style == BoxStyle::Ghost { format!("{label} (not in my model)") } else { label };
-            (x1 > x0 && y1 > y0).then_some(Outline { rect: [x0, y0, x1 - x0, y1 - y0], style: b.style, label })
+            (x1 > x0 && y1 > y0).then_some(Outline {
+                rect: [x0, y0, x1 - x0, y1 - y0],
+                style: b.style,
+                id: b.id.clone(),
+                label,
+            })
         })
         .collect()
 }
@@ -836,22 +866,43 @@ fn CameraPicture(handles: Handles) -> impl IntoView {
             let _ = web_sys::Url::revoke_object_url(&old);
         }
     });
-    let boxes = move || {
+    // How large the picture is shown (CSS pixels), for its labels' places.
+    let shown = RwSignal::new([0.0_f64, 0.0]);
+    let picture_ref = NodeRef::<leptos::html::Img>::new();
+    let measure = move || {
+        if let Some(img) = picture_ref.get_untracked() {
+            let _ = shown.try_set([f64::from(img.client_width()), f64::from(img.client_height())]);
+        }
+    };
+    let on_resize = window_event_listener(leptos::ev::resize, move |_| measure());
+    on_cleanup(move || on_resize.remove());
+    let outlined = move || {
         handles.data_version.track();
         let size = size.get();
-        let outlines = handles.state.try_with_value(|s| s.data.as_ref().map(|d| outlines(d, size))).flatten();
-        outlines
-            .unwrap_or_default()
+        handles.state.try_with_value(|s| s.data.as_ref().map(|d| outlines(d, size))).flatten().unwrap_or_default()
+    };
+    let boxes = move || {
+        outlined()
             .into_iter()
             .map(|o| {
                 let [x, y, w, h] = o.rect;
                 view! {
                     <g class="outline" data-style=style_name(o.style)>
-                        <rect x=x y=y width=w height=h></rect>
-                        <text x=x + 4.0 y=(y - 6.0).max(18.0)>
-                            {o.label}
-                        </text>
+                        <rect x=x y=y width=w height=h vector-effect="non-scaling-stroke"></rect>
                     </g>
+                }
+            })
+            .collect_view()
+    };
+    let labels = move || {
+        outline_labels(&outlined(), size.get(), shown.get())
+            .into_iter()
+            .map(|label| {
+                let style = format!("left: {:.0}px; top: {:.0}px", label.at[0], label.at[1]);
+                view! {
+                    <span class="view-label" data-style=style_name(label.style) style=style>
+                        {label_words(&label)}
+                    </span>
                 }
             })
             .collect_view()
@@ -863,6 +914,7 @@ fn CameraPicture(handles: Handles) -> impl IntoView {
                 size.set([w, h]);
             }
         }
+        measure();
     };
     move || {
         let message = error.get().map(|m| view! { <p class="error">{m}</p> });
@@ -874,10 +926,18 @@ fn CameraPicture(handles: Handles) -> impl IntoView {
             view! {
                 <figure class="camera-picture">
                     <div class="picture-box">
-                        <img src=src alt="The latest picture from the robot's camera" on:load=on_load />
+                        <img
+                            node_ref=picture_ref
+                            src=src
+                            alt="The latest picture from the robot's camera"
+                            on:load=on_load
+                        />
                         <svg class="outlines" viewBox=view_box preserveAspectRatio="none" aria-hidden="true">
                             {boxes}
                         </svg>
+                        <div class="view-labels" aria-hidden="true">
+                            {labels}
+                        </div>
                     </div>
                     <figcaption>"The camera's latest picture, with the objects of the twin outlined."</figcaption>
                 </figure>
