@@ -55,6 +55,12 @@ test('the twin view zooms, turns and moves by touch, wheel and keys, and Reset v
   const home = await labels(scene);
   expect(Object.keys(home)).toEqual(['drawer', 'microwave', 'red apple']);
 
+  await test.step('nothing is drawn while nothing changes', async () => {
+    const idle = await frames(page);
+    await page.waitForTimeout(1500);
+    expect(await frames(page)).toEqual(idle);
+  });
+
   await test.step('two fingers moving apart zoom in', async () => {
     const before = await frames(page);
     await touch(cdp, [[mid.x - 40, mid.y], [mid.x + 40, mid.y]], [[mid.x - 70, mid.y], [mid.x + 70, mid.y]]);
