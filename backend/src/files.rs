@@ -7,16 +7,33 @@ use std::path::{Path, PathBuf};
 /// Files larger than this are refused before they are read: no scene needs more.
 pub const MAX_FILE_BYTES: u64 = 64 * 1024 * 1024;
 
-/// Reads a text file, refusing what is too large or not UTF-8, with the path in the message.
+/// Reads a text file, refusing what is not a regular file (a FIFO would block for ever, a device
+/// such as `/dev/zero` never ends), what is too large (stopping at the cap while reading, since a
+/// size can be reported as 0) or not UTF-8, with the path in the message.
 pub fn read_text(path: &Path) -> Result<String> {
+    use std::io::Read;
     let metadata = std::fs::metadata(path).with_context(|| format!("cannot read `{}`", path.display()))?;
     if metadata.is_dir() {
         bail!("`{}` is a directory, not a file", path.display());
     }
+    if !metadata.is_file() {
+        bail!("`{}` is not a regular file (a FIFO, a socket or a device); give a file", path.display());
+    }
     if metadata.len() > MAX_FILE_BYTES {
         bail!("`{}` is {} bytes; at most {MAX_FILE_BYTES} are read", path.display(), metadata.len());
     }
-    let bytes = std::fs::read(path).with_context(|| format!("cannot read `{}`", path.display()))?;
+    let file = std::fs::File::open(path).with_context(|| format!("cannot read `{}`", path.display()))?;
+    // What was opened is what was checked (not something swapped in since).
+    if !file.metadata().is_ok_and(|m| m.is_file()) {
+        bail!("`{}` is not a regular file; give a file", path.display());
+    }
+    let mut bytes = Vec::new();
+    file.take(MAX_FILE_BYTES + 1)
+        .read_to_end(&mut bytes)
+        .with_context(|| format!("cannot read `{}`", path.display()))?;
+    if bytes.len() as u64 > MAX_FILE_BYTES {
+        bail!("`{}` holds more than {MAX_FILE_BYTES} bytes; at most that many are read", path.display());
+    }
     String::from_utf8(bytes).map_err(|_| anyhow::anyhow!("`{}` is not UTF-8 text", path.display()))
 }
 

@@ -85,6 +85,29 @@ fn explain_refuses_bad_input() {
 }
 
 #[test]
+fn what_is_not_a_regular_file_is_refused_at_once() {
+    let dir = std::env::temp_dir().join(format!("reconcile-cli-fifo-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    // A FIFO nobody writes to: opening it to read would wait for ever.
+    let fifo = dir.join("scene.json");
+    assert!(Command::new("mkfifo").arg(&fifo).status().unwrap().success(), "mkfifo");
+    refused(&reconcile(&["explain", "--scene", fifo.to_str().unwrap(), "--query", "x"]), "is not a regular file");
+    // A device that never ends, as the scene and as the domain a scene names.
+    refused(&reconcile(&["explain", "--scene", "/dev/zero", "--query", "x"]), "`/dev/zero` is not a regular file");
+    let mut scene: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(assets().join(KITCHEN)).unwrap()).unwrap();
+    scene["domain"] = "/dev/zero".into();
+    let path = dir.join("device-domain.json");
+    std::fs::write(&path, scene.to_string()).unwrap();
+    refused(&reconcile(&["explain", "--scene", path.to_str().unwrap(), "--query", "x"]), "is not a regular file");
+    // Larger than the cap: refused before it is read (a sparse file takes no room).
+    let big = dir.join("big.json");
+    std::fs::File::create(&big).unwrap().set_len(65 * 1024 * 1024).unwrap();
+    refused(&reconcile(&["explain", "--scene", big.to_str().unwrap(), "--query", "x"]), "at most 67108864 are read");
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
 fn a_broken_scene_names_file_place_and_reason() {
     let dir = std::env::temp_dir().join(format!("reconcile-cli-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
