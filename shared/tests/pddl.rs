@@ -560,6 +560,25 @@ fn semantic_errors_in_domains() {
         &["parameter `?x` of action `a` is declared twice"],
     );
     check_err(parse_domain("(define (domain d) (:constants a b a))"), 1, 36, &["constant `a` is declared twice"]);
+    // A type hierarchy with a cycle, named from the first type of it.
+    check_err(
+        parse_domain("(define (domain d) (:requirements :typing) (:types a - b b - a))"),
+        1,
+        52,
+        &["the type hierarchy has a cycle: `a` is a subtype of `b` is a subtype of `a`"],
+    );
+    check_err(
+        parse_domain("(define (domain d) (:requirements :typing) (:types c - c))"),
+        1,
+        52,
+        &["cycle: `c` is a subtype of `c`"],
+    );
+    check_err(
+        parse_domain("(define (domain d) (:requirements :typing) (:types mug - cup cup - vessel vessel - mug plate))"),
+        1,
+        58,
+        &["cycle: `cup` is a subtype of `vessel` is a subtype of `mug` is a subtype of `cup`"],
+    );
     check_err(
         parse_domain("(define (domain d) (:predicates (p))\n (:predicates (q)))"),
         2,

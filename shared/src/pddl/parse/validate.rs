@@ -15,6 +15,45 @@ pub(crate) struct Nodes<'a> {
     pub actions: Vec<&'a Sexpr>,
 }
 
+/// A cycle of the type hierarchy, if it has one: the types from one back to itself, each a
+/// direct subtype of the next (`a`, `b`, `a` for `a - b b - a`). The first found in name order.
+fn type_cycle(domain: &Domain) -> Option<Vec<String>> {
+    #[derive(Clone, Copy, PartialEq)]
+    enum Mark {
+        Open,
+        Done,
+    }
+    fn visit(
+        domain: &Domain,
+        ty: &str,
+        marks: &mut std::collections::BTreeMap<String, Mark>,
+        path: &mut Vec<String>,
+    ) -> Option<Vec<String>> {
+        match marks.get(ty) {
+            Some(Mark::Done) => return None,
+            Some(Mark::Open) => {
+                let from = path.iter().position(|t| t == ty).unwrap_or(0);
+                let mut cycle = path[from..].to_vec();
+                cycle.push(ty.to_owned());
+                return Some(cycle);
+            }
+            None => {}
+        }
+        marks.insert(ty.to_owned(), Mark::Open);
+        path.push(ty.to_owned());
+        for parent in domain.types.get(ty).into_iter().flatten() {
+            if let Some(cycle) = visit(domain, parent, marks, path) {
+                return Some(cycle);
+            }
+        }
+        path.pop();
+        marks.insert(ty.to_owned(), Mark::Done);
+        None
+    }
+    let mut marks = std::collections::BTreeMap::new();
+    domain.types.keys().find_map(|ty| visit(domain, ty, &mut marks, &mut Vec::new()))
+}
+
 /// Where `atom` (not as a list head) first occurs in `node`, or the node itself.
 fn at(node: &Sexpr, atom: &str) -> Pos {
     node.find_arg(atom).unwrap_or(node.pos())
@@ -28,6 +67,12 @@ pub(crate) fn domain(domain: &Domain, nodes: &Nodes<'_>) -> Result<(), PddlError
                     return Err(at(node, parent).error(format!("type `{parent}` (parent of `{ty}`) is not declared")));
                 }
             }
+        }
+        if let Some(cycle) = type_cycle(domain) {
+            return Err(at(node, &cycle[0]).error(format!(
+                "the type hierarchy has a cycle: {} (a type cannot be its own supertype)",
+                cycle.iter().map(|t| format!("`{t}`")).collect::<Vec<_>>().join(" is a subtype of ")
+            )));
         }
     }
     if let Some(node) = nodes.constants {
