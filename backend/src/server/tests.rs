@@ -330,6 +330,21 @@ async fn the_twin_moves_and_perceives() {
     assert_eq!(moved["base"], json!([0.0, 0.0, 180.0]));
     assert!(!moved["visible"].as_array().unwrap().contains(&json!("mug_green$2")), "facing away: {moved}");
     refused(call(&router, "GET", "/api/robot/camera", None, None).await, StatusCode::NOT_FOUND, "no camera frame");
+    // Movements that would overflow the pose, or that no wheelchair makes, are refused and
+    // leave the base where it was.
+    for delta in [json!([1e308, 1e308, 0.0]), json!([51.0, 0.0, 0.0]), json!([0.0, -60.0, 0.0]), json!([0.0, 0.0, 1e9])]
+    {
+        refused(
+            call(&router, "POST", "/api/robot/move", None, Some(json!({ "base_delta": delta }))).await,
+            StatusCode::UNPROCESSABLE_ENTITY,
+            "within 50 m",
+        );
+    }
+    let (_, robot) = call(&router, "GET", "/api/robot", None, None).await;
+    assert_eq!(robot["base"], json!([0.0, 0.0, 180.0]));
+    let (status, moved) =
+        call(&router, "POST", "/api/robot/move", None, Some(json!({"base_delta": [50.0, -50.0, -360.0]}))).await;
+    assert_eq!(status, StatusCode::OK, "the bounds themselves are allowed: {moved}");
 }
 
 #[tokio::test]

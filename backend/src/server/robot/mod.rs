@@ -50,8 +50,26 @@ pub enum LinkError {
     Disconnected,
     #[error("this scene has no digital twin to move")]
     NoTwin,
-    #[error("the movement must be three finite numbers [dx, dy, dyaw_degrees]")]
+    #[error(
+        "the movement must be three finite numbers [dx, dy, dyaw_degrees], with dx and dy within {MAX_MOVE_METRES} m \
+         and the turn within {MAX_TURN_DEGREES} degrees"
+    )]
     BadMovement,
+}
+
+/// The farthest one movement may drive (metres along each axis): a wheelchair crosses a room.
+pub const MAX_MOVE_METRES: f64 = 50.0;
+/// The largest turn one movement may make (degrees either way).
+pub const MAX_TURN_DEGREES: f64 = 360.0;
+
+/// Checks a movement `[dx, dy, dyaw_degrees]` before any robot is sent it: finite, and bounded
+/// so that no pose it leads to overflows (`[1e308, 1e308, 0]` once made the base `[null, ...]`).
+pub fn check_movement(delta: [f64; 3]) -> Result<(), LinkError> {
+    let [dx, dy, dyaw] = delta;
+    let bounded = [dx, dy].iter().all(|v| v.is_finite() && v.abs() <= MAX_MOVE_METRES)
+        && dyaw.is_finite()
+        && dyaw.abs() <= MAX_TURN_DEGREES;
+    if bounded { Ok(()) } else { Err(LinkError::BadMovement) }
 }
 
 /// The robot, as the server sees it.

@@ -155,9 +155,7 @@ impl RobotLink for RosbridgeLink {
     }
 
     fn move_base(&self, [dx, dy, dyaw_deg]: [f64; 3]) -> Result<RobotReport, LinkError> {
-        if [dx, dy, dyaw_deg].iter().any(|v| !v.is_finite()) {
-            return Err(LinkError::BadMovement);
-        }
+        super::check_movement([dx, dy, dyaw_deg])?;
         if !self.shared.connected.load(Ordering::Acquire) {
             return Err(LinkError::Disconnected);
         }

@@ -55,9 +55,7 @@ impl RobotLink for TwinLink {
     }
 
     fn move_base(&self, base_delta: [f64; 3]) -> Result<RobotReport, LinkError> {
-        if base_delta.iter().any(|v| !v.is_finite()) {
-            return Err(LinkError::BadMovement);
-        }
+        super::check_movement(base_delta)?;
         if self.twin.is_none() {
             return Err(LinkError::NoTwin);
         }
