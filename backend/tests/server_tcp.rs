@@ -25,6 +25,10 @@ async fn serve_answers_over_tcp_and_streams_turns_to_every_browser() {
     let (status, health) = get(&server.url("/healthz"), None).await;
     assert_eq!((status, health["status"].as_str()), (200, Some("ok")));
     assert_eq!(get(&server.url("/api/world"), None).await.0, 401);
+    // Its log goes to a pipe here, not a terminal: plain text, no colour codes.
+    let logged = server.log.lock().unwrap().clone();
+    assert!(logged.iter().any(|l| l.contains("INFO")), "{logged:?}");
+    assert!(logged.iter().all(|l| !l.contains('\u{1b}')), "no ANSI escapes in a piped log: {logged:?}");
 
     // Two browsers: one with the header, one with the query parameter EventSource needs.
     let mut first = Events::open(&server.url("/api/events"), Some("view-token")).await;

@@ -241,8 +241,12 @@ pub fn serve(options: ServeOptions) -> Result<()> {
             options.addr
         );
     }
+    // Colours only for a person at a terminal: a log file or a service manager's journal gets
+    // plain text (NO_COLOR is honoured too).
+    let colour = std::io::IsTerminal::is_terminal(&std::io::stderr()) && std::env::var_os("NO_COLOR").is_none();
     let _ = tracing_subscriber::fmt()
         .with_writer(std::io::stderr)
+        .with_ansi(colour)
         .with_env_filter(
             tracing_subscriber::EnvFilter::try_from_env("RECONCILE_LOG")
                 .unwrap_or_else(|_| tracing_subscriber::EnvFilter::new("info,tower_http=warn")),
