@@ -25,9 +25,9 @@ use anyhow::{Context, Result, anyhow, bail};
 use auth::Tokens;
 use axum::Router;
 use axum::extract::DefaultBodyLimit;
-use axum::http::{HeaderValue, Uri, header};
+use axum::http::{HeaderValue, StatusCode, Uri, header};
 use axum::middleware;
-use axum::response::Response;
+use axum::response::{IntoResponse, Response};
 use axum::routing::{get, post};
 use live::LiveModel;
 use reconcile_backend::oracles::{OracleFor, OracleKind, StrategyKind, choose_oracle};
@@ -112,9 +112,21 @@ pub fn app(state: AppState) -> Router {
         .route("/api/{*rest}", get(routes::api_not_found).post(routes::api_not_found))
         .method_not_allowed_fallback(routes::method_not_allowed);
     let web = match &state.config.web_dir {
-        Some(dir) => Router::new()
-            .fallback_service(ServeDir::new(dir).fallback(ServeFile::new(dir.join("index.html"))))
-            .layer(middleware::map_response(web_cache)),
+        Some(dir) => {
+            let root = Arc::new(dir.canonicalize().unwrap_or_else(|_| dir.clone()));
+            Router::new()
+                .fallback_service(ServeDir::new(dir).fallback(ServeFile::new(dir.join("index.html"))))
+                .layer(middleware::map_response(web_cache))
+                .layer(middleware::from_fn(move |request: axum::extract::Request, next: middleware::Next| {
+                    let root = Arc::clone(&root);
+                    async move {
+                        match confined(&root, request.uri().path()).await {
+                            Ok(()) => next.run(request).await,
+                            Err(status) => (status, "no such file in the web app").into_response(),
+                        }
+                    }
+                }))
+        }
         None => Router::new().fallback(routes::web_not_built),
     };
     // Server-sent events are never compressed (the default predicate), so events are not held back.
@@ -122,6 +134,52 @@ pub fn app(state: AppState) -> Router {
         .layer(DefaultBodyLimit::max(MAX_BODY_BYTES))
         .layer(CompressionLayer::new().gzip(true).quality(CompressionLevel::Fastest))
         .with_state(state)
+}
+
+/// Whether a request's path may be served from the web app's folder `root`: a path that is too
+/// long, a name no file system takes, a `..`, or any part of it that is a symbolic link (which
+/// could lead out of the folder) is refused; a path that does not exist passes (the app's own
+/// routes fall back to `index.html`).
+async fn confined(root: &Path, path: &str) -> Result<(), StatusCode> {
+    /// The longest path and the longest name in it that are looked up.
+    const MAX_PATH_BYTES: usize = 1024;
+    const MAX_NAME_BYTES: usize = 255;
+    let decoded = percent_decoded(path).ok_or(StatusCode::BAD_REQUEST)?;
+    if decoded.len() > MAX_PATH_BYTES {
+        return Err(StatusCode::URI_TOO_LONG);
+    }
+    let mut at = root.to_path_buf();
+    for name in decoded.split('/').filter(|n| !n.is_empty() && *n != ".") {
+        if name.len() > MAX_NAME_BYTES || name == ".." || name.contains('\\') || name.contains('\0') {
+            return Err(StatusCode::NOT_FOUND);
+        }
+        at.push(name);
+        match tokio::fs::symlink_metadata(&at).await {
+            Ok(metadata) if metadata.file_type().is_symlink() => return Err(StatusCode::NOT_FOUND),
+            Ok(_) => {}
+            Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Ok(()),
+            Err(_) => return Err(StatusCode::NOT_FOUND),
+        }
+    }
+    Ok(())
+}
+
+/// A URL path with its `%XX` escapes decoded, if it is UTF-8 afterwards.
+fn percent_decoded(path: &str) -> Option<String> {
+    let bytes = path.as_bytes();
+    let mut out = Vec::with_capacity(bytes.len());
+    let mut i = 0;
+    while i < bytes.len() {
+        if bytes[i] == b'%' {
+            let hex = std::str::from_utf8(bytes.get(i + 1..i + 3)?).ok()?;
+            out.push(u8::from_str_radix(hex, 16).ok()?);
+            i += 3;
+        } else {
+            out.push(bytes[i]);
+            i += 1;
+        }
+    }
+    String::from_utf8(out).ok()
 }
 
 /// Caching of the web app: Trunk names its scripts, wasm and styles with a content hash, so a

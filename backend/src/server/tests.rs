@@ -314,6 +314,19 @@ async fn the_web_app_is_served_when_built_and_explained_when_not() {
     // A client-side route falls back to the app; the API does not.
     assert_eq!(call(&router, "GET", "/history/3", None, None).await.1, "<html>the app</html>");
     refused(call(&router, "GET", "/api/nothing", None, None).await, StatusCode::NOT_FOUND, "no such API route");
+    // Confined to its folder: a symbolic link in it is not followed (here to the scene file
+    // beside it), a name no file system takes is a plain 404 (it was a 500), and so is `..`.
+    std::fs::write(dir.path().join("secret.json"), "object_database of another robot").unwrap();
+    std::os::unix::fs::symlink(dir.path().join("secret.json"), dir.path().join("dist/assets/scene.json")).unwrap();
+    let (status, body) = call(&router, "GET", "/assets/scene.json", None, None).await;
+    assert_eq!(status, StatusCode::NOT_FOUND, "{body}");
+    assert!(!body.to_string().contains("object_database"), "{body}");
+    let long = format!("/{}", "a".repeat(300));
+    assert_eq!(call(&router, "GET", &long, None, None).await.0, StatusCode::NOT_FOUND);
+    assert_eq!(call(&router, "GET", &format!("/{}", "b/".repeat(600)), None, None).await.0, StatusCode::URI_TOO_LONG);
+    assert_eq!(call(&router, "GET", "/assets/%2e%2e/%2e%2e/kitchen.json", None, None).await.0, StatusCode::NOT_FOUND);
+    assert_eq!(call(&router, "GET", "/assets/%ff", None, None).await.0, StatusCode::BAD_REQUEST);
+    assert_eq!(call(&router, "GET", "/assets/app.js", None, None).await.1, "console.log(1)");
 }
 
 #[tokio::test]
