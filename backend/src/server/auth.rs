@@ -131,3 +131,40 @@ impl FromRequestParts<AppState> for Caller {
         }
     }
 }
+
+/// Without tokens the server is for the machine it runs on only: a request whose `Host` or
+/// `Origin` names another host is refused, so a web page elsewhere cannot reach it by DNS
+/// rebinding (its name made to point at 127.0.0.1) or send it requests from the browser of the
+/// person at that machine. Answers why a request is refused, if it is.
+pub fn foreign_request(headers: &axum::http::HeaderMap) -> Option<&'static str> {
+    let value = |name| headers.get(name).map(|v| v.to_str().unwrap_or("\u{fffd}"));
+    if let Some(host) = value(axum::http::header::HOST)
+        && !is_loopback_authority(host)
+    {
+        return Some(
+            "without tokens this server answers only requests to localhost; its Host header names another host",
+        );
+    }
+    if let Some(origin) = value(axum::http::header::ORIGIN) {
+        let authority = origin.split_once("://").map(|(_, rest)| rest.split('/').next().unwrap_or_default());
+        if !authority.is_some_and(is_loopback_authority) {
+            return Some(
+                "without tokens this server answers only pages served from localhost; this request comes from another origin",
+            );
+        }
+    }
+    None
+}
+
+/// Whether `host[:port]` names this machine: `localhost`, an address of 127.0.0.0/8, or `[::1]`.
+fn is_loopback_authority(authority: &str) -> bool {
+    let host = if let Some(rest) = authority.strip_prefix('[') {
+        rest.split_once(']').map_or("", |(host, _)| host)
+    } else {
+        authority
+            .rsplit_once(':')
+            .map_or(authority, |(host, port)| if port.chars().all(|c| c.is_ascii_digit()) { host } else { authority })
+    };
+    let host = host.trim_end_matches('.').to_ascii_lowercase();
+    host == "localhost" || host.parse::<std::net::IpAddr>().is_ok_and(|ip| ip.is_loopback())
+}

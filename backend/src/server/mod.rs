@@ -129,8 +129,15 @@ pub fn app(state: AppState) -> Router {
         }
         None => Router::new().fallback(routes::web_not_built),
     };
+    let local_only = !state.config.tokens.any();
     // Server-sent events are never compressed (the default predicate), so events are not held back.
     api.merge(web)
+        .layer(middleware::from_fn(move |request: axum::extract::Request, next: middleware::Next| async move {
+            match auth::foreign_request(request.headers()).filter(|_| local_only) {
+                None => next.run(request).await,
+                Some(why) => error::AppError::forbidden(why).into_response(),
+            }
+        }))
         .layer(DefaultBodyLimit::max(MAX_BODY_BYTES))
         .layer(CompressionLayer::new().gzip(true).quality(CompressionLevel::Fastest))
         .with_state(state)

@@ -750,3 +750,51 @@ async fn a_database_of_schema_version_1_is_migrated() {
         connection.query_row("SELECT value FROM meta WHERE key = 'schema_version'", [], |r| r.get(0)).unwrap();
     assert_eq!(version, "2");
 }
+
+/// Without tokens only this machine's pages may talk to the server: a foreign `Host` (DNS
+/// rebinding) or `Origin` changes nothing and reads nothing; with tokens the token decides.
+#[tokio::test]
+async fn without_tokens_a_foreign_host_or_origin_is_refused() {
+    let request = |host: Option<&str>, origin: Option<&str>| {
+        let mut request =
+            Request::builder().method("POST").uri("/api/recover").header(header::CONTENT_TYPE, "application/json");
+        if let Some(host) = host {
+            request = request.header(header::HOST, host);
+        }
+        if let Some(origin) = origin {
+            request = request.header(header::ORIGIN, origin);
+        }
+        request.body(Body::from(json!({"query": MICROWAVE_QUERY, "rebuttal": MICROWAVE_REBUTTAL}).to_string())).unwrap()
+    };
+    let (state, _dir) = kitchen(Tokens::default());
+    let router = app(state.clone());
+    for (host, origin) in [
+        (Some("rebind.example:8080"), None),
+        (Some("127.0.0.1.rebind.example"), None),
+        (Some("127.0.0.1:8080"), Some("http://evil.example")),
+        (Some("localhost:8080"), Some("null")),
+    ] {
+        let response = router.clone().oneshot(request(host, origin)).await.unwrap();
+        assert_eq!(response.status(), StatusCode::FORBIDDEN, "{host:?} {origin:?}");
+        let body = response.into_body().collect().await.unwrap().to_bytes();
+        assert!(String::from_utf8_lossy(&body).contains("without tokens"), "{body:?}");
+    }
+    assert_eq!(state.live.snapshot().version, 0, "nothing was changed");
+    let reads =
+        Request::builder().uri("/api/world").header(header::HOST, "rebind.example").body(Body::empty()).unwrap();
+    assert_eq!(router.clone().oneshot(reads).await.unwrap().status(), StatusCode::FORBIDDEN);
+    for (host, origin) in [
+        (Some("127.0.0.1:8080"), Some("http://127.0.0.1:8080")),
+        (Some("localhost"), Some("http://localhost:8080")),
+        (Some("[::1]:8080"), Some("http://[::1]:8080")),
+        (None, None),
+    ] {
+        let response = router.clone().oneshot(request(host, origin)).await.unwrap();
+        assert_eq!(response.status(), StatusCode::OK, "{host:?} {origin:?}");
+    }
+    // With tokens, a page elsewhere holding the operator's token is the operator's business.
+    let (state, _dir) = kitchen(Tokens { operator: Some(OPERATOR.into()), viewer: Some(VIEWER.into()) });
+    let mut remote = request(Some("robot.lab.example:8080"), Some("https://dashboard.lab.example"));
+    remote.headers_mut().insert(header::AUTHORIZATION, format!("Bearer {OPERATOR}").parse().unwrap());
+    assert_eq!(app(state).oneshot(remote).await.unwrap().status(), StatusCode::OK);
+}
