@@ -55,6 +55,32 @@ async fn serve_answers_over_tcp_and_streams_turns_to_every_browser() {
     assert!(body["error"].as_str().unwrap().contains("invalid type"));
 }
 
+/// SIGTERM (what a service manager sends) and SIGINT stop the server cleanly even with an event
+/// stream open: it exits 0 within a few seconds, and every acknowledged change is in the
+/// database file itself, the write-ahead log emptied.
+#[tokio::test]
+async fn a_signal_stops_the_server_cleanly_with_every_change_in_the_database_file() {
+    for signal in ["TERM", "INT"] {
+        let dir = tempfile::tempdir().unwrap();
+        let db = dir.path().join("r.db");
+        let scene = scene("kitchen.json");
+        let mut server = Server::start(&["--scene", scene.to_str().unwrap(), "--db", db.to_str().unwrap()], &[]);
+        let _events = Events::open(&server.url("/api/events"), None).await;
+        let (status, body) =
+            post(&server.url("/api/recover"), None, json!({"query": QUERY, "rebuttal": REBUTTAL})).await;
+        assert_eq!(status, 200, "{body}");
+        let status = server.signal_and_wait(signal, std::time::Duration::from_secs(15));
+        assert!(status.is_some_and(|s| s.success()), "SIG{signal}: {status:?}; log: {:?}", server.log.lock().unwrap());
+        let wal = dir.path().join("r.db-wal");
+        assert!(!wal.exists() || wal.metadata().unwrap().len() == 0, "SIG{signal}: the log still holds changes");
+        // Read without the log: the change is in the file.
+        let connection =
+            rusqlite::Connection::open_with_flags(&db, rusqlite::OpenFlags::SQLITE_OPEN_READ_ONLY).unwrap();
+        let changes: i64 = connection.query_row("SELECT COUNT(*) FROM changes", [], |row| row.get(0)).unwrap();
+        assert_eq!(changes, 1, "SIG{signal}");
+    }
+}
+
 #[tokio::test]
 async fn a_recovery_streams_a_change_and_survives_a_restart() {
     let dir = tempfile::tempdir().unwrap();

@@ -332,11 +332,57 @@ pub fn serve(options: ServeOptions) -> Result<()> {
             options.db.display(),
             state.robot.status().kind,
         );
-        axum::serve(listener, app(state))
-            .with_graceful_shutdown(async {
-                let _ = tokio::signal::ctrl_c().await;
-            })
-            .await
-            .context("the server stopped")
+        let live = Arc::clone(&state.live);
+        let (stopping, mut stopped) = tokio::sync::watch::channel(false);
+        let serving = axum::serve(listener, app(state)).with_graceful_shutdown(async move {
+            let signal = stop_signal().await;
+            tracing::info!(signal, "stopping: finishing the requests under way");
+            let _ = stopping.send(true);
+        });
+        // Requests under way get a few seconds; event streams never end by themselves.
+        let patience = async {
+            let _ = stopped.wait_for(|stop| *stop).await;
+            tokio::time::sleep(SHUTDOWN_PATIENCE).await;
+        };
+        let served = tokio::select! {
+            served = std::future::IntoFuture::into_future(serving) => served.context("the server stopped"),
+            () = patience => {
+                tracing::info!("connections still open (event streams) are closed");
+                Ok(())
+            }
+        };
+        // Every acknowledged change is in the database file when the process ends.
+        match live.store().close().await {
+            Ok(()) => tracing::info!("the database is closed, its write-ahead log checkpointed"),
+            Err(e) => tracing::warn!(error = %e, "the database could not be checkpointed; its log keeps the changes"),
+        }
+        served
     })
+}
+
+/// How long a stopping server waits for requests under way before it closes what is still open.
+const SHUTDOWN_PATIENCE: std::time::Duration = std::time::Duration::from_secs(3);
+
+/// Waits for the signal to stop: Ctrl-C (SIGINT), or SIGTERM, which a service manager sends;
+/// answers its name.
+async fn stop_signal() -> &'static str {
+    #[cfg(unix)]
+    {
+        use tokio::signal::unix::{SignalKind, signal};
+        match signal(SignalKind::terminate()) {
+            Ok(mut terminate) => tokio::select! {
+                _ = tokio::signal::ctrl_c() => "SIGINT",
+                _ = terminate.recv() => "SIGTERM",
+            },
+            Err(_) => {
+                let _ = tokio::signal::ctrl_c().await;
+                "SIGINT"
+            }
+        }
+    }
+    #[cfg(not(unix))]
+    {
+        let _ = tokio::signal::ctrl_c().await;
+        "Ctrl-C"
+    }
 }

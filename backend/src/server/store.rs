@@ -117,6 +117,9 @@ enum Job {
     /// A change and, optionally, the turn that led to it, in the same transaction.
     Change(Box<(NewChange, Option<NewTurn>)>, Reply<(StoredChange, Option<ConversationTurn>)>),
     History(usize, Reply<(Vec<StoredChange>, Vec<ConversationTurn>)>),
+    /// The server is stopping: write what is queued, move the write-ahead log into the database
+    /// file, close it.
+    Close(Reply<()>),
 }
 
 /// The handle to the database thread; cheap to clone.
@@ -131,6 +134,7 @@ impl std::fmt::Debug for Job {
             Job::Turn(..) => "Job::Turn",
             Job::Change(..) => "Job::Change",
             Job::History(..) => "Job::History",
+            Job::Close(..) => "Job::Close",
         })
     }
 }
@@ -382,11 +386,15 @@ type Answer = Box<dyn FnOnce(Result<(), String>)>;
 /// job of a batch after its commit.
 fn writer(mut connection: Connection, queue: mpsc::Receiver<Job>) {
     while let Ok(first) = queue.recv() {
-        let mut batch = vec![first];
-        while batch.len() < MAX_BATCH {
-            match queue.try_recv() {
-                Ok(job) => batch.push(job),
-                Err(_) => break,
+        let (mut batch, mut close) = (Vec::new(), None);
+        let mut next = Some(first);
+        while let Some(job) = next.take() {
+            match job {
+                Job::Close(reply) => close = Some(reply),
+                job => batch.push(job),
+            }
+            if close.is_none() && batch.len() < MAX_BATCH {
+                next = queue.try_recv().ok();
             }
         }
         let at = now_rfc3339();
@@ -415,6 +423,7 @@ fn writer(mut connection: Connection, queue: mpsc::Receiver<Job>) {
                             let _ = reply.send(r.and_then(|()| read.map_err(|e| e.to_string())));
                         }));
                     }
+                    Job::Close(_) => {}
                 }
             }
             tx.commit()?;
@@ -426,6 +435,16 @@ fn writer(mut connection: Connection, queue: mpsc::Receiver<Job>) {
         let outcome = outcome.map_err(|e| e.to_string());
         for answer in answers {
             answer(outcome.clone());
+        }
+        if let Some(reply) = close {
+            // Every acknowledged change into the database file itself, and the log emptied.
+            let checkpoint = connection
+                .query_row("PRAGMA wal_checkpoint(TRUNCATE)", [], |row| row.get::<_, i64>(0))
+                .map_err(|e| e.to_string())
+                .and_then(|busy| if busy == 0 { Ok(()) } else { Err("the database was busy".to_owned()) });
+            drop(connection);
+            let _ = reply.send(checkpoint);
+            return;
         }
     }
 }
@@ -450,6 +469,12 @@ impl Store {
         turn: Option<NewTurn>,
     ) -> Result<(StoredChange, Option<ConversationTurn>), StoreError> {
         self.ask(|reply| Job::Change(Box::new((change, turn)), reply)).await
+    }
+
+    /// Writes what is queued, checkpoints the write-ahead log into the database file and closes
+    /// the database; later calls fail with [`StoreError::Stopped`].
+    pub async fn close(&self) -> Result<(), StoreError> {
+        self.ask(Job::Close).await
     }
 
     /// Every change, and the latest `turns` conversation turns.

@@ -68,6 +68,21 @@ impl Server {
     pub fn url(&self, path: &str) -> String {
         format!("{}{path}", self.base)
     }
+
+    /// Sends the server a signal (`TERM`, `INT`) and waits, at most `patience`, for it to exit;
+    /// answers its exit status, `None` when it did not exit in time.
+    pub fn signal_and_wait(&mut self, signal: &str, patience: std::time::Duration) -> Option<std::process::ExitStatus> {
+        let sent = Command::new("kill").arg(format!("-{signal}")).arg(self.child.id().to_string()).status().unwrap();
+        assert!(sent.success(), "kill -{signal}");
+        let started = std::time::Instant::now();
+        while started.elapsed() < patience {
+            if let Some(status) = self.child.try_wait().unwrap() {
+                return Some(status);
+            }
+            std::thread::sleep(std::time::Duration::from_millis(50));
+        }
+        None
+    }
 }
 
 impl Drop for Server {
