@@ -117,6 +117,24 @@ async fn a_recovery_streams_a_change_and_survives_a_restart() {
     assert_eq!(history["changes"].as_array().unwrap().len(), 2);
 }
 
+/// A second server on the same database is refused (exit 2, naming the first one's address);
+/// once the first is gone, killed even, the database can be served again.
+#[tokio::test]
+async fn one_database_is_served_by_one_server_at_a_time() {
+    let dir = tempfile::tempdir().unwrap();
+    let db = dir.path().join("r.db");
+    let scene = scene("kitchen.json");
+    let args = ["--scene", scene.to_str().unwrap(), "--db", db.to_str().unwrap(), "--addr", "127.0.0.1:0"];
+    let first = Server::start(&args[..4], &[]);
+    let (code, stderr) = refused_start(&args);
+    assert_eq!(code, Some(2), "{stderr}");
+    assert!(stderr.contains("is in use by another `reconcile serve` on http://127.0.0.1:"), "{stderr}");
+    assert!(stderr.contains(first.base.trim_start_matches("http://")), "the first one's address: {stderr}");
+    drop(first);
+    let again = Server::start(&args[..4], &[]);
+    assert_eq!(get(&again.url("/healthz"), None).await.0, 200);
+}
+
 #[test]
 fn serve_refuses_to_listen_beyond_loopback_without_tokens() {
     let dir = tempfile::tempdir().unwrap();

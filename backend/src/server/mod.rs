@@ -320,12 +320,19 @@ pub fn serve(options: ServeOptions) -> Result<()> {
     let runtime =
         tokio::runtime::Builder::new_multi_thread().enable_all().build().context("cannot start the runtime")?;
     runtime.block_on(async {
+        // One server per database: held until the process ends (the system lets go of it even
+        // when the process is killed).
+        let mut lock = lock_database(&options.db)?;
         let state = prepare(&options)?;
         let version = state.live.snapshot().version;
         let listener = tokio::net::TcpListener::bind(addrs.as_slice())
             .await
             .with_context(|| format!("cannot listen on `{}`", options.addr))?;
         let local = listener.local_addr()?;
+        {
+            use std::io::Write;
+            let _ = lock.set_len(0).and_then(|()| write!(lock, "http://{local}"));
+        }
         eprintln!(
             "reconcile: serving `{}` on http://{local} (model version {version}, database `{}`, robot link: {})",
             options.scene.display(),
@@ -358,6 +365,38 @@ pub fn serve(options: ServeOptions) -> Result<()> {
         }
         served
     })
+}
+
+/// Takes the database's lock file (`<db>.lock`, beside it) for this process, or says which
+/// server holds it: two servers on one database would both accept changes and leave a history
+/// that can never be loaded again.
+fn lock_database(db: &Path) -> Result<std::fs::File> {
+    use std::io::Read;
+    let mut name = db.as_os_str().to_owned();
+    name.push(".lock");
+    let path = PathBuf::from(name);
+    let mut file = std::fs::OpenOptions::new()
+        .read(true)
+        .write(true)
+        .create(true)
+        .truncate(false)
+        .open(&path)
+        .with_context(|| format!("cannot open the database's lock file `{}`", path.display()))?;
+    match file.try_lock() {
+        Ok(()) => Ok(file),
+        Err(std::fs::TryLockError::WouldBlock) => {
+            let mut holder = String::new();
+            let _ = file.read_to_string(&mut holder);
+            let at = if holder.trim().is_empty() { String::new() } else { format!(" on {}", holder.trim()) };
+            bail!(
+                "the database `{}` is in use by another `reconcile serve`{at}; stop that one first, or give another --db",
+                db.display()
+            )
+        }
+        Err(std::fs::TryLockError::Error(e)) => {
+            Err(e).with_context(|| format!("cannot lock the database's lock file `{}`", path.display()))
+        }
+    }
 }
 
 /// How long a stopping server waits for requests under way before it closes what is still open.
