@@ -287,21 +287,32 @@ fn read_turns(connection: &Connection, limit: usize) -> Result<Vec<ConversationT
             row.get::<_, Option<String>>(9)?,
         ))
     })?;
+    // The conversation log is a record, not the model: a row that does not read back (a disk
+    // fault, a hand edit) is left out with a warning instead of failing every history request.
     let mut turns = Vec::new();
-    for row in rows {
-        let (id, kind, who, at, query, rebuttal, explanation, recovery, change_id, answers) = row?;
-        turns.push(ConversationTurn {
-            id,
-            kind: json(&format!("\"{kind}\""))?,
-            who,
-            at,
-            query,
-            answers: answers.map(|a| json(&a)).transpose()?.unwrap_or_default(),
-            rebuttal,
-            explanation: json(&explanation)?,
-            recovery: recovery.map(|r| json(&r)).transpose()?,
-            change_id,
-        });
+    for (n, row) in rows.enumerate() {
+        let turn = row.map_err(StoreError::from).and_then(
+            |(id, kind, who, at, query, rebuttal, explanation, recovery, change_id, answers)| {
+                Ok(ConversationTurn {
+                    id,
+                    kind: json(&format!("\"{kind}\""))?,
+                    who,
+                    at,
+                    query,
+                    answers: answers.map(|a| json(&a)).transpose()?.unwrap_or_default(),
+                    rebuttal,
+                    explanation: json(&explanation)?,
+                    recovery: recovery.map(|r| json(&r)).transpose()?,
+                    change_id,
+                })
+            },
+        );
+        match turn {
+            Ok(turn) => turns.push(turn),
+            Err(error) => {
+                tracing::warn!(row = n, %error, "a conversation turn in the database does not read back; left out")
+            }
+        }
     }
     Ok(turns)
 }

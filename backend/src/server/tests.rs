@@ -798,3 +798,28 @@ async fn without_tokens_a_foreign_host_or_origin_is_refused() {
     remote.headers_mut().insert(header::AUTHORIZATION, format!("Bearer {OPERATOR}").parse().unwrap());
     assert_eq!(app(state).oneshot(remote).await.unwrap().status(), StatusCode::OK);
 }
+
+/// A conversation row that no longer reads back (a disk fault, a hand edit) is left out of the
+/// history instead of making every `/api/history` answer 500; the model is untouched.
+#[tokio::test]
+async fn a_corrupted_conversation_row_is_left_out_of_the_history() {
+    let (state, dir) = kitchen(Tokens::default());
+    let router = app(state);
+    for query in [MICROWAVE_QUERY, "Why can't you grasp the pineapple?"] {
+        assert_eq!(
+            call(&router, "POST", "/api/explain", None, Some(json!({ "query": query }))).await.0,
+            StatusCode::OK
+        );
+    }
+    let (_, history) = call(&router, "GET", "/api/history", None, None).await;
+    assert_eq!(history["turns"].as_array().unwrap().len(), 2, "{history}");
+    let connection = rusqlite::Connection::open(dir.path().join("reconcile.db")).unwrap();
+    connection.busy_timeout(std::time::Duration::from_secs(5)).unwrap();
+    let corrupted = connection.execute("UPDATE turns SET explanation = '{not json' WHERE id = 1", []).unwrap();
+    assert_eq!(corrupted, 1);
+    let (status, history) = call(&router, "GET", "/api/history", None, None).await;
+    assert_eq!(status, StatusCode::OK, "{history}");
+    let turns = history["turns"].as_array().unwrap();
+    assert_eq!(turns.len(), 1, "{history}");
+    assert_eq!(turns[0]["query"], "Why can't you grasp the pineapple?");
+}
