@@ -10,6 +10,7 @@ mod server_support;
 
 use serde_json::json;
 use server_support::{Events, Server, get, post, refused_start, scene};
+use std::path::Path;
 
 const QUERY: &str = "Why won't you put the green mug in the microwave?";
 const REBUTTAL: &str = "But the microwave is open!";
@@ -133,6 +134,40 @@ async fn one_database_is_served_by_one_server_at_a_time() {
     drop(first);
     let again = Server::start(&args[..4], &[]);
     assert_eq!(get(&again.url("/healthz"), None).await.0, 200);
+}
+
+/// A --db file that exists but is empty, or is not a reconcile database, is refused (exit 2)
+/// rather than silently starting a new history at version 0; --start-over begins one.
+#[tokio::test]
+async fn an_empty_or_foreign_database_file_is_refused_unless_starting_over() {
+    let dir = tempfile::tempdir().unwrap();
+    let scene = scene("kitchen.json");
+    let serve =
+        |db: &Path| ["--scene".to_owned(), scene.display().to_string(), "--db".into(), db.display().to_string()];
+    let empty = dir.path().join("empty.db");
+    std::fs::write(&empty, "").unwrap();
+    let text = dir.path().join("notes.db");
+    std::fs::write(&text, "not a database at all, but long enough to be read as one").unwrap();
+    let foreign = dir.path().join("foreign.db");
+    rusqlite::Connection::open(&foreign).unwrap().execute_batch("CREATE TABLE photos (id INTEGER);").unwrap();
+    for (db, reason) in [
+        (&empty, "exists but is empty (0 bytes)"),
+        (&text, "is not an SQLite database"),
+        (&foreign, "is an SQLite database of something else"),
+    ] {
+        let args = serve(db);
+        let args: Vec<&str> = args.iter().map(String::as_str).collect();
+        let (code, stderr) = refused_start(&args);
+        assert_eq!(code, Some(2), "{stderr}");
+        assert!(stderr.contains(reason), "{db:?}: {stderr}");
+    }
+    assert!(std::fs::metadata(&foreign).unwrap().len() > 0, "the other database is left as it was");
+    let args = serve(&empty);
+    let mut args: Vec<&str> = args.iter().map(String::as_str).collect();
+    args.push("--start-over");
+    let server = Server::start(&args, &[]);
+    let (_, health) = get(&server.url("/healthz"), None).await;
+    assert_eq!(health["model_version"], 0);
 }
 
 #[test]

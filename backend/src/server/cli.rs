@@ -28,6 +28,11 @@ pub struct ServeArgs {
     /// The SQLite file of the model's changes and the conversation log.
     #[arg(long, default_value = "reconcile.db")]
     db: PathBuf,
+    /// Begin a new history in a --db file that exists but is empty (0 bytes), which is
+    /// otherwise refused: an empty file where a database was expected is more often a mistake
+    /// (a failed copy, a truncated disk) than a new start.
+    #[arg(long)]
+    start_over: bool,
     /// The token that may change the model (recover, undo, move).
     #[arg(long, env = "RECONCILE_OPERATOR_TOKEN", hide_env_values = true)]
     operator_token: Option<String>,
@@ -91,6 +96,7 @@ pub fn run(args: ServeArgs) -> Result<()> {
         scene: args.scene,
         addr: args.addr,
         db: args.db,
+        start_over: args.start_over,
         tokens: Tokens { operator: non_empty(args.operator_token), viewer: non_empty(args.viewer_token) },
         web_dir: args.web_dir,
         viewer_sees_truth: args.viewer_sees_truth,

@@ -62,6 +62,8 @@ pub struct ServeOptions {
     pub scene: PathBuf,
     pub addr: String,
     pub db: PathBuf,
+    /// Begin a new history in an existing but empty `db` file (refused otherwise).
+    pub start_over: bool,
     pub tokens: Tokens,
     /// The built web app; `None`: look for it (see [`find_web_dir`]).
     pub web_dir: Option<PathBuf>,
@@ -240,8 +242,8 @@ pub fn load_live_scene(path: &Path) -> Result<Scene> {
 /// Needs a tokio runtime (the robot link runs on it).
 pub fn prepare(options: &ServeOptions) -> Result<AppState> {
     let scene = load_live_scene(&options.scene)?;
-    let (store, changes) =
-        store::open(&options.db).with_context(|| format!("cannot open the database `{}`", options.db.display()))?;
+    let (store, changes) = store::open(&options.db, options.start_over)
+        .with_context(|| format!("cannot open the database `{}`", options.db.display()))?;
     let replayed = changes.len();
     let live = LiveModel::replay(scene, changes, store).map_err(|e| anyhow!("`{}`: {e}", options.db.display()))?;
     let live = Arc::new(live);

@@ -139,9 +139,35 @@ impl std::fmt::Debug for Job {
     }
 }
 
-/// Opens (creating if needed) the database and reads every stored change, in order.
-pub fn open(path: &Path) -> Result<(Store, Vec<StoredChange>), StoreError> {
+/// Opens (creating if needed) the database and reads every stored change, in order. A file that
+/// exists but is empty is refused unless `start_over` (it is more often a failed copy than a new
+/// start), and so is an SQLite database of something else.
+pub fn open(path: &Path, start_over: bool) -> Result<(Store, Vec<StoredChange>), StoreError> {
+    let existed = match std::fs::metadata(path) {
+        Ok(metadata) if metadata.len() == 0 && !start_over => {
+            return Err(StoreError::Schema(format!(
+                "`{}` exists but is empty (0 bytes), so it holds no history: if that is right, give --start-over \
+                 to begin a new one there; otherwise restore the database, or give another --db",
+                path.display()
+            )));
+        }
+        Ok(metadata) => metadata.len() > 0,
+        Err(_) => false,
+    };
     let mut connection = Connection::open(path)?;
+    if existed {
+        let ours: bool = connection
+            .query_row("SELECT COUNT(*) > 0 FROM sqlite_master WHERE type = 'table' AND name = 'meta'", [], |row| {
+                row.get(0)
+            })
+            .map_err(|_| StoreError::Schema(format!("`{}` is not an SQLite database", path.display())))?;
+        if !ours {
+            return Err(StoreError::Schema(format!(
+                "`{}` is an SQLite database of something else (it has no reconcile tables); give another --db",
+                path.display()
+            )));
+        }
+    }
     connection.busy_timeout(std::time::Duration::from_secs(5))?;
     // WAL with FULL synchronisation: every commit is on disk before it returns.
     connection.pragma_update(None, "journal_mode", "WAL")?;

@@ -31,6 +31,7 @@ fn options(db: &Path, scene: &str, tokens: Tokens) -> ServeOptions {
         scene: scene_path(scene),
         addr: "127.0.0.1:0".into(),
         db: db.to_path_buf(),
+        start_over: false,
         tokens,
         web_dir: Some(db.with_file_name("no-web-app")),
         viewer_sees_truth: false,
