@@ -170,6 +170,47 @@ async fn an_empty_or_foreign_database_file_is_refused_unless_starting_over() {
     assert_eq!(health["model_version"], 0);
 }
 
+/// Sockets opened and left silent are closed after the first-request timeout, and while they
+/// last they hold at most `--max-connections` places: the server keeps answering.
+#[tokio::test]
+async fn idle_sockets_are_closed_and_cannot_crowd_out_requests() {
+    use tokio::io::AsyncReadExt;
+    let dir = tempfile::tempdir().unwrap();
+    let db = dir.path().join("r.db");
+    let scene = scene("kitchen.json");
+    let server = Server::start(
+        &[
+            "--scene",
+            scene.to_str().unwrap(),
+            "--db",
+            db.to_str().unwrap(),
+            "--max-connections",
+            "4",
+            "--first-request-timeout-s",
+            "0.5",
+        ],
+        &[],
+    );
+    let address = server.base.trim_start_matches("http://").to_owned();
+    let mut idle = Vec::new();
+    for _ in 0..40 {
+        idle.push(tokio::net::TcpStream::connect(&address).await.unwrap());
+    }
+    // Every place is taken by a silent socket; each is closed within the timeout, and the
+    // request gets its turn.
+    let (status, health) = get(&server.url("/healthz"), None).await;
+    assert_eq!((status, health["status"].as_str()), (200, Some("ok")));
+    let mut first = idle.remove(0);
+    let mut byte = [0_u8; 1];
+    let read = tokio::time::timeout(std::time::Duration::from_secs(10), first.read(&mut byte)).await;
+    assert!(matches!(read, Ok(Ok(0)) | Ok(Err(_))), "a silent socket is closed: {read:?}");
+    // A request that comes in time is served, and its connection kept for the next one.
+    let client = reqwest::Client::new();
+    for _ in 0..3 {
+        assert_eq!(client.get(server.url("/healthz")).send().await.unwrap().status(), 200);
+    }
+}
+
 #[test]
 fn serve_refuses_to_listen_beyond_loopback_without_tokens() {
     let dir = tempfile::tempdir().unwrap();

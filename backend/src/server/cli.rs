@@ -73,6 +73,12 @@ pub struct ServeArgs {
     /// Pipeline threads, each with its own long-lived oracle (default: 2 per core, at least 4).
     #[arg(long)]
     workers: Option<usize>,
+    /// The most connections served at a time; more wait until one ends.
+    #[arg(long, default_value_t = 512)]
+    max_connections: usize,
+    /// A connection that sends no request within this many seconds is closed.
+    #[arg(long, default_value_t = 10.0)]
+    first_request_timeout_s: f64,
 }
 
 /// Runs `reconcile serve`.
@@ -104,5 +110,12 @@ pub fn run(args: ServeArgs) -> Result<()> {
         oracle: args.oracle,
         strategy: args.strategy,
         workers: args.workers.unwrap_or((2 * cores).max(4)),
+        limits: super::listen::Limits {
+            max_connections: args.max_connections.max(1),
+            first_request: Duration::try_from_secs_f64(args.first_request_timeout_s)
+                .ok()
+                .filter(|d| !d.is_zero())
+                .ok_or_else(|| anyhow::anyhow!("--first-request-timeout-s must be a number of seconds above 0"))?,
+        },
     })
 }

@@ -11,6 +11,7 @@
 pub mod auth;
 pub mod cli;
 pub mod error;
+pub mod listen;
 pub mod live;
 pub mod robot;
 pub mod routes;
@@ -74,6 +75,8 @@ pub struct ServeOptions {
     pub strategy: StrategyKind,
     /// Pipeline threads (each with its own oracle).
     pub workers: usize,
+    /// How many connections at a time, and how long a new one may stay silent.
+    pub limits: listen::Limits,
 }
 
 /// The server's fixed settings.
@@ -330,7 +333,8 @@ pub fn serve(options: ServeOptions) -> Result<()> {
         let listener = tokio::net::TcpListener::bind(addrs.as_slice())
             .await
             .with_context(|| format!("cannot listen on `{}`", options.addr))?;
-        let local = listener.local_addr()?;
+        let listener = listen::GuardedListener::new(listener, options.limits);
+        let local = axum::serve::Listener::local_addr(&listener)?;
         {
             use std::io::Write;
             let _ = lock.set_len(0).and_then(|()| write!(lock, "http://{local}"));

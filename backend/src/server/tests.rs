@@ -39,6 +39,7 @@ fn options(db: &Path, scene: &str, tokens: Tokens) -> ServeOptions {
         oracle: Some(reconcile_backend::oracles::OracleKind::Lexical),
         strategy: reconcile_backend::oracles::StrategyKind::Fused,
         workers: 2,
+        limits: crate::server::listen::Limits::default(),
     }
 }
 
