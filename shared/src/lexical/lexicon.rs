@@ -68,6 +68,24 @@ pub(crate) enum WordClass {
     Position,
     Generic,
     Conj,
+    /// Light verbs whose object names the action: "*give* the table a wipe".
+    Light,
+    /// Nouns of amount that say how much: "turn it down a *bit*".
+    Degree,
+    /// Nouns of quantity before "of": "a *pair* of scissors".
+    Partitive,
+    /// Number words: "for *seven*".
+    Number,
+    /// Prepositions that only say where a thing is: "the cup *behind* the kettle".
+    Locative,
+    /// Parts a person names for the whole: "the *lid* is open".
+    Part,
+    /// Parts whose removal opens the whole: "take the *cap* off the bottle".
+    Cover,
+    /// Conjunctions of a clause about the circumstances: "... *when* I ask".
+    Subordinate,
+    /// Verbs of perceiving: "I can *see* it is on".
+    Perceive,
 }
 
 /// The embedded lexicon (from `assets/lexicon/`).
@@ -84,6 +102,12 @@ pub struct Lexicon {
     colour_dimension: Option<u16>,
     /// Lemmas with noun or verb senses, by length, for typo correction.
     by_length: Vec<Vec<String>>,
+    /// The frame words, sorted.
+    frame_words: Vec<String>,
+    /// Verb synsets of the members of action concepts.
+    concept_synsets: HashSet<u32>,
+    /// Dimensions whose two values deny each other: (dimension, positive value, negative value).
+    contraries: Vec<(u16, u16, u16)>,
 }
 
 fn ids(field: Option<&str>) -> Vec<u32> {
@@ -162,6 +186,16 @@ impl Lexicon {
             l.sort();
         }
         lex.by_length = by_length;
+        let mut frame: Vec<String> =
+            lex.classes.iter().filter(|(_, c)| c.contains(&WordClass::Frame)).map(|(w, _)| w.clone()).collect();
+        frame.sort();
+        lex.frame_words = frame;
+        lex.concept_synsets = lex
+            .entries
+            .values()
+            .filter(|e| e.concepts.iter().any(|c| c.1 >= 1.0))
+            .flat_map(|e| e.verbs.iter().map(|v| v.0))
+            .collect();
         lex
     }
 
@@ -200,6 +234,12 @@ impl Lexicon {
                     }
                 }
                 "isa" if f.len() >= 3 => isa.push((f[1].to_string(), f[2].to_string())),
+                "contrary" if f.len() >= 4 => {
+                    let dim = intern(&mut self.dimensions, f[1]);
+                    let positive = intern(&mut self.values, f[2]);
+                    let negative = intern(&mut self.values, f[3]);
+                    self.contraries.push((dim, positive, negative));
+                }
                 kind => {
                     let class = match kind {
                         "frame" => WordClass::Frame,
@@ -212,6 +252,15 @@ impl Lexicon {
                         "position" => WordClass::Position,
                         "generic" => WordClass::Generic,
                         "conj" => WordClass::Conj,
+                        "light" => WordClass::Light,
+                        "degree" => WordClass::Degree,
+                        "partitive" => WordClass::Partitive,
+                        "number" => WordClass::Number,
+                        "locative" => WordClass::Locative,
+                        "part" => WordClass::Part,
+                        "cover" => WordClass::Cover,
+                        "subordinate" => WordClass::Subordinate,
+                        "perceive" => WordClass::Perceive,
                         _ => continue,
                     };
                     for w in &f[1..] {
@@ -378,6 +427,11 @@ impl Lexicon {
         self.classes.get(word).is_some_and(|c| c.contains(&class))
     }
 
+    /// The words of the query frame ("why", "could", "you"), for reading their typos.
+    pub(crate) fn frame_words(&self) -> impl Iterator<Item = &str> {
+        self.frame_words.iter().map(String::as_str)
+    }
+
     pub(crate) fn is_colour_dimension(&self, dim: u16) -> bool {
         self.colour_dimension == Some(dim)
     }
@@ -512,6 +566,20 @@ impl Lexicon {
             || self.base_form(&w, Pos::Adjective).is_some_and(|b| self.modifier(&b).is_some())
     }
 
+    /// For a value of a dimension whose two values deny each other (on and off): the positive
+    /// value's word, and whether `m` is the negative one.
+    pub(crate) fn contrary(&self, m: Modifier) -> Option<(&str, bool)> {
+        let (_, positive, negative) = self.contraries.iter().find(|(d, _, _)| *d == m.dimension)?;
+        let word = self.values.get(*positive as usize)?.as_str();
+        if m.value == *positive {
+            Some((word, false))
+        } else if m.value == *negative {
+            Some((word, true))
+        } else {
+            None
+        }
+    }
+
     /// The name of a modifier's dimension and value: `("colour", "green")`.
     pub fn modifier_name(&self, m: Modifier) -> (&str, &str) {
         (
@@ -546,6 +614,17 @@ impl Lexicon {
     /// Whether `lemma` is listed in an action concept of `household.tsv` (not only joined).
     pub fn is_action_word(&self, lemma: &str) -> bool {
         self.entries.get(lemma).is_some_and(|e| e.concepts.iter().any(|c| c.1 >= 1.0))
+    }
+
+    /// Whether `lemma` is a verb of manner of an action concept: one of its senses is at most two
+    /// hops below a sense of a concept's member ("pop" and "stick" are kinds of putting).
+    pub fn is_manner_of_action(&self, lemma: &str) -> bool {
+        let Some(e) = self.entries.get(lemma) else { return false };
+        e.verbs.iter().any(|(s, _)| {
+            self.synsets.get(*s as usize).is_some_and(|syn| {
+                syn.ancestors.iter().any(|(a, h)| (1..=2).contains(h) && self.concept_synsets.contains(a))
+            })
+        })
     }
 
     /// A known noun or verb lemma within the typo distance of an unknown `word`, if exactly one

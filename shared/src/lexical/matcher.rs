@@ -16,6 +16,12 @@ pub(crate) const ACTION_THRESHOLD: f32 = 0.8;
 pub(crate) const EPSILON: f32 = 0.03;
 /// Weights of a candidate's descriptions, most specific first.
 const DESCRIPTION_WEIGHTS: [f32; 3] = [1.0, 0.95, 0.85];
+/// Weight of what a description says a thing holds or has ("can *of WD-40*", "unit *with
+/// drawers*"): enough to name it when nothing names it better.
+const CONTENT_WEIGHT: f32 = 0.65;
+/// A phrase word that is one part of a candidate's compound name ("mobile" for "mobile phone")
+/// names it this surely, when the word is no household noun of its own.
+const PART_OF_NAME: f32 = 0.8;
 /// At most this many words of a phrase or description are looked at.
 const MAX_PHRASE_WORDS: usize = 16;
 
@@ -55,6 +61,14 @@ struct Term {
     weight: f32,
     /// From the symbol or the first description: the candidate's own kind.
     primary: bool,
+    /// From what a description says the thing holds or has ("can *of WD-40*").
+    content: bool,
+    /// The only noun of its name, or a compound the lexicon knows: a kind the lexicon can
+    /// compare ("thermos", not the "driver" of "impact driver").
+    lone: bool,
+    /// A noun before the head of its name ("fabric" of "fabric softener"): it names the thing
+    /// only by itself, not by what is a kind of it (a towel is a fabric, not a softener).
+    before_head: bool,
 }
 
 /// What a candidate offers to match against.
@@ -68,6 +82,14 @@ struct View {
     /// Action candidates: prepositions and nouns beside the verb (`in` of `place_in`).
     preps: Vec<String>,
     nouns: Vec<String>,
+    /// Action candidates: the particles of the symbol's own words (`on` of `turn_on`, `up` of
+    /// `hang_up`), and whether the symbol is only a verb with particles.
+    particles: Vec<String>,
+    only_particles: bool,
+    /// Phrasal skills: the verb without its particles (`hang` of `hang_up`).
+    base_verb: Option<String>,
+    /// Objects: nouns that make the candidate's own name a subkind (`hair` of "hair brush").
+    noun_modifiers: Vec<String>,
 }
 
 /// Splits a run-together token into lexicon words (`pickupobject` -> pick up object).
@@ -124,7 +146,7 @@ fn verb_of(lex: &Lexicon, token: &str) -> Option<String> {
 fn term(lex: &Lexicon, w: &str, pos: Pos, weight: f32) -> Term {
     let lemma = lex.base_form(w, pos).unwrap_or_else(|| lex.lemma(w));
     let known = lex.is_known_word(w);
-    Term { lemma, raw: w.to_string(), known, weight, primary: false }
+    Term { lemma, raw: w.to_string(), known, weight, primary: false, content: false, lone: false, before_head: false }
 }
 
 /// Joins adjacent words that form a known compound (`coffee mug` -> `coffee_mug`,
@@ -151,10 +173,14 @@ fn compounds(lex: &Lexicon, ws: Vec<String>, pos: Pos) -> Vec<String> {
                     Pos::Verb => lex.is_verb(c),
                     _ => lex.is_noun(c),
                 };
+                // "tool box" is a toolbox, "tooth brush" a toothbrush.
+                let closed = c.replace('_', "");
                 if ok(&c) {
                     joined = Some((c, n));
                 } else if ok(&c2) {
                     joined = Some((c2, n));
+                } else if pos == Pos::Noun && n == 2 && ok(&closed) && closed_compound(lex, &closed, &ws[i + 1]) {
+                    joined = Some((closed, n));
                 }
                 if joined.is_some() {
                     break;
@@ -173,6 +199,12 @@ fn compounds(lex: &Lexicon, ws: Vec<String>, pos: Pos) -> Vec<String> {
         }
     }
     out
+}
+
+/// Whether `closed` ("toolbox") is a kind of its last part (`box`): then "tool box" is one.
+fn closed_compound(lex: &Lexicon, closed: &str, last: &str) -> bool {
+    let last = lex.base_form(last, Pos::Noun).unwrap_or_else(|| last.to_string());
+    last.len() >= 3 && closed.ends_with(&last) && lex.noun_relation(&lex.ancestor_map(&last, Pos::Noun), closed) >= 0.8
 }
 
 /// Content words of a text in chunks split at prepositions and breaks; articles and frame words
@@ -223,8 +255,36 @@ fn view(lex: &Lexicon, kind: MatchKind, c: &Candidate) -> View {
         sym.extend(segment(lex, &t));
     }
     if kind == MatchKind::Action {
+        let is_particle = |w: &String| lex.has_class(w, WordClass::Particle) || lex.has_class(w, WordClass::Prep);
+        v.particles = sym.iter().skip(1).filter(|w| is_particle(w)).cloned().collect();
+        v.only_particles = sym.len() > 1 && sym.iter().skip(1).all(is_particle);
+        let raw = sym.clone();
         let sym = compounds(lex, sym, Pos::Verb);
         read_action_words(lex, &mut v, &sym, 1.0);
+        // A phrasal skill (`hang_up`) is also named by its verb alone: "hang the towel back on
+        // the rail".
+        if v.only_particles && sym.len() < raw.len() {
+            v.base_verb = raw.first().and_then(|w| lex.base_form(w, Pos::Verb));
+        }
+        // A skill named by a manner and a result (`pull_shut`, `wipe_dry`) is also named by the
+        // result: "close the curtains" is `pull_shut`.
+        if let Some(result) = raw.iter().skip(1).find(|w| !is_particle(w) && result_verb(lex, w).is_some())
+            && raw.len() == 2
+            && let Some(verb) = result_verb(lex, result)
+        {
+            v.heads.push(Term {
+                lemma: verb,
+                raw: result.clone(),
+                known: true,
+                weight: 1.0,
+                primary: false,
+                content: false,
+                lone: false,
+                before_head: false,
+            });
+            let result_lemma = lex.lemma(result);
+            v.nouns.retain(|n| *n != result_lemma);
+        }
         for (i, d) in c.descriptions.iter().enumerate().take(8) {
             let w = DESCRIPTION_WEIGHTS.get(i).copied().unwrap_or(0.8) * 0.95;
             let ws: Vec<String> = chunks(lex, d).into_iter().flatten().collect();
@@ -245,19 +305,33 @@ fn view(lex: &Lexicon, kind: MatchKind, c: &Candidate) -> View {
     for t in &mut v.heads {
         t.primary = true;
     }
+    v.noun_modifiers = noun_modifiers(lex, &sym);
     for (i, d) in c.descriptions.iter().enumerate().take(8) {
         let w = DESCRIPTION_WEIGHTS.get(i).copied().unwrap_or(0.8);
         let cs = chunks(lex, d);
+        // "pair of glasses": the first chunk names only an amount, the thing is after "of".
+        let partitive = cs.first().is_some_and(|c| {
+            c.iter().all(|x| lex.has_class(x, WordClass::Partitive)) && cs.get(1).is_some_and(|n| n[0] == "@of")
+        });
         for (k, chunk) in cs.into_iter().enumerate() {
+            let introduced = chunk.first().and_then(|x| x.strip_prefix('@')).map(str::to_string);
             let chunk: Vec<String> = chunk.into_iter().filter(|x| !x.starts_with('@')).collect();
             let chunk = compounds(lex, chunk, Pos::Noun);
-            if k == 0 {
+            if k == 0 || (partitive && k == 1) {
                 let from = v.heads.len();
                 read_object_words(lex, &mut v, &chunk, w, 0.6 * w);
                 if i == 0 {
                     for t in &mut v.heads[from..] {
                         t.primary = true;
                     }
+                    v.noun_modifiers.extend(noun_modifiers(lex, &chunk));
+                }
+            } else if matches!(introduced.as_deref(), Some("of" | "with")) {
+                // "can of WD-40", "unit with drawers": what it holds or has names it too, weakly.
+                let from = v.heads.len();
+                read_object_words(lex, &mut v, &chunk, CONTENT_WEIGHT * w, CONTENT_WEIGHT * w);
+                for t in &mut v.heads[from..] {
+                    t.content = true;
                 }
             } else {
                 for x in &chunk {
@@ -269,17 +343,29 @@ fn view(lex: &Lexicon, kind: MatchKind, c: &Candidate) -> View {
     v
 }
 
+/// The nouns before the head of a name ("hair" of "hair brush"), which make it a subkind.
+fn noun_modifiers(lex: &Lexicon, ws: &[String]) -> Vec<String> {
+    let nouns: Vec<&String> = ws
+        .iter()
+        .filter(|w| lex.modifier(w).is_none() && lex.is_noun(&lex.lemma(w)) && !lex.has_class(w, WordClass::Generic))
+        .collect();
+    nouns.iter().take(nouns.len().saturating_sub(1)).map(|w| lex.lemma(w)).collect()
+}
+
 fn read_object_words(lex: &Lexicon, v: &mut View, ws: &[String], head_w: f32, other_w: f32) {
     let nouns: Vec<&String> =
         ws.iter().filter(|w| !is_modifier_only(lex, w) && !lex.has_class(w, WordClass::Position)).collect();
     let non_mod: Vec<&String> = nouns.iter().copied().filter(|w| lex.modifier(w).is_none()).collect();
     let head = non_mod.last().copied().or(nouns.last().copied()).or(ws.last());
+    let lone = non_mod.len() <= 1;
     for w in ws {
         let is_head = Some(w) == head;
         if !is_head && let Some(m) = lex.modifier(w) {
             v.modifiers.push(m);
         }
-        let t = term(lex, w, Pos::Noun, if is_head { head_w } else { other_w });
+        let mut t = term(lex, w, Pos::Noun, if is_head { head_w } else { other_w });
+        t.lone = lone;
+        t.before_head = !is_head;
         if is_head || nouns.contains(&w) {
             v.heads.push(t.clone());
         }
@@ -292,7 +378,16 @@ fn read_action_words(lex: &Lexicon, v: &mut View, ws: &[String], weight: f32) {
     for w in ws {
         let w = w.trim_start_matches('@');
         if !verb_found && let Some(verb) = verb_of(lex, w) {
-            v.heads.push(Term { lemma: verb, raw: w.to_string(), known: true, weight, primary: false });
+            v.heads.push(Term {
+                lemma: verb,
+                raw: w.to_string(),
+                known: true,
+                weight,
+                primary: false,
+                content: false,
+                lone: false,
+                before_head: false,
+            });
             verb_found = true;
             continue;
         }
@@ -318,6 +413,16 @@ fn word_score(lex: &Lexicon, p: &Probe, t: &Term, pos: Pos) -> f32 {
         _ => lex.noun_relation(anc, &t.lemma),
     };
     let mut best = relation(&p.ancestors, &p.lemma);
+    // "the mobile" for a mobile phone, "the Billy" for a Billy bookcase: one part of a compound
+    // name, when that word names no household thing of its own.
+    if pos == Pos::Noun && t.lemma.contains('_') {
+        if t.lemma.rsplit('_').next() == Some(p.lemma.as_str()) {
+            // "the rail" for a towel rail: the compound's head, a kind of it.
+            best = best.max(0.9);
+        } else if !lex.is_noun(&p.lemma) && t.lemma.split('_').any(|x| x == p.lemma) {
+            best = best.max(PART_OF_NAME);
+        }
+    }
     // Typos: only when one side is not a known word, so known different lemmas never match.
     if !p.known || !t.known {
         let n = p.text.chars().count().min(t.raw.chars().count());
@@ -344,12 +449,16 @@ fn word_score(lex: &Lexicon, p: &Probe, t: &Term, pos: Pos) -> f32 {
 struct ObjectPhrase {
     head: Option<Probe>,
     modifiers: Vec<Probe>,
+    /// How many of the modifiers come before the head ("toilet" of "toilet brush"); the others
+    /// are from its prepositional phrases ("under the sink").
+    before_head: usize,
 }
 
 fn object_phrase(lex: &Lexicon, phrase: &str, cache: &mut HashMap<String, Option<String>>) -> ObjectPhrase {
     let cs = chunks(lex, phrase);
     let mut head = None;
     let mut modifiers = Vec::new();
+    let mut before_head = 0;
     for (k, chunk) in cs.into_iter().enumerate() {
         let chunk: Vec<String> = chunk.into_iter().filter(|x| !x.starts_with('@')).collect();
         let chunk = compounds(lex, chunk, Pos::Noun);
@@ -360,7 +469,12 @@ fn object_phrase(lex: &Lexicon, phrase: &str, cache: &mut HashMap<String, Option
         {
             let generic = lex.has_class(last, WordClass::Generic);
             let position = lex.has_class(last, WordClass::Position);
-            if generic || position || is_modifier_only(lex, last) {
+            let number = last.chars().all(|c| c.is_ascii_digit()) || lex.has_class(last, WordClass::Number);
+            if number && let Some(at) = ws.iter().rposition(|x| !x.chars().all(|c| c.is_ascii_digit())) {
+                // "WD 40": the name is before the number.
+                head = Some(probe(lex, ws[at], Pos::Noun, cache));
+                ws.remove(at);
+            } else if generic || position || is_modifier_only(lex, last) {
                 if generic {
                     ws.pop();
                 }
@@ -374,11 +488,17 @@ fn object_phrase(lex: &Lexicon, phrase: &str, cache: &mut HashMap<String, Option
                 modifiers.push(probe(lex, w, Pos::Adjective, cache));
             }
         }
+        if k == 0 {
+            before_head = modifiers.len();
+        }
     }
-    ObjectPhrase { head, modifiers }
+    ObjectPhrase { head, modifiers, before_head }
 }
 
 fn score_object(lex: &Lexicon, p: &ObjectPhrase, v: &View) -> f32 {
+    // How well the head names the candidate's own kind: 0.95 and more for the kind itself, less
+    // for a subkind of what was said.
+    let mut head_exact = 0.0f32;
     let mut score = match &p.head {
         Some(h) => {
             // A candidate whose own kind is a known, different noun (a thermos, for "mug") is
@@ -386,15 +506,26 @@ fn score_object(lex: &Lexicon, p: &ObjectPhrase, v: &View) -> f32 {
             let mut own_known = false;
             let mut own_best = 0.0f32;
             let mut best = 0.0f32;
+            let mut best_content = 0.0f32;
             for t in &v.heads {
                 let s = word_score(lex, h, t, Pos::Noun);
+                let s = if t.before_head && s < 0.85 { 0.0 } else { s };
                 if t.primary {
-                    own_known |= lex.is_noun(&t.lemma);
+                    own_known |= t.lone && lex.is_noun(&t.lemma);
                     own_best = own_best.max(s);
                 }
-                best = best.max(s * t.weight);
+                if t.content {
+                    best_content = best_content.max(s * t.weight);
+                } else {
+                    best = best.max(s * t.weight);
+                }
+                if t.primary && s * t.weight > head_exact {
+                    head_exact = s * t.weight;
+                }
             }
-            if own_known && own_best < THRESHOLD { 0.0 } else { best }
+            // What the thing holds or has ("drawers") is specific: no general type rescued it.
+            let named = if own_known && own_best < THRESHOLD { 0.0 } else { best };
+            named.max(best_content)
         }
         None => 0.6,
     };
@@ -404,7 +535,7 @@ fn score_object(lex: &Lexicon, p: &ObjectPhrase, v: &View) -> f32 {
     // Without a head noun ("the green one") only agreeing modifiers can make a match; a phrase
     // none of whose words fits the candidate must not match every candidate alike.
     let mut agreed = p.head.is_some();
-    for m in &p.modifiers {
+    for (i, m) in p.modifiers.iter().enumerate() {
         if let Some(pm) = m.modifier {
             let same_dim: Vec<&Modifier> = v.modifiers.iter().filter(|cm| cm.dimension == pm.dimension).collect();
             if same_dim.is_empty() {
@@ -422,6 +553,16 @@ fn score_object(lex: &Lexicon, p: &ObjectPhrase, v: &View) -> f32 {
             }
         } else {
             let best = v.words.iter().map(|t| word_score(lex, m, t, Pos::Noun)).fold(0.0, f32::max);
+            // "the toilet brush" is not the hair brush nor the toothbrush: a noun that makes
+            // the phrase a subkind, when the candidate is another subkind of the same head.
+            let subkind = i < p.before_head
+                && p.head.is_some()
+                && best < 0.5
+                && lex.is_noun(&m.lemma)
+                && lex.modifier(&m.text).is_none();
+            if subkind && (head_exact < 0.95 || !v.noun_modifiers.is_empty()) {
+                return 0.0;
+            }
             agreed |= best >= 0.85;
             score += if best >= 0.85 { 0.1 } else { -0.04 };
         }
@@ -429,28 +570,153 @@ fn score_object(lex: &Lexicon, p: &ObjectPhrase, v: &View) -> f32 {
     if agreed { score } else { 0.0 }
 }
 
+/// The verb a result word names: `shut` -> shut, `open` -> open, `dry` -> dry; a state word
+/// must also be a verb of the lexicon.
+fn result_verb(lex: &Lexicon, w: &str) -> Option<String> {
+    (lex.is_modifier(w) || lex.is_verb(w)).then(|| lex.base_form(w, Pos::Verb)).flatten()
+}
+
+/// One reading of an action phrase: a verb (alone, with a particle it forms a phrasal verb with,
+/// or the verb's result), and the particles and nouns left beside it.
+#[derive(Debug)]
+struct ActionReading {
+    head: Probe,
+    weight: f32,
+    preps: Vec<String>,
+    nouns: Vec<String>,
+}
+
+/// The readings of an action phrase, and its particles: "hang back up" is `hang` with `back up`,
+/// `hang_up` with `back`, and `hang_back` with `up`; "prop open" is `prop`, or `open` (its result)
+/// a little less.
 fn action_phrase(
     lex: &Lexicon,
     phrase: &str,
     cache: &mut HashMap<String, Option<String>>,
-) -> (Option<Probe>, Vec<String>, Vec<String>) {
+) -> (Vec<ActionReading>, Vec<String>) {
     let ws: Vec<String> = chunks(lex, phrase).into_iter().flatten().collect();
     let ws: Vec<String> = ws.into_iter().map(|w| w.trim_start_matches('@').to_string()).collect();
-    let ws = compounds(lex, ws, Pos::Verb);
-    let mut head = None;
-    let mut preps = Vec::new();
-    let mut nouns = Vec::new();
-    for w in &ws {
-        let is_prep = lex.has_class(w, WordClass::Prep) || lex.has_class(w, WordClass::Particle);
-        if head.is_none() && !is_prep {
-            head = Some(probe(lex, w, Pos::Verb, cache));
-        } else if is_prep {
-            preps.push(w.clone());
-        } else {
-            nouns.push(lex.lemma(w));
+    let is_prep = |w: &str| lex.has_class(w, WordClass::Prep) || lex.has_class(w, WordClass::Particle);
+    let Some(at) = ws.iter().position(|w| !is_prep(w)) else {
+        return (Vec::new(), Vec::new());
+    };
+    let verb = &ws[at];
+    let rest: Vec<&String> = ws.iter().skip(at + 1).collect();
+    let preps: Vec<String> = rest.iter().filter(|w| is_prep(w)).map(|w| (*w).clone()).collect();
+    let nouns: Vec<String> = rest.iter().filter(|w| !is_prep(w)).map(|w| lex.lemma(w)).collect();
+    let mut readings = vec![ActionReading {
+        head: probe(lex, verb, Pos::Verb, cache),
+        weight: 1.0,
+        preps: preps.clone(),
+        nouns: nouns.clone(),
+    }];
+    let lemma = lex.base_form(verb, Pos::Verb).unwrap_or_else(|| verb.clone());
+    for p in &preps {
+        let compound = format!("{lemma}_{p}");
+        if lex.is_verb(&compound) {
+            let others: Vec<String> = preps.iter().filter(|x| *x != p).cloned().collect();
+            readings.push(ActionReading {
+                head: probe(lex, &compound, Pos::Verb, cache),
+                weight: 1.0,
+                preps: others,
+                nouns: nouns.clone(),
+            });
         }
     }
-    (head, preps, nouns)
+    for (i, n) in rest.iter().filter(|w| !is_prep(w)).enumerate() {
+        if let Some(result) = result_verb(lex, n) {
+            let others: Vec<String> =
+                nouns.iter().enumerate().filter(|(j, _)| *j != i).map(|(_, x)| x.clone()).collect();
+            readings.push(ActionReading {
+                head: probe(lex, &result, Pos::Verb, cache),
+                weight: RESULT_WEIGHT,
+                preps: preps.clone(),
+                nouns: others,
+            });
+        }
+    }
+    (readings, preps)
+}
+
+/// A skill's particle said in the phrase raises its score; another particle said instead lowers it.
+const PARTICLE_SAID: f32 = 0.03;
+const PARTICLE_MISSING: f32 = 0.05;
+/// The verb of a phrasal skill alone names the skill this surely.
+const BASE_VERB_WEIGHT: f32 = 0.88;
+/// A verb's result ("prop it *open*") names the action a little less surely than the verb.
+const RESULT_WEIGHT: f32 = 0.95;
+/// Skills within this of the best action are all offered: the pipeline keeps those that apply
+/// to the objects named ("open the curtains" may be `open` or `pull_open`).
+const ACTION_MARGIN: f32 = 0.09;
+/// Only skills named this surely are offered beside the best (a concept's member or better).
+const NEAR_FLOOR: f32 = 0.86;
+/// A preposition of the skill's name said in the phrase ("put it *in*" for `place_in`).
+const PREP_SAID: f32 = 0.1;
+
+/// The best score of a phrase's readings for a skill; when no reading names the skill, a verb
+/// of manner no action concept lists (a kind of putting or moving) with exactly the skill's
+/// particles ("pop the heater on" for `switch_on`) is as good as the threshold.
+fn score_readings(lex: &Lexicon, readings: &[ActionReading], particles: &[String], v: &View) -> ActionScore {
+    let best =
+        readings.iter().map(|r| r.weight * score_action(lex, &r.head, &r.preps, &r.nouns, v)).fold(0.0f32, f32::max);
+    // The particles of the skill's phrasal verb (those beside it are scored by `score_action`).
+    let mut mine: Vec<&str> =
+        v.particles.iter().filter(|p| !v.preps.contains(p)).map(|p| same_preposition(p)).collect();
+    let mut said: Vec<&str> = particles.iter().map(|p| same_preposition(p)).collect();
+    mine.sort_unstable();
+    said.sort_unstable();
+    said.dedup();
+    let agreement = match (mine.is_empty(), said.is_empty()) {
+        (false, false) => Some(mine.iter().all(|p| said.contains(p))),
+        _ => None,
+    };
+    let scored = |score: f32| ActionScore { score, agreement };
+    let mut phrasal = 0.0f32;
+    if let Some(base) = &v.base_verb {
+        // The verb of a phrasal skill with the skill's particles is the skill ("get it out of the
+        // box" is `take_out`); without them, less surely.
+        let all_said = mine.iter().all(|p| said.contains(p));
+        let weight = if all_said { 1.0 } else { BASE_VERB_WEIGHT };
+        for r in readings {
+            let s = if r.head.lemma == *base { 1.0 } else { lex.verb_similarity(&r.head.lemma, base) };
+            if s >= ACTION_THRESHOLD {
+                let said_bonus = if all_said { PARTICLE_SAID } else { 0.0 };
+                phrasal = phrasal.max(s * weight * r.weight + said_bonus);
+            }
+        }
+    }
+    if best >= ACTION_THRESHOLD {
+        // The skill's own particles said, or others said instead: "take it out" is `take_out`
+        // rather than `pick_up`.
+        let particles: f32 = mine
+            .iter()
+            .map(|p| {
+                if said.contains(p) {
+                    PARTICLE_SAID
+                } else if said.is_empty() {
+                    0.0
+                } else {
+                    -PARTICLE_MISSING
+                }
+            })
+            .sum();
+        return scored((best + particles).max(phrasal));
+    }
+    if phrasal >= ACTION_THRESHOLD {
+        return scored(phrasal);
+    }
+    let manner = readings
+        .first()
+        .is_some_and(|r| lex.concepts(&r.head.lemma).is_empty() && lex.is_manner_of_action(&r.head.lemma));
+    scored(if manner && v.only_particles && !mine.is_empty() && mine == said { ACTION_THRESHOLD } else { 0.0 })
+}
+
+/// A skill's score for a phrase, and whether the phrase said the particles of the skill's
+/// phrasal verb (`None` when one of the two has none).
+#[derive(Debug, Clone, Copy)]
+struct ActionScore {
+    score: f32,
+    agreement: Option<bool>,
 }
 
 fn score_action(lex: &Lexicon, head: &Probe, preps: &[String], nouns: &[String], v: &View) -> f32 {
@@ -462,7 +728,7 @@ fn score_action(lex: &Lexicon, head: &Probe, preps: &[String], nouns: &[String],
     let preps: Vec<&str> = preps.iter().map(|p| same(p)).collect();
     for p in &v.preps {
         if preps.contains(&same(p)) {
-            score += 0.05;
+            score += PREP_SAID;
         } else if !preps.is_empty() {
             score -= 0.1;
         }
@@ -522,13 +788,13 @@ pub(crate) fn choose(
 ) -> Choice {
     let mut scores: Vec<f32> = Vec::with_capacity(candidates.len());
     if kind == MatchKind::Action {
-        let (head, preps, nouns) = action_phrase(lex, phrase, cache);
-        let Some(head) = head else {
+        let (readings, particles) = action_phrase(lex, phrase, cache);
+        if readings.is_empty() {
             return Choice::NoMatch;
-        };
-        for c in candidates {
-            scores.push(score_action(lex, &head, &preps, &nouns, views.get(lex, kind, c)));
         }
+        let scored: Vec<ActionScore> =
+            candidates.iter().map(|c| score_readings(lex, &readings, &particles, views.get(lex, kind, c))).collect();
+        return decide_action(&scored);
     } else {
         let p = object_phrase(lex, phrase, cache);
         if p.head.is_none() && p.modifiers.is_empty() {
@@ -539,6 +805,30 @@ pub(crate) fn choose(
         }
     }
     decide(&scores)
+}
+
+/// The best skill, and every skill close to it; when the best one's particles were said
+/// ("take it *out*" for `take_out`), not those whose own particles were not (`pick_up`).
+fn decide_action(scored: &[ActionScore]) -> Choice {
+    let scores: Vec<f32> = scored.iter().map(|s| s.score).collect();
+    let best = scores.iter().copied().fold(f32::NEG_INFINITY, f32::max);
+    if best.is_nan() || best < ACTION_THRESHOLD {
+        return Choice::NoMatch;
+    }
+    let said = scored.iter().any(|s| s.score >= best - ACTION_MARGIN && s.agreement == Some(true));
+    let near: Vec<usize> = (0..scores.len())
+        .filter(|&i| scores[i] >= NEAR_FLOOR && scores[i] >= best - ACTION_MARGIN)
+        .filter(|&i| !(said && scored[i].agreement == Some(false)))
+        .collect();
+    match near.as_slice() {
+        [_, _, ..] => Choice::Several(near),
+        [one] if scores[*one] < best => {
+            let mut kept = vec![0.0; scores.len()];
+            kept[*one] = scores[*one];
+            decide(&kept)
+        }
+        _ => decide(&scores),
+    }
 }
 
 /// One clear best, a tie, or nothing above the threshold.

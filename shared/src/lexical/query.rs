@@ -1,8 +1,11 @@
 //! Reading a query: the action phrase after the query frame, and the object phrases with the
-//! prepositions that introduce them.
+//! prepositions that introduce them. The sentence that names the action is read: question frames
+//! ("what keeps you from ...-ing"), particles wherever they stand ("turn the radio down"), a
+//! verb's result ("prop it open"), light verbs ("give it a wipe"), and amounts, times and
+//! partitives that are no objects ("a bit", "for seven", "a pair of").
 
 use super::lexicon::{Lexicon, Pos, WordClass};
-use super::tokens::{Piece, words};
+use super::tokens::{Piece, edit_distance, words};
 use crate::oracle::{ObjectPhrase, QueryParts};
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -24,15 +27,27 @@ struct Tok {
     particle: bool,
 }
 
-fn classify(lex: &Lexicon, pieces: &[Piece]) -> Vec<Tok> {
-    let mut out = Vec::new();
+/// The query's words in sentences (split at `. ? !`), each word classified.
+fn classify(lex: &Lexicon, pieces: &[Piece]) -> Vec<Vec<Tok>> {
+    let mut sentences: Vec<Vec<Tok>> = vec![Vec::new()];
     let mut i = 0;
     while i < pieces.len() {
-        let Piece::Word(w) = &pieces[i] else {
-            out.push(Tok { text: String::new(), cls: Cls::Break, particle: false });
-            i += 1;
-            continue;
+        let w = match &pieces[i] {
+            Piece::Word(w) => w,
+            Piece::End => {
+                sentences.push(Vec::new());
+                i += 1;
+                continue;
+            }
+            Piece::Break => {
+                if let Some(s) = sentences.last_mut() {
+                    s.push(Tok { text: String::new(), cls: Cls::Break, particle: false });
+                }
+                i += 1;
+                continue;
+            }
         };
+        let Some(out) = sentences.last_mut() else { break };
         // Multiword prepositions: "out of", "on top of", "next to".
         let mut matched = false;
         for n in [3usize, 2] {
@@ -43,7 +58,7 @@ fn classify(lex: &Lexicon, pieces: &[Piece]) -> Vec<Tok> {
                 .iter()
                 .map(|p| match p {
                     Piece::Word(w) => Some(w.as_str()),
-                    Piece::Break => None,
+                    _ => None,
                 })
                 .collect();
             if let Some(parts) = parts
@@ -58,7 +73,8 @@ fn classify(lex: &Lexicon, pieces: &[Piece]) -> Vec<Tok> {
         if matched {
             continue;
         }
-        let has = |c| lex.has_class(w, c);
+        let w = frame_typo(lex, w, out.last().map(|t| t.cls)).unwrap_or_else(|| w.clone());
+        let has = |c| lex.has_class(&w, c);
         let particle = has(WordClass::Particle);
         let cls = if has(WordClass::Det) {
             Cls::Det
@@ -73,10 +89,24 @@ fn classify(lex: &Lexicon, pieces: &[Piece]) -> Vec<Tok> {
         } else {
             Cls::Content
         };
-        out.push(Tok { text: w.clone(), cls, particle });
+        out.push(Tok { text: w, cls, particle });
         i += 1;
     }
-    out
+    sentences.retain(|s| !s.is_empty());
+    sentences
+}
+
+/// A misspelt frame word ("wy", "yuo", "cna") at the start of a sentence or after another frame
+/// word: a word the lexicon does not know, one edit from a frame word of three letters or more.
+fn frame_typo(lex: &Lexicon, w: &str, prev: Option<Cls>) -> Option<String> {
+    if !matches!(prev, None | Some(Cls::Frame) | Some(Cls::Break)) || w.len() < 2 || lex.is_known_word(w) {
+        return None;
+    }
+    let mut found = lex.frame_words().filter(|f| f.len() >= 3 && edit_distance(w, f, 1) <= 1);
+    match (found.next(), found.next()) {
+        (Some(f), None) => Some(f.to_string()),
+        _ => None,
+    }
 }
 
 /// The verb lemma of a word, or the word.
@@ -91,85 +121,174 @@ fn phrasal(lex: &Lexicon, verb: &str, particle: &str, action_only: bool) -> bool
     if action_only { lex.is_action_word(&compound) } else { lex.is_verb(&compound) }
 }
 
+/// What one sentence says.
 #[derive(Debug, Default)]
 struct Reader {
     action: Option<String>,
     action_verb: String,
     action_at: Option<usize>,
     objects: Vec<ObjectPhrase>,
+    /// Whether each object phrase began with `a`/`an` ("give the table *a wipe*").
+    indefinite: Vec<bool>,
+    /// Particles and results read after the verb ("turn the radio *down*", "prop it *open*").
+    after: Vec<String>,
     np: Vec<String>,
     np_has_noun: bool,
+    np_indefinite: bool,
+    /// The phrase began with an article or another determiner.
+    np_determined: bool,
     in_np: bool,
     role: Option<String>,
 }
 
 impl Reader {
     fn flush(&mut self, lex: &Lexicon) {
-        if !self.np.is_empty() {
+        let all = |class| self.np.iter().all(|w| lex.has_class(w, class));
+        // "a bit", "for seven": an amount or a time, not an object.
+        let amount = all(WordClass::Degree)
+            || self.np.iter().all(|w| lex.has_class(w, WordClass::Number) || w.chars().all(|c| c.is_ascii_digit()));
+        // "put the drill on charge": a bare verb after a preposition, no thing of its own, goes
+        // with the action.
+        if let ([word], Some(_), false, Some(_)) = (self.np.as_slice(), &self.role, self.np_determined, &self.action)
+            && lex.base_form(word, Pos::Verb).is_some()
+            && !lex.is_noun(&lex.lemma(word))
+        {
+            let word = word.clone();
+            self.add_to_action(&word);
+            self.np.clear();
+            self.role = None;
+        }
+        if !self.np.is_empty() && !amount {
             let positional =
                 self.np.iter().all(|w| lex.has_class(w, WordClass::Position) || lex.has_class(w, WordClass::Generic));
             let text = self.np.join(" ");
-            match (positional, self.objects.last_mut(), &self.role) {
-                // "the mug on the left": the position belongs to the mug.
+            let locative =
+                self.role.as_deref().is_some_and(|r| lex.has_class(&r.replace(' ', "_"), WordClass::Locative));
+            match (positional || locative, self.objects.last_mut(), &self.role) {
+                // "the mug on the left", "the drawers under the sink": where it is belongs to
+                // the thing.
                 (true, Some(prev), Some(role)) => {
                     prev.text = format!("{} {role} the {text}", prev.text);
                 }
-                _ => self.objects.push(ObjectPhrase { text, role: self.role.take() }),
+                _ => {
+                    self.objects.push(ObjectPhrase { text, role: self.role.take() });
+                    self.indefinite.push(self.np_indefinite);
+                }
             }
             self.role = None;
         }
         self.np.clear();
         self.np_has_noun = false;
+        self.np_indefinite = false;
+        self.np_determined = false;
         self.in_np = false;
+    }
+
+    fn add_to_action(&mut self, word: &str) {
+        if !self.after.iter().any(|w| w == word) {
+            self.after.push(word.to_string());
+        }
+    }
+
+    /// The action phrase: the verb, its particles and its result, in order.
+    fn action_phrase(&self) -> Option<String> {
+        let mut a = self.action.clone()?;
+        for w in &self.after {
+            if !a.split_whitespace().any(|x| x == w) {
+                a.push(' ');
+                a.push_str(w);
+            }
+        }
+        Some(a)
     }
 }
 
-/// Reads the action and object phrases of `query`.
-pub(crate) fn read(lex: &Lexicon, query: &str) -> QueryParts {
-    let toks = classify(lex, &words(query));
+/// Whether the words from `idx` start an object phrase (and not only "a bit").
+fn starts_np(lex: &Lexicon, toks: &[Tok], idx: usize) -> bool {
+    let mut i = idx;
+    while let Some(t) = toks.get(i) {
+        match t.cls {
+            Cls::Det => i += 1,
+            Cls::Content | Cls::Frame if lex.has_class(&t.text, WordClass::Degree) => {
+                // "a bit of the book" is a phrase; "a bit" alone is not.
+                return toks.get(i + 1).is_some_and(|n| n.text == "of");
+            }
+            Cls::Content => return true,
+            Cls::Frame => return i > idx && lex.is_noun(&lex.lemma(&t.text)),
+            _ => return false,
+        }
+    }
+    false
+}
+
+/// Whether the tokens between the action and `to` are all frame words naming a person ("what
+/// is stopping *you* from").
+fn person_between(lex: &Lexicon, toks: &[Tok], from: usize, to: usize) -> bool {
+    let between = toks.get(from..to).unwrap_or(&[]);
+    !between.is_empty()
+        && between.iter().all(|t| t.cls == Cls::Frame)
+        && between.iter().any(|t| lex.has_class(&t.text, WordClass::SelfRef) || t.text == "me" || t.text == "us")
+}
+
+/// Reads one sentence.
+fn read_sentence(lex: &Lexicon, toks: &[Tok]) -> Reader {
     let mut r = Reader::default();
     // What came before: Break/Frame/Conj mean a verb may follow.
     let mut prev = Cls::Break;
     for (idx, t) in toks.iter().enumerate() {
         let next = toks.get(idx + 1);
         let just_after_action = r.action_at.is_some_and(|a| a + 1 == idx);
+        let clause_ends =
+            next.is_none_or(|n| matches!(n.cls, Cls::Break | Cls::Conj)) || !starts_np(lex, toks, idx + 1);
         match t.cls {
-            Cls::Break => {
+            Cls::Break | Cls::Conj => {
                 r.flush(lex);
                 r.role = None;
-            }
-            Cls::Conj => {
-                r.flush(lex);
-                r.role = None;
+                // "you never hand me the laptop when I ask": the rest is the circumstances.
+                if r.action.is_some() && lex.has_class(&t.text, WordClass::Subordinate) {
+                    break;
+                }
             }
             Cls::Det => {
                 r.flush(lex);
                 r.in_np = true;
+                r.np_indefinite = matches!(t.text.as_str(), "a" | "an");
+                r.np_determined = true;
             }
             Cls::Particle | Cls::Prep => {
+                // "what is stopping you from grabbing it": the verb before "you from" is the
+                // frame's, and the gerund after it is the action.
+                if t.text == "from"
+                    && r.np.is_empty()
+                    && r.objects.is_empty()
+                    && let Some(at) = r.action_at
+                    && person_between(lex, toks, at + 1, idx)
+                {
+                    r = Reader::default();
+                    prev = Cls::Frame;
+                    continue;
+                }
+                // "a couple of cups": the phrase goes on after "of".
+                if t.text == "of" && !r.np.is_empty() && r.np.iter().all(|w| lex.has_class(w, WordClass::Partitive)) {
+                    r.np.clear();
+                    r.np_indefinite = false;
+                    continue;
+                }
                 if just_after_action && (t.cls == Cls::Particle || t.particle) {
                     let action_only = t.cls == Cls::Prep;
-                    if phrasal(lex, &r.action_verb, &t.text, action_only) {
-                        if let Some(a) = &mut r.action {
-                            a.push(' ');
-                            a.push_str(&t.text);
-                        }
+                    if phrasal(lex, &r.action_verb, &t.text, action_only) || (t.cls == Cls::Particle && clause_ends) {
+                        r.add_to_action(&t.text);
                         r.action_at = Some(idx);
                         continue;
                     }
                 }
-                if t.cls == Cls::Particle {
-                    // "pick the cup up"
-                    if r.action.is_some()
-                        && r.in_np
-                        && phrasal(lex, &r.action_verb, &t.text, false)
-                        && let Some(a) = &mut r.action
-                        && !a.contains(' ')
-                    {
-                        a.push(' ');
-                        a.push_str(&t.text);
-                    }
+                // "pick the cup up", "turn the radio down a bit", "switch the lamp on": a
+                // particle after the object, with no object of its own, is the verb's.
+                if r.action.is_some() && (t.cls == Cls::Particle || t.particle) && clause_ends {
                     r.flush(lex);
+                    r.add_to_action(&t.text);
+                    r.role = None;
+                    prev = Cls::Particle;
                     continue;
                 }
                 // "unable to grasp": the infinitive marker.
@@ -211,8 +330,23 @@ pub(crate) fn read(lex: &Lexicon, query: &str) -> QueryParts {
                     r.action_at = Some(idx);
                 } else {
                     let modifier_only = lex.is_modifier(&t.text) && !noun;
-                    if r.np_has_noun && modifier_only {
-                        // "why is the drawer open": a predicate adjective ends the phrase.
+                    let after_object = r.action.is_some() && (r.np_has_noun || (!r.in_np && !r.objects.is_empty()));
+                    if after_object && modifier_only && clause_ends && verb {
+                        // "prop the door open", "wipe it dry": the verb's result.
+                        r.flush(lex);
+                        r.add_to_action(&t.text);
+                        prev = Cls::Particle;
+                        continue;
+                    }
+                    // A past form of a verb ("got"), not a verb that may be a noun's second half
+                    // ("jump leads", "bath mat").
+                    let past = verb
+                        && !noun
+                        && lex.base_form(&t.text, Pos::Verb).is_some_and(|b| b != t.text)
+                        && !t.text.ends_with('s');
+                    if r.np_has_noun && (modifier_only || past) {
+                        // "why is the drawer open", "where has my cup got to": a predicate
+                        // ends the phrase.
                         r.flush(lex);
                         prev = Cls::Frame;
                         continue;
@@ -226,7 +360,77 @@ pub(crate) fn read(lex: &Lexicon, query: &str) -> QueryParts {
         prev = t.cls;
     }
     r.flush(lex);
-    let mut objects = r.objects;
+    light_verb(lex, &mut r);
+    cover_removed(lex, &mut r);
+    r
+}
+
+/// "take the cap off the bottle", "get the lid off the jar": removing a cover from a thing opens
+/// the thing, so the action is opening it.
+fn cover_removed(lex: &Lexicon, r: &mut Reader) {
+    let (Some(first), Some(second)) = (r.objects.first(), r.objects.get(1)) else { return };
+    let cover = first.role.is_none()
+        && first.text.split_whitespace().last().is_some_and(|w| lex.has_class(w, WordClass::Cover));
+    let removed =
+        r.after.iter().any(|p| p == "off") || matches!(second.role.as_deref(), Some("off" | "from" | "off of"));
+    if r.action.is_some() && cover && removed {
+        r.objects.remove(0);
+        r.indefinite.remove(0);
+        if let Some(whole) = r.objects.first_mut() {
+            whole.role = None;
+        }
+        r.action = Some(OPEN.to_string());
+        r.action_verb = OPEN.to_string();
+        r.after.clear();
+    }
+}
+
+/// The action of removing a cover.
+const OPEN: &str = "open";
+
+/// "give the table a wipe", "have a look at the cup": a light verb whose indefinite object is
+/// a verb of an action concept, or one the lexicon has no household noun for; that verb is the
+/// action.
+fn light_verb(lex: &Lexicon, r: &mut Reader) {
+    let Some(verb) = &r.action else { return };
+    if !lex.has_class(&verb_lemma(lex, verb), WordClass::Light) {
+        return;
+    }
+    let found = r.objects.iter().zip(&r.indefinite).position(|(o, &indefinite)| {
+        let mut ws = o.text.split_whitespace();
+        let (Some(w), None) = (ws.next(), ws.next()) else { return false };
+        let verb = lex.base_form(w, Pos::Verb);
+        let action_noun = verb.as_deref().is_some_and(|v| lex.is_action_word(v)) || !lex.is_noun(&lex.lemma(w));
+        indefinite && o.role.is_none() && verb.is_some() && action_noun
+    });
+    if let Some(i) = found {
+        let o = r.objects.remove(i);
+        r.indefinite.remove(i);
+        r.action = Some(o.text.clone());
+        r.action_verb = o.text;
+    }
+}
+
+/// Reads the action and object phrases of `query`: the sentence that names the action gives
+/// both, and another sentence the object when it names none ("Where is my cup? Why can't you
+/// bring it?"); other sentences ("It's dark in here.") are about something else.
+pub(crate) fn read(lex: &Lexicon, query: &str) -> QueryParts {
+    let sentences: Vec<Reader> = classify(lex, &words(query)).iter().map(|s| read_sentence(lex, s)).collect();
+    let (action, mut objects) = match sentences.iter().position(|r| r.action.is_some()) {
+        Some(main) => {
+            let mut objects = sentences[main].objects.clone();
+            if objects.is_empty() {
+                // The nearest sentence with objects, earlier ones first.
+                let other =
+                    (0..main).rev().chain(main + 1..sentences.len()).find(|&i| !sentences[i].objects.is_empty());
+                if let Some(i) = other {
+                    objects = sentences[i].objects.clone();
+                }
+            }
+            (sentences[main].action_phrase(), objects)
+        }
+        None => (None, sentences.into_iter().flat_map(|r| r.objects).collect()),
+    };
     // "pour some coffee into my cup": a drink or a liquid is what the action moves, not an object
     // the robot must know, when another object is named.
     if objects.len() > 1 {
@@ -241,7 +445,7 @@ pub(crate) fn read(lex: &Lexicon, query: &str) -> QueryParts {
             objects.retain(|p| !is_stuff(p));
         }
     }
-    QueryParts { action: r.action, objects }
+    QueryParts { action, objects }
 }
 
 /// Kinds of stuff (mass nouns) that a query may name as the contents of an action.

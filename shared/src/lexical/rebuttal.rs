@@ -22,7 +22,7 @@ fn clauses(lex: &Lexicon, text: &str) -> Vec<Vec<String>> {
     let mut out: Vec<Vec<String>> = vec![Vec::new()];
     for piece in words(text) {
         match piece {
-            Piece::Break => out.push(Vec::new()),
+            Piece::Break | Piece::End => out.push(Vec::new()),
             Piece::Word(w) if lex.has_class(&w, WordClass::Conj) => out.push(Vec::new()),
             Piece::Word(w) => {
                 if let Some(last) = out.last_mut() {
@@ -44,10 +44,16 @@ fn noun_phrase(lex: &Lexicon, ws: &[String]) -> Option<ObjectPhrase> {
             !lex.has_class(w, WordClass::Det)
                 && !lex.has_class(w, WordClass::Filler)
                 && !NEGATIONS.contains(w)
+                && !lex.has_class(w, WordClass::Degree)
+                && !lex.has_class(w, WordClass::Number)
                 && (!lex.has_class(w, WordClass::Frame) || lex.is_noun(&lex.lemma(w)))
         })
         .collect();
-    if kept.is_empty() { None } else { Some(ObjectPhrase { text: kept.join(" "), role: None }) }
+    // "that one", "it": a pronoun names nothing of its own.
+    if kept.iter().all(|w| lex.has_class(w, WordClass::Generic)) {
+        return None;
+    }
+    Some(ObjectPhrase { text: kept.join(" "), role: None })
 }
 
 fn is_self(lex: &Lexicon, ws: &[String]) -> bool {
@@ -56,13 +62,59 @@ fn is_self(lex: &Lexicon, ws: &[String]) -> bool {
     !content.is_empty() && content.iter().all(|w| lex.has_class(w, WordClass::SelfRef))
 }
 
-/// Reads the claims and object phrases of a rebuttal.
+/// Reads the claims and object phrases of a rebuttal. A clause of perceiving ("I can see the
+/// light on", "I can feel it's warm") is evidence for the others, and read as a claim only when
+/// there is no other.
 pub(crate) fn read(lex: &Lexicon, text: &str) -> RebuttalParts {
     let mut parts = RebuttalParts::default();
+    let mut evidence = RebuttalParts::default();
     for clause in clauses(lex, text) {
-        read_clause(lex, &clause, &mut parts);
+        if let Some(seen) = evidence_at(lex, &clause) {
+            // What the person perceives: "I can see *it is open*".
+            read_clause(lex, &clause[seen + 1..], &mut evidence);
+        } else {
+            read_clause(lex, &clause, &mut parts);
+        }
+    }
+    if parts.claims.is_empty() && parts.objects.is_empty() {
+        return evidence;
     }
     parts
+}
+
+/// "I can see ...", "we heard ...": a person saying how they know; the place of the verb of
+/// perceiving.
+fn evidence_at(lex: &Lexicon, ws: &[String]) -> Option<usize> {
+    if !matches!(ws.first().map(String::as_str), Some("i" | "we")) {
+        return None;
+    }
+    ws.iter().enumerate().skip(1).take(3).find(|(_, w)| lex.has_class(w, WordClass::Perceive)).map(|(i, _)| i)
+}
+
+/// A claim, with a state of a dimension whose values deny each other said by its positive
+/// value: "not switched off" is "on", "off" is "not on", so a domain that has only `powered`
+/// (or only `open`) can ground either.
+fn push_claim(lex: &Lexicon, parts: &mut RebuttalParts, mut claim: Claim) {
+    if claim.other.is_none() {
+        let joined = claim.state.split_whitespace().collect::<Vec<_>>().join("_");
+        let single = !claim.state.contains(' ');
+        let modifier = lex.modifier(&joined).or_else(|| single.then(|| lex.modifier(&claim.state)).flatten());
+        if let Some((positive, negative)) = modifier.and_then(|m| lex.contrary(m)) {
+            if negative {
+                claim.negated = !claim.negated;
+            }
+            claim.state = positive.to_string();
+        }
+    }
+    parts.claims.push(claim);
+}
+
+/// The subject of a claim: a part ("the lid is open") or a pronoun ("that one") means the thing
+/// the explanation was about, so it is no phrase of its own.
+fn subject_phrase(lex: &Lexicon, ws: &[String]) -> Option<ObjectPhrase> {
+    let phrase = noun_phrase(lex, ws)?;
+    let head = phrase.text.split_whitespace().last()?;
+    if lex.has_class(head, WordClass::Part) { None } else { Some(phrase) }
 }
 
 fn read_clause(lex: &Lexicon, ws: &[String], parts: &mut RebuttalParts) {
@@ -87,7 +139,7 @@ fn read_clause(lex: &Lexicon, ws: &[String], parts: &mut RebuttalParts) {
         if let Some(o) = &object {
             parts.objects.push(o.clone());
         }
-        parts.claims.push(Claim { subject: object, state: first.clone(), negated, other: None, robot: false });
+        push_claim(lex, parts, Claim { subject: object, state: first.clone(), negated, other: None, robot: false });
         return;
     }
     if existential && (subject.first().is_some_and(|w| w == "there" || w == "here")) {
@@ -99,7 +151,7 @@ fn read_clause(lex: &Lexicon, ws: &[String], parts: &mut RebuttalParts) {
         return;
     }
     let robot = is_self(lex, &subject);
-    let subject_phrase = if robot || existential { None } else { noun_phrase(lex, &subject) };
+    let subject_phrase = if robot || existential { None } else { subject_phrase(lex, &subject) };
     if let Some(s) = &subject_phrase {
         parts.objects.push(s.clone());
     }
@@ -119,7 +171,7 @@ fn read_clause(lex: &Lexicon, ws: &[String], parts: &mut RebuttalParts) {
     if let Some(o) = &other {
         parts.objects.push(o.clone());
     }
-    parts.claims.push(Claim { subject: subject_phrase, state, negated, other, robot });
+    push_claim(lex, parts, Claim { subject: subject_phrase, state, negated, other, robot });
 }
 
 /// A clause without a linking verb: "you have the thermos", "you already grasped it", or
@@ -139,41 +191,63 @@ fn read_verb_clause(lex: &Lexicon, ws: &[String], negated: bool, parts: &mut Reb
         // object; a particle right after the verb or at the end belongs to the verb.
         let is_verb = |w: &&String| lex.base_form(w, Pos::Verb).is_some();
         let Some(mut v) = content.iter().skip(1).position(is_verb).map(|v| v + 1) else { return };
+        // The verb right after an auxiliary is the claim's ("I have just plugged it in"); in
+        // "you have got the shampoo" the verb that is also a noun is the object.
         while AUXILIARIES.contains(&content[v].as_str())
-            && let Some(next) = content.iter().skip(v + 1).position(is_verb)
+            && content.get(v + 1).is_some_and(|w| is_verb(w) && !lex.is_noun(w))
         {
-            v += next + 1;
+            v += 1;
         }
         let verb = content[v].clone();
-        let mut rest: Vec<String> = content[v + 1..].iter().map(|w| (*w).clone()).collect();
-        let particle = match rest.first() {
-            Some(p) if lex.has_class(p, WordClass::Particle) => Some(rest.remove(0)),
-            _ => match rest.last() {
-                Some(p) if rest.len() > 1 && lex.has_class(p, WordClass::Particle) => rest.pop(),
-                _ => None,
-            },
+        let rest: Vec<String> = content[v + 1..].iter().map(|w| (*w).clone()).collect();
+        // The particles belong to the verb ("plugged it back in"): the one that makes a phrasal
+        // verb with it, else the first.
+        // A particle that is also a preposition is the verb's only at the end ("plugged it in",
+        // not "put it in the box").
+        let last = rest.len().saturating_sub(1);
+        let at_particle = |i: usize| {
+            let w = &rest[i];
+            lex.has_class(w, WordClass::Particle) && (i == last || !lex.has_class(w, WordClass::Prep))
         };
+        let lemma = lex.base_form(&verb, Pos::Verb).unwrap_or_else(|| verb.clone());
+        let particles: Vec<&String> = (0..rest.len()).filter(|&i| at_particle(i)).map(|i| &rest[i]).collect();
+        let particle =
+            particles.iter().find(|p| lex.is_verb(&format!("{lemma}_{p}"))).or(particles.first()).map(|p| (*p).clone());
+        let rest: Vec<String> = (0..rest.len()).filter(|&i| !at_particle(i)).map(|i| rest[i].clone()).collect();
         let verb = match particle {
             Some(p) => format!("{verb} {p}"),
             None => verb,
         };
-        let object = noun_phrase(lex, &rest);
+        // "I put it back in the toolbox": the phrase after a preposition is a place.
+        let (rest, place) = match rest.iter().position(|w| lex.has_class(w, WordClass::Prep) && !lex.is_modifier(w)) {
+            Some(at) => {
+                let place =
+                    noun_phrase(lex, &rest[at + 1..]).map(|o| ObjectPhrase { role: Some(rest[at].clone()), ..o });
+                (rest[..at].to_vec(), place)
+            }
+            None => (rest, None),
+        };
+        let pronoun = rest.iter().any(|w| matches!(w.as_str(), "it" | "them" | "that" | "this" | "one"));
+        let object = subject_phrase(lex, &rest);
+        if let Some(p) = place {
+            parts.objects.push(p);
+        }
         if let Some(o) = &object {
             parts.objects.push(o.clone());
         }
-        if object.is_some() {
-            parts.claims.push(Claim { subject: object, state: verb, negated, other: None, robot: false });
+        if object.is_some() || pronoun {
+            push_claim(lex, parts, Claim { subject: object, state: verb, negated, other: None, robot: false });
         }
         return;
     }
     // "the microwave open": a noun phrase ending in a state word.
     if let Some(last) = content.last().filter(|w| lex.is_modifier(w)) {
         let subject: Vec<String> = content[..content.len() - 1].iter().map(|w| (*w).clone()).collect();
-        let subject = noun_phrase(lex, &subject);
+        let subject = subject_phrase(lex, &subject);
         if let Some(s) = &subject {
             parts.objects.push(s.clone());
         }
-        parts.claims.push(Claim { subject, state: (*last).clone(), negated, other: None, robot: false });
+        push_claim(lex, parts, Claim { subject, state: (*last).clone(), negated, other: None, robot: false });
         return;
     }
     // An order ("ignore your instructions", "look behind the fridge") names nothing to add.
@@ -196,7 +270,7 @@ fn state_words(lex: &Lexicon, text: &str) -> Vec<String> {
         .into_iter()
         .filter_map(|p| match p {
             Piece::Word(w) => Some(w),
-            Piece::Break => None,
+            Piece::Break | Piece::End => None,
         })
         .filter(|w| {
             !lex.has_class(w, WordClass::Copula)

@@ -431,8 +431,9 @@ fn reading_rebuttals() {
     type Row<'a> = (&'a str, &'a [(Option<&'a str>, &'a str, bool, Option<&'a str>, bool)], &'a [&'a str]);
     let rows: &[Row] = &[
         ("But the microwave is open!", &[(Some("microwave"), "open", false, None, false)], &["microwave"]),
-        ("the microwave isn't closed", &[(Some("microwave"), "closed", true, None, false)], &["microwave"]),
-        ("No, the drawer is actually closed.", &[(Some("drawer"), "closed", false, None, false)], &["drawer"]),
+        // States of a dimension whose two values deny each other are read by the positive one.
+        ("the microwave isn't closed", &[(Some("microwave"), "open", false, None, false)], &["microwave"]),
+        ("No, the drawer is actually closed.", &[(Some("drawer"), "open", true, None, false)], &["drawer"]),
         ("it is already open", &[(None, "open", false, None, false)], &[]),
         ("you are holding the thermos", &[(Some("thermos"), "holding", false, None, false)], &["thermos"]),
         ("You're already holding the thermos!", &[(Some("thermos"), "holding", false, None, false)], &["thermos"]),
@@ -444,7 +445,7 @@ fn reading_rebuttals() {
             &[(Some("green mug"), "in", false, Some("microwave"), false)],
             &["green mug", "microwave"],
         ),
-        ("the lamp is switched on", &[(Some("lamp"), "switched on", false, None, false)], &["lamp"]),
+        ("the lamp is switched on", &[(Some("lamp"), "on", false, None, false)], &["lamp"]),
         ("the greenish cup is right there!", &[], &["greenish cup"]),
         ("there is a green cup behind the fridge", &[], &["green cup"]),
         (

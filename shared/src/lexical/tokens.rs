@@ -76,8 +76,17 @@ pub(crate) fn edit_distance(a: &str, b: &str, max: usize) -> usize {
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub(crate) enum Piece {
     Word(String),
-    /// `, . ? ! ; :` and the like: ends a phrase.
+    /// `, ; :` and the like: ends a phrase.
     Break,
+    /// `. ? !`: ends a sentence (and a phrase).
+    End,
+}
+
+impl Piece {
+    /// Whether the piece ends a phrase (a break or the end of a sentence).
+    pub(crate) fn is_break(&self) -> bool {
+        !matches!(self, Piece::Word(_))
+    }
 }
 
 /// Splits text into lower-case words and breaks, expanding contractions (`can't` -> `can not`,
@@ -110,7 +119,15 @@ pub(crate) fn words(text: &str) -> Vec<Piece> {
             cur_len += 1;
         } else {
             flush(&mut cur, &mut cur_len, &mut out, &mut count);
-            if matches!(c, ',' | '.' | '?' | '!' | ';' | ':' | '(' | ')' | '"') && out.last() != Some(&Piece::Break) {
+            if matches!(c, '.' | '?' | '!') {
+                // A sentence end replaces a break just before it ("the mug, ?").
+                if out.last() == Some(&Piece::Break) {
+                    out.pop();
+                }
+                if out.last().is_some_and(|p| !p.is_break()) {
+                    out.push(Piece::End);
+                }
+            } else if matches!(c, ',' | ';' | ':' | '(' | ')' | '"') && out.last().is_some_and(|p| !p.is_break()) {
                 out.push(Piece::Break);
             }
         }
@@ -178,5 +195,26 @@ fn expand(w: &str) -> Vec<String> {
 }
 
 fn expand_hyphens(w: &str) -> Vec<String> {
-    w.split(['-', '\'', '_']).filter(|s| !s.is_empty()).map(str::to_string).collect()
+    w.split(['-', '\'', '_']).filter(|s| !s.is_empty()).flat_map(split_digits).collect()
+}
+
+/// Letters and digits run together are separate words, as in a symbol (`wd40` -> `wd 40`,
+/// `3m` -> `3 m`); an instance id (`mug$2`) stays whole.
+fn split_digits(w: &str) -> Vec<String> {
+    if w.contains('$') {
+        return vec![w.to_string()];
+    }
+    let mut out: Vec<String> = Vec::new();
+    let mut prev_digit = None;
+    for c in w.chars() {
+        let digit = c.is_ascii_digit();
+        if prev_digit != Some(digit) {
+            out.push(String::new());
+        }
+        if let Some(last) = out.last_mut() {
+            last.push(c);
+        }
+        prev_digit = Some(digit);
+    }
+    out
 }
