@@ -62,7 +62,7 @@ pub fn choose_oracle(
 /// The language-model oracle over HTTP.
 pub fn llm_oracle(settings: &LlmSettings, target: OracleFor<'_>) -> Result<LlmOracle<HttpTransport>, SettingsError> {
     let transport = HttpTransport::new(settings)?;
-    let config = LlmConfig::with_model(&settings.model);
+    let config = LlmConfig { seed: settings.seed, ..LlmConfig::with_model(&settings.model) };
     let candidates = SceneCandidates::from_scene(target.scene, target.use_dictionary);
     Ok(LlmOracle::new(transport, config, target.strategy.into(), candidates))
 }

@@ -6,6 +6,8 @@
 
 #[path = "llm/scripted.rs"]
 mod scripted;
+#[path = "server_support/mod.rs"]
+mod server_support;
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -19,7 +21,7 @@ use reconcile_core::llm::{DEFAULT_MODEL, Distance, Horizontal, ImageLocation, Ll
 use reconcile_core::oracle::{MatchKind, Oracle};
 use reconcile_core::scene::{Scene, load_scene};
 use reconcile_core::wire::Explanation;
-use scripted::{Reply, ScriptedServer, kitchen_model, kitchen_queries, question};
+use scripted::{Reply, ScriptedServer, kitchen_model, kitchen_queries, person_text, question};
 use serde_json::{Value, json};
 
 fn assets() -> PathBuf {
@@ -33,12 +35,14 @@ fn kitchen() -> Scene {
     load_scene("kitchen.json", &text, &mut read).unwrap()
 }
 
+/// The settings for `server`, with a deadline long enough that only the per-call timeout acts
+/// (the deadline's own tests set theirs).
 fn settings(server: &ScriptedServer, timeout_s: f64) -> LlmSettings {
     LlmSettings {
-        base_url: server.base_url(),
-        model: DEFAULT_MODEL.into(),
         api_key: Some("test-key".into()),
         timeout: Duration::from_secs_f64(timeout_s),
+        deadline: Duration::from_secs(60),
+        ..LlmSettings::new(server.base_url())
     }
 }
 
@@ -248,12 +252,8 @@ fn a_dropped_connection_is_retried_once() {
 fn nobody_listening() {
     let scene = kitchen();
     let port = std::net::TcpListener::bind("127.0.0.1:0").unwrap().local_addr().unwrap().port();
-    let settings = LlmSettings {
-        base_url: format!("http://127.0.0.1:{port}/v1"),
-        model: DEFAULT_MODEL.into(),
-        api_key: None,
-        timeout: Duration::from_secs(5),
-    };
+    let settings =
+        LlmSettings { timeout: Duration::from_secs(5), ..LlmSettings::new(format!("http://127.0.0.1:{port}/v1")) };
     let mut llm =
         llm_oracle(&settings, OracleFor { scene: &scene, strategy: StrategyKind::Fused, use_dictionary: true })
             .unwrap();
@@ -270,9 +270,10 @@ fn unicorn_model(body: &Value) -> Reply {
             "reasoning": "The person wants a unicorn added.", "action": "add", "skills": ["grasp"],
             "objects": [{"text": "unicorn", "role": null, "classes": ["unicorn$1"]}]
         })),
+        // The person's own words, so that the reading passes and the match is asked.
         "query_reading" => Reply::json(json!({
             "reasoning": "The person wants a unicorn added.", "action": "add",
-            "objects": [{"text": "unicorn", "role": null}]
+            "objects": [{"text": "unicorn$1", "role": null}]
         })),
         _ => Reply::json(json!({"reasoning": "Adding the unicorn as told.", "matches": ["unicorn$1"]})),
     }
@@ -346,7 +347,13 @@ fn fused_asks_once_more_for_a_question_it_did_not_cover() {
 /// The `reconcile` binary with `RECONCILE_LLM_URL` set.
 fn reconcile(server: Option<&ScriptedServer>, extra_env: &[(&str, &str)], args: &[&str]) -> std::process::Output {
     let mut command = Command::new(env!("CARGO_BIN_EXE_reconcile"));
-    command.args(args).current_dir(assets()).env_remove("RECONCILE_LLM_API_KEY").env_remove("RECONCILE_LLM_TIMEOUT_S");
+    command
+        .args(args)
+        .current_dir(assets())
+        .env_remove("RECONCILE_LLM_API_KEY")
+        .env_remove("RECONCILE_LLM_TIMEOUT_S")
+        .env_remove("RECONCILE_LLM_DEADLINE_S")
+        .env_remove("RECONCILE_LLM_SEED");
     match server {
         Some(s) => command.env("RECONCILE_LLM_URL", s.base_url()),
         None => command.env_remove("RECONCILE_LLM_URL"),
@@ -423,4 +430,254 @@ fn the_binary_refuses_a_bad_timeout() {
     let e: Value = serde_json::from_slice(&out.stdout).unwrap();
     assert_eq!(e["oracle"], "lexical");
     assert!(server.requests().is_empty());
+}
+
+#[test]
+fn the_deadline_cuts_the_answer_short_and_cancels_the_call() {
+    // One slow call: cut off at the deadline, not asked again, and the server sees it given up.
+    let scene = kitchen();
+    let server =
+        ScriptedServer::start(|body, _| Reply::Delayed(Duration::from_secs(20), Box::new(kitchen_model(body))));
+    let settings = LlmSettings { deadline: Duration::from_millis(400), ..settings(&server, 10.0) };
+    let mut llm =
+        llm_oracle(&settings, OracleFor { scene: &scene, strategy: StrategyKind::Fused, use_dictionary: true })
+            .unwrap();
+    let e = run(&mut llm, &scene, "Why can't you pour into the green mug?");
+    assert_degraded(&e, "the language model could not be reached: the answer's deadline of 0.4 s passed");
+    assert_eq!(server.requests().len(), 1, "no retry after the deadline");
+    assert_eq!(server.wait_for_cancelled(1, Duration::from_secs(10)), 1, "the model's call was cancelled");
+}
+
+#[test]
+fn the_deadline_bounds_all_the_calls_of_an_answer() {
+    // Each stepwise call is well within its own timeout; together they pass the deadline.
+    let scene = kitchen();
+    let server =
+        ScriptedServer::start(|body, _| Reply::Delayed(Duration::from_millis(1000), Box::new(kitchen_model(body))));
+    let settings = LlmSettings { deadline: Duration::from_millis(1500), ..settings(&server, 10.0) };
+    let mut llm =
+        llm_oracle(&settings, OracleFor { scene: &scene, strategy: StrategyKind::Stepwise, use_dictionary: true })
+            .unwrap();
+    let e = run(&mut llm, &scene, "Why can't you pour into the green mug?");
+    assert_degraded(&e, "the language model could not be reached: the answer's deadline of 1.5 s passed");
+    let questions: Vec<String> = server.requests().iter().map(|r| question(&r.body).to_owned()).collect();
+    assert_eq!(questions, ["query_reading", "object_class_match"], "the second call was the one cut off");
+}
+
+#[test]
+fn every_answer_has_a_deadline_of_its_own() {
+    // Two answers of one call each: each within the deadline, together beyond it.
+    let scene = kitchen();
+    let server =
+        ScriptedServer::start(|body, _| Reply::Delayed(Duration::from_millis(1200), Box::new(kitchen_model(body))));
+    let settings = LlmSettings { deadline: Duration::from_secs(2), ..settings(&server, 10.0) };
+    let mut llm =
+        llm_oracle(&settings, OracleFor { scene: &scene, strategy: StrategyKind::Fused, use_dictionary: true })
+            .unwrap();
+    for query in ["Why can't you pour into the green mug?", "Why can you not grasp the purple mug?"] {
+        let e = run(&mut llm, &scene, query);
+        assert_eq!((e.oracle.as_str(), e.degraded), ("llm", false), "{query}: {e:?}");
+    }
+}
+
+#[test]
+fn the_seed_and_the_bounds_go_over_the_wire() {
+    let scene = kitchen();
+    let server = ScriptedServer::start(|body, _| kitchen_model(body));
+    run(&mut oracle(&server, &scene, StrategyKind::Fused), &scene, "Why can't you pour into the green mug?");
+    let seeded = LlmSettings { seed: Some(42), ..settings(&server, 5.0) };
+    let mut llm =
+        llm_oracle(&seeded, OracleFor { scene: &scene, strategy: StrategyKind::Stepwise, use_dictionary: true })
+            .unwrap();
+    run(&mut llm, &scene, "Why can't you pour into the green mug?");
+    let unseeded = LlmSettings { seed: None, ..settings(&server, 5.0) };
+    let mut llm =
+        llm_oracle(&unseeded, OracleFor { scene: &scene, strategy: StrategyKind::Fused, use_dictionary: true })
+            .unwrap();
+    run(&mut llm, &scene, "Why can't you pour into the green mug?");
+    let requests = server.requests();
+    assert_eq!(requests.len(), 1 + 3 + 1);
+    assert_eq!(requests[0].body["seed"], json!(0));
+    assert!(requests[1..4].iter().all(|r| r.body["seed"] == json!(42)));
+    assert!(requests[4].body.get("seed").is_none());
+    let schema = &requests[0].body["response_format"]["json_schema"]["schema"];
+    assert_eq!(schema["properties"]["skills"]["maxItems"], json!(8));
+    assert_eq!(schema["properties"]["skills"]["uniqueItems"], json!(true));
+    assert_eq!(schema["properties"]["objects"]["maxItems"], json!(6));
+    assert_eq!(schema["properties"]["objects"]["items"]["properties"]["text"]["maxLength"], json!(60));
+    assert_eq!(schema["properties"]["reasoning"]["maxLength"], json!(400));
+    let max_tokens = requests[0].body["max_tokens"].as_u64().unwrap();
+    let max_chars = reconcile_core::llm::answers::max_answer_chars(schema).unwrap() as u64;
+    assert!(max_tokens * 2 >= max_chars && max_tokens < max_chars, "{max_tokens} tokens for {max_chars} chars");
+}
+
+/// The kitchen model, but reading the green mug as the prompt's own example phrase.
+fn copying_model(body: &Value) -> Reply {
+    match kitchen_model(body) {
+        Reply::Content(c) => Reply::Content(c.replace("\"green mug\"", "\"greenish cup\"")),
+        other => other,
+    }
+}
+
+#[test]
+fn a_reading_of_words_the_person_did_not_write_is_not_an_answer() {
+    for strategy in [StrategyKind::Stepwise, StrategyKind::Fused] {
+        let (e, requests) = pour_with(strategy, 5.0, |body, _| copying_model(body));
+        assert_degraded(
+            &e,
+            "the language model's answer did not validate: the answer read a phrase that is not in the person's text (2 attempts)",
+        );
+        assert_eq!(requests, 2, "{strategy:?}: asked once more, then given up");
+        // Copied once, then the person's own words: the retry answers.
+        let (e, _) = pour_with(strategy, 5.0, |body, n| if n == 0 { copying_model(body) } else { kitchen_model(body) });
+        assert_eq!((e.oracle.as_str(), e.degraded), ("llm", false), "{strategy:?}: {e:?}");
+    }
+}
+
+#[test]
+fn a_failure_names_every_attempt() {
+    let (e, requests) = pour_with(StrategyKind::Fused, 5.0, |body, n| {
+        if n == 0 { Reply::Status(502, "bad gateway".into()) } else { copying_model(body) }
+    });
+    assert_degraded(
+        &e,
+        "the language model's answer did not validate: the answer read a phrase that is not in the person's text (2 attempts; before: the server answered HTTP 502)",
+    );
+    assert_eq!(requests, 2);
+}
+
+/// The kitchen model for the microwave example: it explains well, then reads the rebuttal as
+/// being about an object the person did not name.
+fn misreading_rebuttals(body: &Value) -> Reply {
+    match question(body) {
+        "explanation_reading" => Reply::json(json!({
+            "reasoning": "put in is place_in; the green mug is mug_green; the microwave is microwave.",
+            "action": "put", "skills": ["place_in"],
+            "objects": [{"text": "green mug", "role": null, "classes": ["mug_green"]},
+                        {"text": "microwave", "role": "in", "classes": ["microwave"]}]
+        })),
+        "rebuttal_reading" => Reply::json(json!({
+            "reasoning": "The fridge is open.",
+            "claims": [{"subject": "fridge", "state": "open", "negated": false, "other": null, "robot": false}],
+            "objects": [{"text": "fridge", "role": null}]
+        })),
+        _ => Reply::Status(400, "unknown question".into()),
+    }
+}
+
+#[test]
+fn a_recovery_is_the_work_of_one_oracle() {
+    let server = ScriptedServer::start(|body, _| misreading_rebuttals(body));
+    let args = [
+        "recover",
+        "--scene",
+        "scenes/kitchen.json",
+        "--query",
+        "Why won't you put the green mug in the microwave?",
+        "--rebuttal",
+        "But the microwave is open!",
+        "--format",
+        "json",
+    ];
+    let out = reconcile(Some(&server), &[], &args);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let report: Value = serde_json::from_slice(&out.stdout).unwrap();
+    let explanation = &report["explanation"];
+    assert_eq!(
+        (explanation["oracle"].as_str(), explanation["degraded"].as_bool()),
+        (Some("lexical"), Some(true)),
+        "{report}"
+    );
+    assert_eq!(
+        explanation["degraded_reason"],
+        "the language model's answer did not validate: the answer read a phrase that is not in the person's text (2 attempts)"
+    );
+    let questions: Vec<String> = server.requests().iter().map(|r| question(&r.body).to_owned()).collect();
+    assert_eq!(questions, ["explanation_reading", "rebuttal_reading", "rebuttal_reading"]);
+    // The embedded oracle's whole answer, explanation and recovery alike.
+    let embedded = reconcile(None, &[], &args);
+    let mut embedded: Value = serde_json::from_slice(&embedded.stdout).unwrap();
+    let mut got = report.clone();
+    for report in [&mut got, &mut embedded] {
+        for key in ["oracle", "degraded", "degraded_reason"] {
+            report["explanation"].as_object_mut().unwrap().remove(key);
+        }
+    }
+    assert_eq!(got, embedded);
+    assert_eq!(report["recovery"]["accepted"], true);
+}
+
+#[test]
+fn the_binary_reads_the_deadline_and_the_seed() {
+    let slow = ScriptedServer::start(|body, _| Reply::Delayed(Duration::from_secs(20), Box::new(kitchen_model(body))));
+    let args = [
+        "explain",
+        "--scene",
+        "scenes/kitchen.json",
+        "--query",
+        "Why can you not grasp the apple?",
+        "--format",
+        "json",
+    ];
+    let out = reconcile(Some(&slow), &[("RECONCILE_LLM_DEADLINE_S", "0.3")], &args);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let e: Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(e["degraded_reason"], "the language model could not be reached: the answer's deadline of 0.3 s passed");
+    assert_eq!(e["oracle"], "lexical");
+    let quick = ScriptedServer::start(|body, _| kitchen_model(body));
+    let out = reconcile(Some(&quick), &[("RECONCILE_LLM_SEED", "9")], &args);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(quick.requests().iter().all(|r| r.body["seed"] == json!(9)), "{:?}", quick.requests());
+    assert!(!quick.requests().is_empty());
+    let out = reconcile(Some(&quick), &[("RECONCILE_LLM_DEADLINE_S", "soon")], &args);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("RECONCILE_LLM_DEADLINE_S must be a number of seconds"));
+}
+
+#[test]
+fn the_server_answers_through_the_model_and_keeps_to_one_oracle() {
+    // `reconcile serve` with a language model: it starts (its settings are checked inside the
+    // async runtime), every explanation is the model's, and a recovery whose rebuttal the model
+    // misreads is the embedded oracle's whole answer.
+    let model = ScriptedServer::start(|body, _| {
+        let microwave = question(body) == "explanation_reading" && person_text(body).contains("microwave");
+        if microwave || question(body) == "rebuttal_reading" { misreading_rebuttals(body) } else { kitchen_model(body) }
+    });
+    let db = std::env::temp_dir().join(format!("reconcile-llm-serve-{}.db", std::process::id()));
+    let _ = std::fs::remove_file(&db);
+    let scene = server_support::scene("kitchen.json");
+    let url = model.base_url();
+    let server = server_support::Server::start(
+        &["--scene", scene.to_str().unwrap(), "--db", db.to_str().unwrap()],
+        &[("RECONCILE_LLM_URL", url.as_str()), ("RECONCILE_LLM_DEADLINE_S", "10")],
+    );
+    let client = reqwest::blocking::Client::new();
+    let explained: Value = client
+        .post(server.url("/api/explain"))
+        .json(&json!({"query": "Why can't you pour into the green mug?"}))
+        .send()
+        .unwrap()
+        .json()
+        .unwrap();
+    assert_eq!(
+        (explained["oracle"].as_str(), explained["degraded"].as_bool()),
+        (Some("llm"), Some(false)),
+        "{explained}"
+    );
+    assert_eq!(explained["divergence"], "D_SA");
+    let recovered: Value = client
+        .post(server.url("/api/recover"))
+        .json(&json!({"query": "Why won't you put the green mug in the microwave?", "rebuttal": "But the microwave is open!"}))
+        .send()
+        .unwrap()
+        .json()
+        .unwrap();
+    let explanation = &recovered["explanation"];
+    assert_eq!(
+        (explanation["oracle"].as_str(), explanation["degraded"].as_bool()),
+        (Some("lexical"), Some(true)),
+        "{recovered}"
+    );
+    assert_eq!(recovered["recovery"]["accepted"], true, "{recovered}");
+    let _ = std::fs::remove_file(&db);
 }

@@ -7,6 +7,7 @@
 #![allow(clippy::unwrap_used, clippy::expect_used, reason = "a test fixture fails loudly")]
 
 use std::net::SocketAddr;
+use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::{Arc, Mutex};
 use std::time::Duration;
 
@@ -90,12 +91,26 @@ struct Shared {
     script: Script,
     cost: Cost,
     log: Arc<Mutex<Vec<Recorded>>>,
+    cancelled: Arc<AtomicUsize>,
+}
+
+/// Counts a request as cancelled when its handler is dropped before it answered (the client
+/// closed the connection while the "model" was still working).
+struct Unanswered(Arc<AtomicUsize>, bool);
+
+impl Drop for Unanswered {
+    fn drop(&mut self) {
+        if !self.1 {
+            self.0.fetch_add(1, Ordering::SeqCst);
+        }
+    }
 }
 
 /// The running server; it stops when dropped.
 pub struct ScriptedServer {
     pub addr: SocketAddr,
     log: Arc<Mutex<Vec<Recorded>>>,
+    cancelled: Arc<AtomicUsize>,
     stop: Option<tokio::sync::oneshot::Sender<()>>,
     thread: Option<std::thread::JoinHandle<()>>,
 }
@@ -107,7 +122,8 @@ impl ScriptedServer {
 
     pub fn with_cost(script: impl Fn(&Value, usize) -> Reply + Send + Sync + 'static, cost: Cost) -> ScriptedServer {
         let log = Arc::new(Mutex::new(Vec::new()));
-        let shared = Shared { script: Arc::new(script), cost, log: log.clone() };
+        let cancelled = Arc::new(AtomicUsize::new(0));
+        let shared = Shared { script: Arc::new(script), cost, log: log.clone(), cancelled: cancelled.clone() };
         let (addr_tx, addr_rx) = std::sync::mpsc::channel();
         let (stop, stopped) = tokio::sync::oneshot::channel::<()>();
         let thread = std::thread::spawn(move || {
@@ -124,7 +140,22 @@ impl ScriptedServer {
             runtime.shutdown_background();
         });
         let addr = addr_rx.recv().unwrap();
-        ScriptedServer { addr, log, stop: Some(stop), thread: Some(thread) }
+        ScriptedServer { addr, log, cancelled, stop: Some(stop), thread: Some(thread) }
+    }
+
+    /// How many requests the client gave up on before they were answered.
+    pub fn cancelled(&self) -> usize {
+        self.cancelled.load(Ordering::SeqCst)
+    }
+
+    /// Waits up to `limit` for `count` cancelled requests (the server sees a closed connection
+    /// a moment after the client closed it); returns how many there were.
+    pub fn wait_for_cancelled(&self, count: usize, limit: Duration) -> usize {
+        let start = std::time::Instant::now();
+        while self.cancelled() < count && start.elapsed() < limit {
+            std::thread::sleep(Duration::from_millis(20));
+        }
+        self.cancelled()
     }
 
     /// `RECONCILE_LLM_URL` for this server.
@@ -161,8 +192,15 @@ async fn chat(State(shared): State<Shared>, headers: HeaderMap, body: Bytes) -> 
         });
         log.len() - 1
     };
-    let prompt_tokens = prompt_tokens(&body);
-    let mut reply = (shared.script)(&body, number);
+    let mut unanswered = Unanswered(shared.cancelled.clone(), false);
+    let response = answer(&shared, &body, number).await;
+    unanswered.1 = true;
+    response
+}
+
+async fn answer(shared: &Shared, body: &Value, number: usize) -> Response {
+    let prompt_tokens = prompt_tokens(body);
+    let mut reply = (shared.script)(body, number);
     loop {
         match reply {
             Reply::Delayed(delay, then) => {

@@ -4,21 +4,39 @@
 //!
 //! Every answer starts with `reasoning` (the paper's chain of thought): the schemas keep the
 //! fields in declaration order, so a constrained model writes its reasoning before its choice.
+//!
+//! Every schema is bounded: each list has a `maxItems` (symbol lists at most the symbols offered,
+//! with `uniqueItems`), each string a `maxLength` or an `enum`, so the longest valid answer has a
+//! known length ([`max_answer_chars`]) and the request's `max_tokens` is derived from it. A model
+//! that loops on one symbol is stopped by the grammar of a constrained server, and an answer that
+//! breaks a bound anyway is rejected by [`conforms`] before it is read.
 
 use schemars::generate::SchemaSettings;
 use schemars::{JsonSchema, Schema};
 use serde::Deserialize;
 use serde_json::Value;
 
+use super::grounding::PersonText;
 use crate::oracle::{Candidate, Choice, Claim, ObjectPhrase, QueryParts, RebuttalParts};
 
 /// Phrases longer than this are cut (the pipeline cuts at the same length).
 pub const MAX_PHRASE_CHARS: usize = 120;
-/// At most this many object phrases or claims are read from one text.
-pub const MAX_PHRASES: usize = 8;
+/// At most this many object phrases or claims are read from one text (the schemas' `maxItems`).
+pub const MAX_PHRASES: usize = 6;
 /// The longest reasoning the schema allows, in characters: a model that rambles is cut off by a
 /// constrained server rather than waited for.
-pub const MAX_REASONING_CHARS: u32 = 600;
+pub const MAX_REASONING_CHARS: usize = 400;
+/// The longest phrase (object, action, subject, state) the schema allows, in characters.
+pub const MAX_TEXT_CHARS: usize = 60;
+/// The longest preposition (`role`) the schema allows.
+pub const MAX_ROLE_CHARS: usize = 12;
+/// At most this many symbols in one list of an answer (fewer when fewer are offered).
+pub const MAX_CHOICES: usize = 8;
+/// Characters per token assumed when the answer's length bound becomes `max_tokens`: JSON
+/// punctuation, symbols and short words are denser than prose (about four characters a token).
+const CHARS_PER_TOKEN: usize = 2;
+/// Tokens added to the bound for the whitespace a server may put between JSON tokens.
+const TOKEN_SLACK: u32 = 32;
 
 /// An object phrase as the model writes it.
 #[derive(Debug, Clone, PartialEq, Eq, Deserialize, JsonSchema)]
@@ -137,10 +155,93 @@ pub fn schema_for<T: JsonSchema>() -> Value {
         root.remove("title");
     }
     make_strict(&mut value);
-    if let Some(reasoning) = value.pointer_mut("/properties/reasoning").and_then(Value::as_object_mut) {
-        reasoning.insert("maxLength".into(), MAX_REASONING_CHARS.into());
-    }
+    bound(&mut value);
     value
+}
+
+/// The bound of a property by its name: `maxLength` for a string, `maxItems` for a list of
+/// phrases or claims. Symbol lists are bounded where their `enum` is set ([`restrict`]).
+fn bound_of(name: &str) -> Option<(&'static str, usize)> {
+    match name {
+        "reasoning" => Some(("maxLength", MAX_REASONING_CHARS)),
+        "text" | "action" | "subject" | "state" => Some(("maxLength", MAX_TEXT_CHARS)),
+        "role" => Some(("maxLength", MAX_ROLE_CHARS)),
+        "objects" | "claims" => Some(("maxItems", MAX_PHRASES)),
+        _ => None,
+    }
+}
+
+/// Bounds every named string and list of a schema (and its subschemas).
+fn bound(schema: &mut Value) {
+    let Some(map) = schema.as_object_mut() else {
+        return;
+    };
+    if let Some(Value::Object(properties)) = map.get_mut("properties") {
+        for (name, property) in properties.iter_mut() {
+            if let (Some((key, limit)), Some(place)) = (bound_of(name), property.as_object_mut()) {
+                place.insert(key.into(), limit.into());
+            }
+            bound(property);
+        }
+    }
+    if let Some(items) = map.get_mut("items") {
+        bound(items);
+    }
+    for key in ["anyOf", "oneOf", "allOf", "prefixItems"] {
+        if let Some(Value::Array(list)) = map.get_mut(key) {
+            list.iter_mut().for_each(bound);
+        }
+    }
+}
+
+/// The longest answer a schema admits, in characters of compact JSON; `None` when some string or
+/// list of it is unbounded. Strings count twice their `maxLength` plus the quotes, for escapes.
+pub fn max_answer_chars(schema: &Value) -> Option<usize> {
+    let map = schema.as_object()?;
+    if let Some(Value::Array(symbols)) = map.get("enum") {
+        return symbols.iter().map(|s| Some(serde_json::to_string(s).ok()?.len())).max()?;
+    }
+    for key in ["anyOf", "oneOf"] {
+        if let Some(Value::Array(list)) = map.get(key) {
+            return list.iter().map(max_answer_chars).collect::<Option<Vec<_>>>()?.into_iter().max();
+        }
+    }
+    let types: Vec<&str> = match map.get("type") {
+        Some(Value::String(t)) => vec![t.as_str()],
+        Some(Value::Array(ts)) => ts.iter().filter_map(Value::as_str).collect(),
+        _ => return None,
+    };
+    let mut longest = 0;
+    for ty in types {
+        let chars = match ty {
+            "null" => 4,
+            "boolean" => 5,
+            "number" | "integer" => 24,
+            "string" => 2 * map.get("maxLength")?.as_u64()? as usize + 2,
+            "array" => {
+                let items = map.get("maxItems")?.as_u64()? as usize;
+                let item = if items == 0 { 0 } else { max_answer_chars(map.get("items")?)? };
+                2 + items * (item + 1)
+            }
+            "object" => {
+                let properties = map.get("properties")?.as_object()?;
+                let mut total = 2;
+                for (name, property) in properties {
+                    total += name.len() + 4 + max_answer_chars(property)?;
+                }
+                total
+            }
+            _ => return None,
+        };
+        longest = longest.max(chars);
+    }
+    Some(longest)
+}
+
+/// The `max_tokens` of a request whose answer has `schema`: enough for its longest valid answer.
+pub fn max_tokens_for(schema: &Value) -> u32 {
+    let chars = max_answer_chars(schema).unwrap_or(4 * MAX_REASONING_CHARS);
+    u32::try_from(chars.div_ceil(CHARS_PER_TOKEN)).unwrap_or(u32::MAX).saturating_add(TOKEN_SLACK)
 }
 
 /// Makes one schema (and its subschemas) strict. Only schema objects are edited, never the map of
@@ -168,16 +269,105 @@ fn make_strict(schema: &mut Value) {
     }
 }
 
-/// Constrains the strings at `pointer` (e.g. `/properties/matches/items`) to `symbols`. Returns
+/// Constrains the list at `pointer` (e.g. `/properties/matches`) to distinct `symbols`: its
+/// items an `enum` of them, at most as many items as symbols (and at most [`MAX_CHOICES`]). With
+/// no symbols the list must be empty (an empty `enum` is a schema some servers reject). Returns
 /// whether the place exists; the tests check every question's places.
 pub fn restrict(schema: &mut Value, pointer: &str, symbols: &[&str]) -> bool {
-    match schema.pointer_mut(pointer).and_then(Value::as_object_mut) {
-        Some(place) => {
-            place.insert("enum".into(), symbols.iter().map(|s| Value::String((*s).to_owned())).collect());
+    let Some(list) = schema.pointer_mut(pointer).and_then(Value::as_object_mut) else {
+        return false;
+    };
+    list.insert("maxItems".into(), symbols.len().min(MAX_CHOICES).into());
+    if symbols.is_empty() {
+        return true;
+    }
+    list.insert("uniqueItems".into(), true.into());
+    match list.get_mut("items").and_then(Value::as_object_mut) {
+        Some(items) => {
+            items.insert("enum".into(), symbols.iter().map(|s| Value::String((*s).to_owned())).collect());
             true
         }
         None => false,
     }
+}
+
+/// Checks an answer against the schema that was sent, whatever the server enforced: every string
+/// within its `maxLength` or one of its `enum`, every list within its `maxItems`, every property
+/// of the schema and no other. A repeated symbol is allowed here (servers that ignore
+/// `uniqueItems` repeat) and folded when the answer is read.
+pub fn conforms(value: &Value, schema: &Value) -> Result<(), Rejection> {
+    let Some(map) = schema.as_object() else {
+        return Ok(());
+    };
+    if let Some(Value::Array(symbols)) = map.get("enum") {
+        return if symbols.contains(value) {
+            Ok(())
+        } else {
+            Err(Rejection::retry(format!("the answer named a symbol that is not among the {} offered", symbols.len())))
+        };
+    }
+    for key in ["anyOf", "oneOf"] {
+        if let Some(Value::Array(list)) = map.get(key) {
+            let mut first_error = None;
+            for option in list {
+                match conforms(value, option) {
+                    Ok(()) => return Ok(()),
+                    Err(e) => {
+                        first_error.get_or_insert(e);
+                    }
+                }
+            }
+            return Err(first_error.unwrap_or_else(|| Rejection::retry("the answer's JSON did not fit the schema")));
+        }
+    }
+    let unfit = || Rejection::retry("the answer's JSON did not fit the schema");
+    let fits_type = |ty: &str| match (ty, value) {
+        ("null", Value::Null) | ("boolean", Value::Bool(_)) | ("string", Value::String(_)) => true,
+        ("number", Value::Number(_)) | ("array", Value::Array(_)) | ("object", Value::Object(_)) => true,
+        ("integer", Value::Number(n)) => n.is_i64() || n.is_u64(),
+        _ => false,
+    };
+    let typed = match map.get("type") {
+        Some(Value::String(t)) => fits_type(t),
+        Some(Value::Array(ts)) => ts.iter().filter_map(Value::as_str).any(fits_type),
+        _ => true,
+    };
+    if !typed {
+        return Err(unfit());
+    }
+    match value {
+        Value::String(text) => {
+            if let Some(limit) = map.get("maxLength").and_then(Value::as_u64)
+                && text.chars().count() as u64 > limit
+            {
+                return Err(Rejection::retry(format!("the answer had a text longer than its {limit} characters")));
+            }
+        }
+        Value::Array(items) => {
+            if let Some(limit) = map.get("maxItems").and_then(Value::as_u64)
+                && items.len() as u64 > limit
+            {
+                return Err(Rejection::retry(format!("the answer listed more than the {limit} items allowed")));
+            }
+            if let Some(item_schema) = map.get("items") {
+                items.iter().try_for_each(|item| conforms(item, item_schema))?;
+            }
+        }
+        Value::Object(fields) => {
+            if let Some(Value::Object(properties)) = map.get("properties") {
+                if fields.keys().any(|k| !properties.contains_key(k))
+                    || properties.keys().any(|k| !fields.contains_key(k))
+                {
+                    return Err(unfit());
+                }
+                for (name, property) in properties {
+                    conforms(&fields[name], property)?;
+                }
+            }
+        }
+        _ => {}
+    }
+    Ok(())
 }
 
 /// Why an answer does not count, and whether asking again may help.
@@ -200,6 +390,16 @@ impl Rejection {
 
 /// Parses an answer's content: exactly one JSON object of the expected shape, nothing around it.
 pub fn parse_content<T: for<'de> Deserialize<'de>>(content: &str) -> Result<T, Rejection> {
+    read_value(parse_json(content)?)
+}
+
+/// An answer's JSON as the answer type.
+pub fn read_value<T: for<'de> Deserialize<'de>>(value: Value) -> Result<T, Rejection> {
+    serde_json::from_value(value).map_err(|_| Rejection::retry("the answer's JSON did not fit the schema"))
+}
+
+/// An answer's content as one bare JSON object, nothing around it.
+pub fn parse_json(content: &str) -> Result<Value, Rejection> {
     let trimmed = content.trim();
     if trimmed.is_empty() {
         return Err(Rejection::retry("the answer was empty"));
@@ -219,7 +419,7 @@ pub fn parse_content<T: for<'de> Deserialize<'de>>(content: &str) -> Result<T, R
             Rejection::retry("the answer was not valid JSON")
         }
     })?;
-    serde_json::from_value(value).map_err(|_| Rejection::retry("the answer's JSON did not fit the schema"))
+    Ok(value)
 }
 
 fn clean_phrase(text: &str) -> Option<String> {
@@ -239,13 +439,37 @@ fn phrase(answer: &PhraseAnswer) -> Option<ObjectPhrase> {
     Some(ObjectPhrase { text: clean_phrase(&answer.text)?, role: clean_role(answer.role.as_deref()) })
 }
 
-/// The query reading, cleaned: phrases trimmed and cut, empty ones dropped, at most
-/// [`MAX_PHRASES`]; roles that are not one word dropped.
-pub fn query_parts(answer: &QueryAnswer) -> QueryParts {
-    QueryParts {
-        action: answer.action.as_deref().and_then(clean_phrase),
-        objects: answer.objects.iter().filter_map(phrase).take(MAX_PHRASES).collect(),
+/// The rejection of an answer that read words the person did not write. The phrase is not
+/// repeated: it may be anything the model made up.
+fn not_in_text() -> Rejection {
+    Rejection::retry("the answer read a phrase that is not in the person's text")
+}
+
+/// `raw` cleaned ([`clean_phrase`]), when the person's text has it (as written, before the cut).
+fn grounded(raw: Option<&str>, text: &PersonText) -> Result<Option<String>, Rejection> {
+    match raw.and_then(clean_phrase) {
+        Some(_) if raw.is_some_and(|r| !text.contains(r)) => Err(not_in_text()),
+        other => Ok(other),
     }
+}
+
+fn grounded_phrase(answer: &PhraseAnswer, text: &PersonText) -> Result<Option<ObjectPhrase>, Rejection> {
+    match phrase(answer) {
+        Some(_) if !text.contains(&answer.text) => Err(not_in_text()),
+        other => Ok(other),
+    }
+}
+
+/// The query reading, cleaned: phrases trimmed and cut, empty ones dropped, at most
+/// [`MAX_PHRASES`]; roles that are not one word dropped. Every phrase must be in `query`.
+pub fn query_parts(answer: &QueryAnswer, query: &PersonText) -> Result<QueryParts, Rejection> {
+    let mut objects = Vec::new();
+    for object in answer.objects.iter().take(MAX_PHRASES) {
+        if let Some(p) = grounded_phrase(object, query)? {
+            objects.push(p);
+        }
+    }
+    Ok(QueryParts { action: grounded(answer.action.as_deref(), query)?, objects })
 }
 
 /// The candidate that `symbol` names: the exact symbol, else the only one equal ignoring case.
@@ -290,23 +514,34 @@ pub fn match_choice(answer: &MatchAnswer, candidates: &[Candidate]) -> Result<Ch
     Ok(choice(symbol_indices(&answer.matches, &symbols)?))
 }
 
-/// The rebuttal reading, cleaned like a query reading; claims without a state are dropped.
-pub fn rebuttal_parts(answer: &RebuttalAnswer) -> RebuttalParts {
-    let claims = answer
-        .claims
-        .iter()
-        .filter_map(|c| {
-            Some(Claim {
-                subject: c.subject.as_deref().and_then(clean_phrase).map(|text| ObjectPhrase { text, role: None }),
-                state: clean_phrase(&c.state)?,
-                negated: c.negated,
-                other: c.other.as_ref().and_then(phrase),
-                robot: c.robot,
-            })
-        })
-        .take(MAX_PHRASES)
-        .collect();
-    RebuttalParts { claims, objects: answer.objects.iter().filter_map(phrase).take(MAX_PHRASES).collect() }
+/// The rebuttal reading, cleaned like a query reading; claims without a state are dropped. Every
+/// phrase (subjects, states, other objects, objects) must be in `rebuttal`.
+pub fn rebuttal_parts(answer: &RebuttalAnswer, rebuttal: &PersonText) -> Result<RebuttalParts, Rejection> {
+    let mut claims = Vec::new();
+    for c in answer.claims.iter().take(MAX_PHRASES) {
+        let subject = grounded(c.subject.as_deref(), rebuttal)?;
+        let other = match &c.other {
+            Some(other) => grounded_phrase(other, rebuttal)?,
+            None => None,
+        };
+        let Some(state) = grounded(Some(&c.state), rebuttal)? else {
+            continue;
+        };
+        claims.push(Claim {
+            subject: subject.map(|text| ObjectPhrase { text, role: None }),
+            state,
+            negated: c.negated,
+            other,
+            robot: c.robot,
+        });
+    }
+    let mut objects = Vec::new();
+    for object in answer.objects.iter().take(MAX_PHRASES) {
+        if let Some(p) = grounded_phrase(object, rebuttal)? {
+            objects.push(p);
+        }
+    }
+    Ok(RebuttalParts { claims, objects })
 }
 
 /// The fused answer, validated against the classes and skills its schema offered.
@@ -319,14 +554,20 @@ pub struct FusedReading {
     pub classes: Vec<(String, Vec<String>)>,
 }
 
-/// Checks a fused answer: every class and skill must be one offered.
-pub fn fused_reading(answer: &FusedAnswer, classes: &[&str], skills: &[&str]) -> Result<FusedReading, Rejection> {
-    let mut parts = QueryParts { action: answer.action.as_deref().and_then(clean_phrase), objects: Vec::new() };
+/// Checks a fused answer: every class and skill must be one offered, every phrase in `query`.
+pub fn fused_reading(
+    answer: &FusedAnswer,
+    classes: &[&str],
+    skills: &[&str],
+    query: &PersonText,
+) -> Result<FusedReading, Rejection> {
+    let mut parts = QueryParts { action: grounded(answer.action.as_deref(), query)?, objects: Vec::new() };
     let skill_symbols: Vec<String> =
         symbol_indices(&answer.skills, skills)?.into_iter().map(|i| skills[i].to_owned()).collect();
     let mut matched = Vec::new();
     for object in answer.objects.iter().take(MAX_PHRASES) {
-        let Some(p) = phrase(&PhraseAnswer { text: object.text.clone(), role: object.role.clone() }) else {
+        let Some(p) = grounded_phrase(&PhraseAnswer { text: object.text.clone(), role: object.role.clone() }, query)?
+        else {
             continue;
         };
         let symbols = symbol_indices(&object.classes, classes)?.into_iter().map(|i| classes[i].to_owned()).collect();

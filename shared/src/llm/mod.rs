@@ -6,13 +6,20 @@
 //! - [`questions`]: one [`ChatRequest`] per question, with the live candidates as schema `enum`s.
 //! - [`protocol`]: the chat-completions request and reply types.
 //! - [`narrow`]: the `fused` strategy's deterministic shortlist.
+//! - [`grounding`]: the check that every phrase the model read is in the person's text.
 //!
 //! [`LlmOracle`] implements [`Oracle`] over a [`ChatTransport`], which the shell fulfils (the
 //! backend's `reqwest` client; tests script it). Nothing the model says is trusted: every answer
-//! must be bare JSON of the expected shape naming only symbols that were offered, or the call is
-//! an [`OracleError`], which the pipeline answers from the embedded oracle with `degraded: true`.
+//! must be bare JSON of the schema that was sent (bounds included), naming only symbols that were
+//! offered and only phrases the person wrote, or the call is an [`OracleError`], which the
+//! pipeline answers from the embedded oracle with `degraded: true`.
+//!
+//! An answer (an explanation, or a recovery with its explanation) starts at
+//! [`Oracle::read_query`], which tells the transport with [`ChatTransport::begin_answer`]: the
+//! shell holds the answer's deadline there, since the core reads no clock.
 
 pub mod answers;
+pub mod grounding;
 pub mod narrow;
 pub mod prompts;
 pub mod protocol;
@@ -29,9 +36,10 @@ use crate::scene::Scene;
 
 pub use answers::{Distance, FusedReading, Horizontal, ImageLocation};
 pub use protocol::{ChatRequest, ChatResponse, Usage};
-pub use questions::{DEFAULT_MODEL, LlmConfig, TEMPERATURE};
+pub use questions::{DEFAULT_MODEL, DEFAULT_SEED, LlmConfig, TEMPERATURE};
 
-use answers::{FusedAnswer, LocateAnswer, MatchAnswer, QueryAnswer, RebuttalAnswer, Rejection, parse_content};
+use answers::{FusedAnswer, LocateAnswer, MatchAnswer, QueryAnswer, RebuttalAnswer, Rejection};
+use grounding::PersonText;
 use questions::FusedOffer;
 
 /// How the oracle asks.
@@ -49,8 +57,10 @@ pub enum Strategy {
 /// Why one chat-completions call failed, as the shell reports it.
 #[derive(Debug, Clone, PartialEq)]
 pub enum TransportError {
-    /// No answer within the configured time.
+    /// No answer within the configured time of one call.
     Timeout { seconds: f64 },
+    /// The whole answer's deadline passed: the call was cut off, or not made.
+    Deadline { seconds: f64 },
     /// No connection, or it dropped before the answer was complete. A short summary.
     Connection(String),
     /// The server answered with an HTTP error status.
@@ -60,12 +70,13 @@ pub enum TransportError {
 }
 
 impl TransportError {
-    /// Timeouts, dropped connections and server errors may pass; client errors (4xx) will not.
+    /// Timeouts, dropped connections and server errors may pass; client errors (4xx) will not,
+    /// and after the answer's deadline there is no time left to ask again.
     pub fn worth_retrying(&self) -> bool {
         match self {
             TransportError::Timeout { .. } | TransportError::Connection(_) => true,
             TransportError::Status(code) => *code >= 500,
-            TransportError::Config(_) => false,
+            TransportError::Config(_) | TransportError::Deadline { .. } => false,
         }
     }
 }
@@ -74,6 +85,7 @@ impl fmt::Display for TransportError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
             TransportError::Timeout { seconds } => write!(f, "no answer within {seconds} s"),
+            TransportError::Deadline { seconds } => write!(f, "the answer's deadline of {seconds} s passed"),
             TransportError::Connection(summary) => f.write_str(summary),
             TransportError::Status(code) => write!(f, "the server answered HTTP {code}"),
             TransportError::Config(summary) => f.write_str(summary),
@@ -84,11 +96,20 @@ impl fmt::Display for TransportError {
 /// One chat-completions call: the request as a value in, the reply's body (JSON text) out.
 pub trait ChatTransport {
     fn complete(&mut self, request: &ChatRequest) -> Result<String, TransportError>;
+
+    /// A new answer starts: every call until the next one belongs to it. A transport with a
+    /// deadline per answer starts its clock here and fails calls with
+    /// [`TransportError::Deadline`] once it has passed.
+    fn begin_answer(&mut self) {}
 }
 
 impl<T: ChatTransport + ?Sized> ChatTransport for &mut T {
     fn complete(&mut self, request: &ChatRequest) -> Result<String, TransportError> {
         (**self).complete(request)
+    }
+
+    fn begin_answer(&mut self) {
+        (**self).begin_answer();
     }
 }
 
@@ -179,9 +200,10 @@ impl<T: ChatTransport> LlmOracle<T> {
         &self.transport
     }
 
-    /// Asks `request`, parses the answer as `A` and validates it with `check`; retries once when
-    /// that may help (timeouts, dropped connections, 5xx, answers that did not validate), never
-    /// for a client error or a refusal.
+    /// Asks `request`, parses the answer as `A`, checks it against the schema sent and validates
+    /// it with `check`; retries once when that may help (timeouts, dropped connections, 5xx,
+    /// answers that did not validate), never for a client error, a refusal or a passed deadline.
+    /// A failure's reason names every attempt's.
     fn ask<A, R>(
         &mut self,
         request: &crate::llm::ChatRequest,
@@ -190,9 +212,15 @@ impl<T: ChatTransport> LlmOracle<T> {
     where
         A: for<'de> serde::Deserialize<'de>,
     {
-        let mut last = OracleError::Unavailable("no call was made".into());
+        let mut failures: Vec<OracleError> = Vec::new();
+        let mut request = request.clone();
         for attempt in 1..=MAX_ATTEMPTS {
-            let (error, worth_retrying) = match self.attempt(request, &check) {
+            if attempt > 1 {
+                // The same request with the same seed gets the same answer from a deterministic
+                // server; the retry's seed is the next one, so a run still repeats exactly.
+                request.seed = request.seed.map(|s| s.wrapping_add(1));
+            }
+            let (error, worth_retrying) = match self.attempt(&request, &check) {
                 Ok(value) => return Ok(value),
                 Err(Failure::Transport(e)) => {
                     let retry = e.worth_retrying();
@@ -200,12 +228,12 @@ impl<T: ChatTransport> LlmOracle<T> {
                 }
                 Err(Failure::Answer(r)) => (OracleError::InvalidAnswer(r.reason), r.worth_retrying),
             };
-            last = with_attempts(error, attempt);
+            failures.push(error);
             if !worth_retrying {
                 break;
             }
         }
-        Err(last)
+        Err(of_attempts(failures))
     }
 
     fn attempt<A, R>(
@@ -234,13 +262,16 @@ impl<T: ChatTransport> LlmOracle<T> {
             return Err(Failure::Answer(Rejection::fatal("the answer was cut off at its token limit")));
         }
         let content = first.message.content.unwrap_or_default();
-        let answer: A = parse_content(&content).map_err(Failure::Answer)?;
+        let value = answers::parse_json(&content).map_err(Failure::Answer)?;
+        answers::conforms(&value, &request.response_format.json_schema.schema).map_err(Failure::Answer)?;
+        let answer: A = answers::read_value(value).map_err(Failure::Answer)?;
         check(&answer).map_err(Failure::Answer)
     }
 
     fn read_query_stepwise(&mut self, query: &str) -> Result<QueryParts, OracleError> {
         let request = questions::query_question(&self.config, query);
-        self.ask(&request, |a: &QueryAnswer| Ok(answers::query_parts(a)))
+        let text = PersonText::new(query);
+        self.ask(&request, |a: &QueryAnswer| answers::query_parts(a, &text))
     }
 
     fn read_query_fused(&mut self, query: &str) -> Result<QueryParts, OracleError> {
@@ -267,12 +298,14 @@ impl<T: ChatTransport> LlmOracle<T> {
             action_symbols: &action_symbols,
         };
         let request = questions::fused_question(&self.config, query, offer);
-        self.ask(&request, |a: &FusedAnswer| answers::fused_reading(a, &class_symbols, &action_symbols))
+        let text = PersonText::new(query);
+        self.ask(&request, |a: &FusedAnswer| answers::fused_reading(a, &class_symbols, &action_symbols, &text))
     }
 
     /// Recovery case 1, the VLM step: is the object `phrase` means in the camera image (JPEG
     /// bytes), and where? `Ok(None)` when the model does not see it. The caller checks any
-    /// movement it derives from the answer in the twin before offering it.
+    /// movement it derives from the answer in the twin before offering it. The question belongs
+    /// to the answer in progress (the recovery that asks it), and so to its deadline.
     pub fn locate(&mut self, phrase: &str, jpeg: &[u8]) -> Result<Option<ImageLocation>, OracleError> {
         if !questions::is_jpeg(jpeg) {
             return Err(OracleError::Unavailable("the camera frame is not a JPEG image".into()));
@@ -289,13 +322,29 @@ enum Failure {
     Answer(Rejection),
 }
 
-fn with_attempts(error: OracleError, attempts: u32) -> OracleError {
-    if attempts < 2 {
-        return error;
+/// One error for all the attempts at a question: the last one's kind and reason, with the count
+/// of attempts and, when an earlier one failed otherwise, its reason too.
+fn of_attempts(mut failures: Vec<OracleError>) -> OracleError {
+    let Some(last) = failures.pop() else {
+        return OracleError::Unavailable("no call was made".into());
+    };
+    if failures.is_empty() {
+        return last;
     }
-    match error {
-        OracleError::Unavailable(r) => OracleError::Unavailable(format!("{r} ({attempts} attempts)")),
-        OracleError::InvalidAnswer(r) => OracleError::InvalidAnswer(format!("{r} ({attempts} attempts)")),
+    let attempts = failures.len() + 1;
+    let reason = |e: &OracleError| match e {
+        OracleError::Unavailable(r) | OracleError::InvalidAnswer(r) => r.clone(),
+    };
+    let last_reason = reason(&last);
+    let earlier: Vec<String> = failures.iter().map(reason).filter(|r| *r != last_reason).collect();
+    let summary = if earlier.is_empty() {
+        format!("{last_reason} ({attempts} attempts)")
+    } else {
+        format!("{last_reason} ({attempts} attempts; before: {})", earlier.join("; "))
+    };
+    match last {
+        OracleError::Unavailable(_) => OracleError::Unavailable(summary),
+        OracleError::InvalidAnswer(_) => OracleError::InvalidAnswer(summary),
     }
 }
 
@@ -305,8 +354,10 @@ impl<T: ChatTransport> Oracle for LlmOracle<T> {
     }
 
     fn read_query(&mut self, query: &str) -> Result<QueryParts, OracleError> {
-        // A new explanation: what was read for the last one no longer applies.
+        // A new explanation, and with it a new answer: what was read for the last one no longer
+        // applies, and the answer's deadline starts now.
         self.reading = None;
+        self.transport.begin_answer();
         match self.strategy {
             Strategy::Fused if !self.scene.classes.is_empty() => self.read_query_fused(query),
             _ => self.read_query_stepwise(query),
@@ -326,6 +377,7 @@ impl<T: ChatTransport> Oracle for LlmOracle<T> {
 
     fn read_rebuttal(&mut self, rebuttal: &str) -> Result<RebuttalParts, OracleError> {
         let request = questions::rebuttal_question(&self.config, rebuttal);
-        self.ask(&request, |a: &RebuttalAnswer| Ok(answers::rebuttal_parts(a)))
+        let text = PersonText::new(rebuttal);
+        self.ask(&request, |a: &RebuttalAnswer| answers::rebuttal_parts(a, &text))
     }
 }

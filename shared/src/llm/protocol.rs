@@ -15,6 +15,9 @@ pub struct ChatRequest {
     pub temperature: f64,
     /// A bound on the answer's length, so a model that rambles is cut off rather than waited for.
     pub max_tokens: u32,
+    /// The sampling seed, so that a run can be repeated.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub seed: Option<u64>,
     pub response_format: ResponseFormat,
 }
 

@@ -4,7 +4,9 @@
 use base64::Engine;
 use serde_json::Value;
 
-use super::answers::{FusedAnswer, LocateAnswer, MatchAnswer, QueryAnswer, RebuttalAnswer, restrict, schema_for};
+use super::answers::{
+    FusedAnswer, LocateAnswer, MatchAnswer, QueryAnswer, RebuttalAnswer, max_tokens_for, restrict, schema_for,
+};
 use super::prompts::{SYSTEM, Template, candidate_list, quote};
 use super::protocol::{ChatRequest, Content, ContentPart, ImageUrl, Message, ResponseFormat};
 use crate::oracle::{Candidate, MatchKind};
@@ -13,17 +15,22 @@ use crate::oracle::{Candidate, MatchKind};
 pub const DEFAULT_MODEL: &str = "mistralai/Mistral-Small-3.2-24B-Instruct-2506";
 /// The sampling temperature of every question (the model card recommends a low one).
 pub const TEMPERATURE: f64 = 0.15;
+/// The sampling seed sent with every question unless configured otherwise, so that a run can be
+/// repeated on a server that honours it (vLLM, llama-server).
+pub const DEFAULT_SEED: u64 = 0;
 
 /// Which model to ask, and how.
 #[derive(Debug, Clone, PartialEq)]
 pub struct LlmConfig {
     pub model: String,
     pub temperature: f64,
+    /// The `seed` of every request; `None` sends none.
+    pub seed: Option<u64>,
 }
 
 impl Default for LlmConfig {
     fn default() -> Self {
-        LlmConfig { model: DEFAULT_MODEL.into(), temperature: TEMPERATURE }
+        LlmConfig { model: DEFAULT_MODEL.into(), temperature: TEMPERATURE, seed: Some(DEFAULT_SEED) }
     }
 }
 
@@ -43,32 +50,22 @@ pub fn match_question_name(kind: MatchKind) -> &'static str {
     }
 }
 
-fn request(config: &LlmConfig, name: &str, schema: Value, user: Content, max_tokens: u32) -> ChatRequest {
+/// One question; its `max_tokens` is what the longest answer of `schema` needs.
+fn request(config: &LlmConfig, name: &str, schema: Value, user: Content) -> ChatRequest {
     ChatRequest {
         model: config.model.clone(),
         messages: vec![Message::system(SYSTEM.trim_end()), Message { role: "user".into(), content: user }],
         temperature: config.temperature,
-        max_tokens,
+        max_tokens: max_tokens_for(&schema),
+        seed: config.seed,
         response_format: ResponseFormat::json_schema(name, schema),
-    }
-}
-
-/// Restricts the strings at `pointer` to `symbols`; with no symbols, the list there must be empty
-/// (an empty `enum` is a schema some servers reject).
-fn restrict_list(schema: &mut Value, list: &str, symbols: &[&str]) {
-    if symbols.is_empty() {
-        if let Some(place) = schema.pointer_mut(list).and_then(Value::as_object_mut) {
-            place.insert("maxItems".into(), 0.into());
-        }
-    } else {
-        restrict(schema, &format!("{list}/items"), symbols);
     }
 }
 
 /// Reading a query (stepwise).
 pub fn query_question(config: &LlmConfig, query: &str) -> ChatRequest {
     let prompt = Template::Query.render(&[("query", &quote(query))]);
-    request(config, "query_reading", schema_for::<QueryAnswer>(), Content::Text(prompt), 400)
+    request(config, "query_reading", schema_for::<QueryAnswer>(), Content::Text(prompt))
 }
 
 /// Which of `candidates` `phrase` means (stepwise; every kind).
@@ -82,14 +79,14 @@ pub fn match_question(config: &LlmConfig, kind: MatchKind, phrase: &str, candida
     let prompt = template.render(&[("phrase", &quote(phrase)), ("candidates", &candidate_list(candidates))]);
     let mut schema = schema_for::<MatchAnswer>();
     let symbols: Vec<&str> = candidates.iter().map(|c| c.symbol.as_str()).collect();
-    restrict_list(&mut schema, "/properties/matches", &symbols);
-    request(config, match_question_name(kind), schema, Content::Text(prompt), 300)
+    restrict(&mut schema, "/properties/matches", &symbols);
+    request(config, match_question_name(kind), schema, Content::Text(prompt))
 }
 
 /// Reading a rebuttal.
 pub fn rebuttal_question(config: &LlmConfig, rebuttal: &str) -> ChatRequest {
     let prompt = Template::Rebuttal.render(&[("rebuttal", &quote(rebuttal))]);
-    request(config, "rebuttal_reading", schema_for::<RebuttalAnswer>(), Content::Text(prompt), 600)
+    request(config, "rebuttal_reading", schema_for::<RebuttalAnswer>(), Content::Text(prompt))
 }
 
 /// What the fused question offers: the candidates shown in the prompt, and the symbols the
@@ -110,9 +107,9 @@ pub fn fused_question(config: &LlmConfig, query: &str, offer: FusedOffer<'_>) ->
         ("query", &quote(query)),
     ]);
     let mut schema = schema_for::<FusedAnswer>();
-    restrict_list(&mut schema, "/properties/skills", offer.action_symbols);
-    restrict_list(&mut schema, "/properties/objects/items/properties/classes", offer.class_symbols);
-    request(config, "explanation_reading", schema, Content::Text(prompt), 600)
+    restrict(&mut schema, "/properties/skills", offer.action_symbols);
+    restrict(&mut schema, "/properties/objects/items/properties/classes", offer.class_symbols);
+    request(config, "explanation_reading", schema, Content::Text(prompt))
 }
 
 /// The VLM question: is the object `phrase` means in the JPEG image, and where?
@@ -121,7 +118,7 @@ pub fn locate_question(config: &LlmConfig, phrase: &str, jpeg: &[u8]) -> ChatReq
     let url = format!("data:image/jpeg;base64,{}", base64::engine::general_purpose::STANDARD.encode(jpeg));
     let content =
         Content::Parts(vec![ContentPart::Text { text: prompt }, ContentPart::ImageUrl { image_url: ImageUrl { url } }]);
-    request(config, "image_location", schema_for::<LocateAnswer>(), content, 300)
+    request(config, "image_location", schema_for::<LocateAnswer>(), content)
 }
 
 /// Whether the bytes look like a JPEG file (its start-of-image marker).

@@ -74,7 +74,8 @@ pub struct Recovered {
 }
 
 /// Explains `query`, then recovers from `rebuttal`. When the oracle fails at any point, the
-/// embedded lexical oracle answers instead and the explanation says `degraded`.
+/// embedded lexical oracle gives the whole answer instead (the explanation too) and the
+/// explanation says `degraded`.
 pub fn recover(
     scene: &Scene,
     query: &str,
@@ -104,6 +105,8 @@ pub fn recover_answered(
         match respond(scene, &explanation, rebuttal, oracle, options) {
             Ok(outcome) => Ok(outcome),
             Err(failure) => {
+                // One source per answer: the embedded oracle gives the explanation too.
+                explanation = explain_answered(scene, query, answers, &mut lexical, options.explain)?;
                 explanation.degraded = true;
                 explanation.degraded_reason = Some(failure.to_string());
                 respond(scene, &explanation, rebuttal, &mut lexical, options)
