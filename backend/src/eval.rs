@@ -143,6 +143,7 @@ pub fn run(args: EvalArgs) -> Result<()> {
                 correct: differences.is_empty(),
                 differences,
                 judge_label,
+                degraded: answer.degraded,
                 reply: answer.text,
             });
             progress.inc(1);
@@ -313,20 +314,34 @@ fn print_table(report: &EvalReport) -> Result<()> {
     }
     writeln!(out)?;
     let judged = report.judge.is_some();
+    // Only a run in which some answer fell back shows how many did, per unit.
+    let fell_back = report.overall.degraded > 0;
     writeln!(
         out,
-        "{:<22} {:>8} {:>6} {:>8} {:>9}{}",
+        "{:<22} {:>8} {:>6} {:>8} {:>9}{}{}",
         "unit",
         "episodes",
         "n",
         "correct",
         "accuracy",
+        if fell_back { "  embedded" } else { "" },
         if judged { "  model judge" } else { "" }
     )?;
     let overall = ("overall".to_owned(), report.overall.clone());
     for (unit, s) in report.units.iter().map(|(u, s)| (u.clone(), s.clone())).chain(std::iter::once(overall)) {
+        let embedded = if fell_back { format!("  {:>8}", s.degraded) } else { String::new() };
         let judge = s.judge_accuracy.map(|a| format!("  {:>10.1}%", a * 100.0)).unwrap_or_default();
-        writeln!(out, "{unit:<22} {:>8} {:>6} {:>8} {:>8.1}%{judge}", s.episodes, s.n, s.correct, s.accuracy * 100.0)?;
+        writeln!(
+            out,
+            "{unit:<22} {:>8} {:>6} {:>8} {:>8.1}%{embedded}{judge}",
+            s.episodes,
+            s.n,
+            s.correct,
+            s.accuracy * 100.0
+        )?;
+    }
+    if fell_back {
+        writeln!(out, "(\"embedded\": answers the embedded matcher gave because the configured oracle failed)")?;
     }
     if let Some(j) = &report.judge {
         let kappa = j.kappa.map_or("undefined".to_owned(), |k| format!("{k:.2}"));

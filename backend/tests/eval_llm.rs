@@ -180,3 +180,18 @@ fn a_server_that_fails_is_counted_not_fatal() {
     let why = report["failures"][0]["differences"][0]["actual"].as_str().unwrap();
     assert!(why.contains("the model failed"), "{why}");
 }
+
+/// The pipeline with a language model that is down: every answer comes from the embedded
+/// matcher, the report counts them per unit and names the run by who really answered.
+#[test]
+fn answers_that_fell_back_are_counted_per_unit_and_name_the_run() {
+    let address = std::net::TcpListener::bind("127.0.0.1:0").unwrap().local_addr().unwrap();
+    let dir = fixture("fallback");
+    let report = report(&eval(&format!("http://{address}/v1"), &dir, &["--oracle", "llm"]));
+    assert_eq!(report["units"]["mixed"]["degraded"], 3, "{report}");
+    assert_eq!(report["overall"]["degraded"], 3);
+    let system = report["system"].as_str().unwrap();
+    assert!(system.contains("every answer fell back to the embedded matcher"), "{system}");
+    // The embedded matcher answered them, and right.
+    assert_eq!(report["units"]["mixed"]["correct"], 3, "{report}");
+}

@@ -438,6 +438,9 @@ pub struct RunRecord {
     pub judge_label: Option<bool>,
     /// What the person read.
     pub reply: String,
+    /// The configured oracle did not answer and the embedded matcher did (`degraded`).
+    #[serde(default)]
+    pub degraded: bool,
 }
 
 /// Accuracy of one unit. `n` counts judged answers: the unit's episodes times the runs.
@@ -451,6 +454,10 @@ pub struct UnitScore {
     /// Accuracy by the model as judge over the answers it labelled, when it was asked.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub judge_accuracy: Option<f64>,
+    /// How many of the `n` answers came from the embedded matcher because the configured oracle
+    /// failed (`degraded`); always 0 for the embedded matcher itself.
+    #[serde(default)]
+    pub degraded: usize,
 }
 
 /// One wrong answer.

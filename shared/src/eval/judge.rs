@@ -22,6 +22,8 @@ pub struct Answer {
     /// Whether the answer can name the robot's symbols. The naive baseline, which never sees
     /// the robot's models, cannot, so only its divergence and recovery outcome are judged.
     pub names_symbols: bool,
+    /// The configured oracle failed and the embedded matcher gave this answer.
+    pub degraded: bool,
 }
 
 /// The recovery part of an answer.
@@ -52,6 +54,7 @@ impl Answer {
             recovery: recovery.map(RecoveryAnswer::from_recovery),
             text,
             names_symbols: true,
+            degraded: explanation.degraded,
         }
     }
 }

@@ -29,6 +29,7 @@ pub fn aggregate(episodes: usize, runs: usize, records: &[RunRecord], setup: &Ru
             accuracy: ratio(correct, n),
             episodes: n.checked_div(runs).unwrap_or(0),
             judge_accuracy: (!labels.is_empty()).then(|| ratio(labels.iter().filter(|l| **l).count(), labels.len())),
+            degraded: records.iter().filter(|r| r.degraded).count(),
         }
     };
     let failures = records
@@ -55,15 +56,22 @@ pub fn aggregate(episodes: usize, runs: usize, records: &[RunRecord], setup: &Ru
             kappa: cohen_kappa(&structured, &model),
         }
     });
+    let overall = score(&all);
+    // Named by who really answered: a language model that fell back is said to have.
+    let system = match overall.degraded {
+        0 => setup.system.clone(),
+        d if d == overall.n => format!("{} (every answer fell back to the embedded matcher)", setup.system),
+        d => format!("{} ({d} of {} answers fell back to the embedded matcher)", setup.system, overall.n),
+    };
     EvalReport {
         episodes,
         runs,
         units: units.iter().map(|(unit, records)| (unit.clone(), score(records))).collect(),
         failures,
-        system: setup.system.clone(),
+        system,
         dictionary: setup.dictionary,
         deterministic: setup.deterministic,
-        overall: score(&all),
+        overall,
         judge,
     }
 }

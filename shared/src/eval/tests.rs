@@ -176,7 +176,29 @@ fn record(unit: &str, episode: &str, run: usize, correct: bool, judge_label: Opt
         },
         judge_label,
         reply: "reply".into(),
+        degraded: false,
     }
+}
+
+#[test]
+fn aggregation_counts_the_answers_that_fell_back_and_names_the_run_by_them() {
+    let fell_back = |mut r: RunRecord| {
+        r.degraded = true;
+        r
+    };
+    let records = [
+        fell_back(record("a", "a1", 1, true, None)),
+        record("a", "a2", 1, false, None),
+        fell_back(record("b", "b1", 1, false, None)),
+    ];
+    let report = aggregate(3, 1, &records, &setup());
+    assert_eq!((report.units["a"].degraded, report.units["b"].degraded, report.overall.degraded), (1, 1, 2));
+    assert_eq!(report.system, "test (2 of 3 answers fell back to the embedded matcher)");
+    let all: Vec<RunRecord> = records.iter().cloned().map(fell_back).collect();
+    assert_eq!(aggregate(3, 1, &all, &setup()).system, "test (every answer fell back to the embedded matcher)");
+    let none: Vec<RunRecord> = records.iter().map(|r| RunRecord { degraded: false, ..r.clone() }).collect();
+    let report = aggregate(3, 1, &none, &setup());
+    assert_eq!((report.system.as_str(), report.overall.degraded), ("test", 0));
 }
 
 fn setup() -> RunSetup {
