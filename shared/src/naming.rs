@@ -78,7 +78,21 @@ impl<'a> Namer<'a> {
             return plain.clone();
         }
         let words = lexical::tokens(class);
+        let description = self.scene.class(class).and_then(|c| c.description.as_deref()).unwrap_or_default();
+        // The order a person says them in, when the description says the same words together:
+        // `lamp_floor` described as "floor lamp with a linen shade" is "the floor lamp".
+        if let Some(said) = in_description_order(&words, description) {
+            return said;
+        }
         let lexicon = Lexicon::embedded();
+        // A compound written head first, as symbols often are (`towel_bath`), said the way the
+        // dictionary has it ("bath towel") when only that order is a word.
+        if let [head, modifier] = words.as_slice()
+            && lexicon.is_noun(&format!("{modifier}_{head}"))
+            && !lexicon.is_noun(&format!("{head}_{modifier}"))
+        {
+            return format!("{modifier} {head}");
+        }
         if !words.is_empty() && words.iter().all(|w| lexicon.is_known_word(w)) {
             return modifiers_first(&words, lexicon);
         }
@@ -202,6 +216,24 @@ fn fill(template: &str, names: &[String]) -> String {
 }
 
 /// "mug green" -> "green mug": modifiers move before the other words, keeping their order.
+/// The words of a symbol as a run of its description holds them, in the description's order
+/// (and as it writes them), if some run of as many words is the same words in another order or
+/// in the same one.
+fn in_description_order(words: &[String], description: &str) -> Option<String> {
+    if words.len() < 2 {
+        return None;
+    }
+    let said: Vec<&str> = description.split_whitespace().collect();
+    let key = |w: &str| w.trim_matches(|c: char| !c.is_alphanumeric()).to_lowercase();
+    let mut wanted: Vec<String> = words.iter().map(|w| w.to_lowercase()).collect();
+    wanted.sort();
+    said.windows(words.len()).find_map(|window| {
+        let mut found: Vec<String> = window.iter().map(|w| key(w)).collect();
+        found.sort();
+        (found == wanted).then(|| window.iter().map(|w| key(w)).collect::<Vec<_>>().join(" "))
+    })
+}
+
 fn modifiers_first(words: &[String], lexicon: &Lexicon) -> String {
     let (modifiers, rest): (Vec<&String>, Vec<&String>) = words.iter().partition(|w| lexicon.is_modifier(w));
     modifiers.into_iter().chain(rest).cloned().collect::<Vec<_>>().join(" ")

@@ -1,0 +1,45 @@
+//! Names a person would say: a class's words in the order its description says them ("the
+//! floor lamp", not "the lamp floor"), modifiers before the noun otherwise.
+#![allow(clippy::unwrap_used, clippy::expect_used, reason = "tests fail loudly")]
+
+use reconcile_core::naming::Namer;
+use reconcile_core::scene::load_scene;
+
+const DOMAIN: &str = "(define (domain room) (:requirements :strips :typing) (:types thing)
+  (:predicates (held ?x - thing)) (:action grasp :parameters (?x - thing) :effect (held ?x)))";
+
+#[test]
+fn class_names_follow_the_description_then_the_modifiers() {
+    let scene = serde_json::json!({
+        "format": "reconcile-scene/1",
+        "domain": DOMAIN,
+        "object_database": [
+            {"class": "lamp_floor", "type": "thing", "description": "floor lamp with a linen shade"},
+            {"class": "iron_steam", "type": "thing", "description": "Steam iron, blue"},
+            {"class": "mug_green", "type": "thing", "description": "green ceramic mug"},
+            {"class": "book_red", "type": "thing"},
+            {"class": "towel_bath", "type": "thing", "description": "a soft towel for the bath"},
+            {"class": "knife_bread", "type": "thing"},
+            {"class": "tv_remote", "type": "thing"}
+        ],
+        "world_model": {"instances": [{"id": "lamp_floor$1", "class": "lamp_floor"}], "state": []}
+    });
+    let scene = load_scene("room.json", &scene.to_string(), &mut |_| Err("inline".into())).unwrap();
+    let namer = Namer::new(&scene, true);
+    let table = [
+        ("lamp_floor", "floor lamp"),
+        ("iron_steam", "steam iron"),
+        // The description does not say the two words together: modifiers first, or the order
+        // in which the dictionary has the compound.
+        ("mug_green", "green mug"),
+        ("book_red", "red book"),
+        ("towel_bath", "bath towel"),
+        ("knife_bread", "bread knife"),
+        // Already in the order a person says it, and not a compound the dictionary has.
+        ("tv_remote", "tv remote"),
+    ];
+    for (class, said) in table {
+        assert_eq!(namer.class(class), said, "{class}");
+    }
+    assert_eq!(namer.object("lamp_floor$1"), "the floor lamp");
+}
