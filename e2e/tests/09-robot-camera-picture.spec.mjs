@@ -55,6 +55,8 @@ test("the robot's camera pictures arrive over rosbridge and are shown with the t
     robot.publishFrame(await jpeg(page, 320, 240));
     await expect(picture).toBeVisible();
     await expect.poll(naturalWidth).toBe(320);
+    // A ROS robot sends pictures, not which objects are in them: the panel says so.
+    await expect(camera).toContainText('The robot does not say which objects its camera sees');
     const figure = camera.getByRole('figure');
     await expect(figure).toContainText("The camera's latest picture, with the objects of the twin outlined.");
     for (const object of ['thermos', 'red apple', 'microwave']) {

@@ -153,8 +153,14 @@ pub fn CameraPanel() -> impl IntoView {
                     .collect(),
             )
         });
+        // A robot behind rosbridge sends pictures, not which objects are in them.
+        let reports_visibility = ctx.store.robot().with(|r| r.as_ref().is_none_or(|r| r.link.kind != "rosbridge"));
         match objects {
             None => view! { <p class="muted">"No word from the camera: the robot is not connected."</p> }.into_any(),
+            Some(objects) if objects.is_empty() && !reports_visibility => view! {
+                <p class="muted">"The robot does not say which objects its camera sees; its latest picture is above."</p>
+            }
+            .into_any(),
             Some(objects) => {
                 object_list(ctx, objects, focus(ctx), slot, "The camera sees none of the objects it knows.")
             }
