@@ -476,6 +476,21 @@ fn label_words(label: &LabelPosition) -> String {
     }
 }
 
+/// Labels placed over a view or a picture, each centred above its anchor (CSS pixels).
+fn label_spans(labels: Vec<LabelPosition>) -> impl IntoView {
+    labels
+        .into_iter()
+        .map(|label| {
+            let style = format!("left: {:.0}px; top: {:.0}px", label.at[0], label.at[1]);
+            view! {
+                <span class="view-label" data-style=style_name(label.style) style=style>
+                    {label_words(&label)}
+                </span>
+            }
+        })
+        .collect_view()
+}
+
 fn style_name(style: BoxStyle) -> &'static str {
     match style {
         BoxStyle::Solid => "solid",
@@ -680,21 +695,7 @@ pub fn SceneCanvas(kind: ViewKind, taps: TapSlot) -> impl IntoView {
         }),
         _ => None,
     };
-    let labels = move || {
-        handles
-            .labels
-            .get()
-            .into_iter()
-            .map(|label| {
-                let style = format!("left: {:.0}px; top: {:.0}px", label.at[0], label.at[1]);
-                view! {
-                    <span class="view-label" data-style=style_name(label.style) style=style>
-                        {label_words(&label)}
-                    </span>
-                }
-            })
-            .collect_view()
-    };
+    let labels = move || label_spans(handles.labels.get());
     let description = match kind {
         ViewKind::Twin => {
             "The robot's model in 3D, seen from around. Drag to turn it, right-drag or shift-drag to move it, \
@@ -894,19 +895,7 @@ fn CameraPicture(handles: Handles) -> impl IntoView {
             })
             .collect_view()
     };
-    let labels = move || {
-        outline_labels(&outlined(), size.get(), shown.get())
-            .into_iter()
-            .map(|label| {
-                let style = format!("left: {:.0}px; top: {:.0}px", label.at[0], label.at[1]);
-                view! {
-                    <span class="view-label" data-style=style_name(label.style) style=style>
-                        {label_words(&label)}
-                    </span>
-                }
-            })
-            .collect_view()
-    };
+    let labels = move || label_spans(outline_labels(&outlined(), size.get(), shown.get()));
     let on_load = move |ev: leptos::ev::Event| {
         if let Some(img) = ev.target().and_then(|t| t.dyn_into::<web_sys::HtmlImageElement>().ok()) {
             let (w, h) = (f64::from(img.natural_width()), f64::from(img.natural_height()));
