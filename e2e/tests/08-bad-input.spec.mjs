@@ -39,6 +39,8 @@ test('an empty question and 200 kB pasted into the box get a clear message, and 
     await asked.getByRole('button', { name: 'Tell the robot', exact: true }).click();
     await expect(asked.getByRole('alert')).toContainText('That is 200,000 characters long. What you tell the robot can be at most 2,000');
     await expect(asked.getByText('You said', { exact: true })).toHaveCount(0);
+    // One message, in words: no preview of what cannot be sent.
+    await expect(asked.getByText(/If you send this|The query is/)).toHaveCount(0);
   });
 
   await test.step('a 200 kB request sent around the page is refused by the server with a clear error', async () => {

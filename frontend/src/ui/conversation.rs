@@ -520,7 +520,8 @@ pub fn RebuttalBox(turn_id: u64) -> impl IntoView {
             return;
         };
         let Some(scene) = ctx.store.scene().get_untracked() else { return };
-        if rebuttal.trim().is_empty() {
+        // Nothing to preview in what cannot be sent; Send says why in words.
+        if typed_problem(&rebuttal, Typed::Rebuttal).is_some() {
             preview.set(None);
             return;
         }
