@@ -96,7 +96,7 @@ impl LiveModel {
         let file_name = scene.file_name.clone();
         let mut file = scene.file.clone();
         for change in &changes {
-            change.delta.apply(&mut file).map_err(|reason| misfit(change, &reason))?;
+            change.delta.apply(&mut file).map_err(|reason| misfit(change, &reason.to_string()))?;
         }
         let scene = if changes.is_empty() {
             scene
@@ -345,7 +345,7 @@ impl LiveModel {
         turn: Option<NewTurn>,
     ) -> AppResult<(HistoryEntry, Option<ConversationTurn>)> {
         let mut file = before.scene.file.clone();
-        change.delta.apply(&mut file).map_err(|reason| AppError::client(StatusCode::CONFLICT, reason))?;
+        change.delta.apply(&mut file).map_err(|reason| AppError::client(StatusCode::CONFLICT, reason.to_string()))?;
         let file_name = before.scene.file_name.clone();
         let scene = tokio::task::spawn_blocking(move || rebuild(&file_name, file))
             .await

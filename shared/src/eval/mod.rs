@@ -15,7 +15,7 @@ pub use episode::{
     EPISODES_FORMAT, Episode, EpisodeError, EpisodeFile, Expected, ExpectedRecovery, Outcome, parse_episode_file,
 };
 pub use judge::{Answer, Difference, RecoveryAnswer, Verdict, judge, normalise, outcome_of};
-pub use prompt::{ChatPrompt, judge_prompt, naive_prompt, parse_judge, parse_naive};
+pub use prompt::{ChatPrompt, UnreadableAnswer, judge_prompt, naive_prompt, parse_judge, parse_naive};
 pub use report::{
     EvalReport, Failure, JudgeAgreement, RunRecord, RunSetup, UnitScore, aggregate, cohen_kappa, units_csv,
 };

@@ -12,6 +12,24 @@ use crate::scene::Scene;
 use crate::twin::Twin;
 use crate::wire::{Divergence, RecoveryCase};
 use serde_json::Value;
+use thiserror::Error;
+
+/// Why a model's answer (the judge's label or the naive baseline's reply) could not be read.
+#[derive(Debug, Clone, PartialEq, Eq, Error)]
+pub enum UnreadableAnswer {
+    #[error("`{key}` is neither true nor false: {value}")]
+    NotABoolean { key: &'static str, value: String },
+    #[error("the judge's answer has no label")]
+    NoLabel,
+    #[error("the answer has no JSON object")]
+    NoJsonObject,
+    #[error("`{0}` is not a string: {1}")]
+    NotAString(&'static str, String),
+    #[error("unknown divergence `{0}`")]
+    UnknownDivergence(String),
+    #[error("unknown recovery `{0}`")]
+    UnknownRecovery(String),
+}
 
 /// The model-as-judge template.
 pub const JUDGE_TEMPLATE: &str = include_str!("../../../assets/episodes/judge_prompt.md");
@@ -67,11 +85,12 @@ pub fn judge_prompt(episode: &Episode, reply: &str) -> ChatPrompt {
 
 /// Reads the judge's label: a JSON object with `label` (or `correct`, `verdict`) true or false,
 /// possibly inside a code fence or after some text; else a last `true`/`false` word.
-pub fn parse_judge(answer: &str) -> Result<bool, String> {
+pub fn parse_judge(answer: &str) -> Result<bool, UnreadableAnswer> {
     if let Some(object) = first_json_object(answer) {
         for key in ["label", "correct", "verdict"] {
             if let Some(value) = object.get(key) {
-                return truth_value(value).ok_or_else(|| format!("`{key}` is neither true nor false: {value}"));
+                return truth_value(value)
+                    .ok_or_else(|| UnreadableAnswer::NotABoolean { key, value: value.to_string() });
             }
         }
     }
@@ -80,7 +99,7 @@ pub fn parse_judge(answer: &str) -> Result<bool, String> {
         .filter(|w| !w.is_empty())
         .filter_map(|w| word_truth(&w.to_lowercase()))
         .next_back();
-    last.ok_or_else(|| "the judge's answer has no label".to_owned())
+    last.ok_or(UnreadableAnswer::NoLabel)
 }
 
 /// The naive baseline's prompt: general context, what the camera image shows (the objects the
@@ -113,23 +132,23 @@ pub fn naive_prompt(scene: &Scene, episode: &Episode) -> ChatPrompt {
 }
 
 /// Reads the naive baseline's answer into an [`Answer`] that names no symbols.
-pub fn parse_naive(answer: &str) -> Result<Answer, String> {
-    let object = first_json_object(answer).ok_or_else(|| "the answer has no JSON object".to_owned())?;
+pub fn parse_naive(answer: &str) -> Result<Answer, UnreadableAnswer> {
+    let object = first_json_object(answer).ok_or(UnreadableAnswer::NoJsonObject)?;
     let divergence = match object.get("divergence") {
         Some(Value::String(code)) => parse_divergence(code)?,
         Some(Value::Null) | None => None,
-        Some(other) => return Err(format!("`divergence` is not a string: {other}")),
+        Some(other) => return Err(UnreadableAnswer::NotAString("divergence", other.to_string())),
     };
     let recovery = match object.get("recovery") {
         Some(Value::String(kind)) => Some(parse_naive_recovery(kind)?),
         Some(Value::Null) | None => None,
-        Some(other) => return Err(format!("`recovery` is not a string: {other}")),
+        Some(other) => return Err(UnreadableAnswer::NotAString("recovery", other.to_string())),
     };
     let text = object.get("explanation").and_then(Value::as_str).unwrap_or_default().to_owned();
     Ok(Answer { divergence, recovery, text, names_symbols: false, ..Answer::default() })
 }
 
-fn parse_divergence(code: &str) -> Result<Option<Divergence>, String> {
+fn parse_divergence(code: &str) -> Result<Option<Divergence>, UnreadableAnswer> {
     let squashed: String = code.to_uppercase().chars().filter(|c| c.is_ascii_alphabetic()).collect();
     Ok(Some(match squashed.as_str() {
         "DGO" => Divergence::GeneralObject,
@@ -138,17 +157,17 @@ fn parse_divergence(code: &str) -> Result<Option<Divergence>, String> {
         "DSA" => Divergence::SpecificAction,
         "FD" => Divergence::False,
         "QUESTION" | "CLARIFICATION" => return Ok(None),
-        _ => return Err(format!("unknown divergence `{code}`")),
+        _ => return Err(UnreadableAnswer::UnknownDivergence(code.to_owned())),
     }))
 }
 
-fn parse_naive_recovery(kind: &str) -> Result<RecoveryAnswer, String> {
+fn parse_naive_recovery(kind: &str) -> Result<RecoveryAnswer, UnreadableAnswer> {
     let (case, outcome) = match kind.trim().to_lowercase().replace([' ', '-'], "_").as_str() {
         "update_state" => (RecoveryCase::StateOverwrite, Outcome::StateOverwritten),
         "move" => (RecoveryCase::ObjectLocalization, Outcome::VerifiedMovement),
         "add" => (RecoveryCase::ObjectLocalization, Outcome::AddedDirectly),
         "none" => (RecoveryCase::None, Outcome::Unchanged),
-        _ => return Err(format!("unknown recovery `{kind}`")),
+        _ => return Err(UnreadableAnswer::UnknownRecovery(kind.to_owned())),
     };
     Ok(RecoveryAnswer {
         case,

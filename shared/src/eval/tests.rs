@@ -384,3 +384,23 @@ fn templates_split_and_fill() {
     assert_eq!(p.system, "Be kind.");
     assert_eq!(p.user, "Hi Ada\n\nBye");
 }
+
+#[test]
+fn unreadable_answers_say_what_is_wrong() {
+    assert_eq!(parse_judge(r#"{"label": 3}"#), Err(UnreadableAnswer::NotABoolean { key: "label", value: "3".into() }));
+    assert_eq!(parse_judge("I cannot decide."), Err(UnreadableAnswer::NoLabel));
+    assert_eq!(parse_naive("no object here").map(|_| ()), Err(UnreadableAnswer::NoJsonObject));
+    assert_eq!(
+        parse_naive(r#"{"divergence": "maybe"}"#).map(|_| ()),
+        Err(UnreadableAnswer::UnknownDivergence("maybe".into()))
+    );
+    assert_eq!(
+        parse_naive(r#"{"divergence": 7}"#).map(|_| ()),
+        Err(UnreadableAnswer::NotAString("divergence", "7".into()))
+    );
+    assert_eq!(
+        parse_naive(r#"{"divergence": "D_SA", "recovery": "teleport"}"#).map(|_| ()),
+        Err(UnreadableAnswer::UnknownRecovery("teleport".into()))
+    );
+    assert_eq!(UnreadableAnswer::UnknownRecovery("teleport".into()).to_string(), "unknown recovery `teleport`");
+}

@@ -7,6 +7,7 @@ use crate::sexpr::parse_atom;
 use crate::wire::{ChangeOp, StateChange};
 use serde::{Deserialize, Serialize};
 use std::collections::HashSet;
+use thiserror::Error;
 
 /// The difference between two world models (stored as JSON in the database).
 #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
@@ -99,28 +100,24 @@ impl WorldDelta {
 
     /// Applies the delta to a scene file's world model, checking that it fits: every deleted
     /// literal and removed instance is there, every added one is not. On a misfit the file is
-    /// left unchanged and the reason is returned.
-    pub fn apply(&self, file: &mut SceneFile) -> Result<(), String> {
+    /// left unchanged and the misfit is returned.
+    pub fn apply(&self, file: &mut SceneFile) -> Result<(), Misfit> {
         let model = &file.world_model;
         let state: HashSet<String> = model.state.iter().map(|l| canonical(l)).collect();
         let ids: HashSet<String> = model.instances.iter().map(|i| canonical_id(&i.id)).collect();
         for change in &self.state_changes {
             let present = state.contains(&canonical(&change.literal));
             match change.op {
-                ChangeOp::Del if !present => {
-                    return Err(format!("it deletes {}, which the world model does not hold", change.literal));
-                }
-                ChangeOp::Add if present => {
-                    return Err(format!("it adds {}, which the world model already holds", change.literal));
-                }
+                ChangeOp::Del if !present => return Err(Misfit::DeletesAbsent(change.literal.clone())),
+                ChangeOp::Add if present => return Err(Misfit::AddsPresent(change.literal.clone())),
                 _ => {}
             }
         }
         if let Some(instance) = self.added_instances.iter().find(|i| ids.contains(&canonical_id(&i.id))) {
-            return Err(format!("it adds the instance {}, which the world model already has", instance.id));
+            return Err(Misfit::AddsExistingInstance(instance.id.clone()));
         }
         if let Some(instance) = self.removed_instances.iter().find(|i| !ids.contains(&canonical_id(&i.id))) {
-            return Err(format!("it removes the instance {}, which the world model does not have", instance.id));
+            return Err(Misfit::RemovesAbsentInstance(instance.id.clone()));
         }
         let model = &mut file.world_model;
         let removed: HashSet<String> = self.removed_instances.iter().map(|i| canonical_id(&i.id)).collect();
@@ -132,6 +129,19 @@ impl WorldDelta {
         model.state.extend(self.state_changes.iter().filter(|c| c.op == ChangeOp::Add).map(|c| c.literal.clone()));
         Ok(())
     }
+}
+
+/// Why a delta does not fit the world model it is applied to. The model is left as it was.
+#[derive(Debug, Clone, PartialEq, Eq, Error)]
+pub enum Misfit {
+    #[error("it deletes {0}, which the world model does not hold")]
+    DeletesAbsent(String),
+    #[error("it adds {0}, which the world model already holds")]
+    AddsPresent(String),
+    #[error("it adds the instance {0}, which the world model already has")]
+    AddsExistingInstance(String),
+    #[error("it removes the instance {0}, which the world model does not have")]
+    RemovesAbsentInstance(String),
 }
 
 #[cfg(test)]
@@ -178,8 +188,9 @@ mod tests {
         let after = model(&[], &["(open microwave$5)"]);
         let delta = WorldDelta::between(&before, &after, &[]);
         let mut other = file(model(&[], &["(open microwave$5)"]));
-        let reason = delta.apply(&mut other).unwrap_err();
-        assert!(reason.contains("deletes (closed microwave$5)"), "{reason}");
+        let misfit = delta.apply(&mut other).unwrap_err();
+        assert_eq!(misfit, Misfit::DeletesAbsent("(closed microwave$5)".into()));
+        assert!(misfit.to_string().contains("deletes (closed microwave$5)"), "{misfit}");
         assert_eq!(other.world_model.state, ["(open microwave$5)"]);
     }
 

@@ -20,7 +20,7 @@ use crate::sexpr::parse_atom;
 use crate::twin::ViewpointOptions;
 use crate::wire::{Divergence, Explanation, MovementSuggestion, RecoverReport, Recovery, RecoveryCase, StateChange};
 
-pub use delta::WorldDelta;
+pub use delta::{Misfit, WorldDelta};
 pub use exclusion::Exclusions;
 
 /// How recovery runs.
@@ -54,12 +54,12 @@ impl ModelChange {
 
     /// Applies the change to a scene file (the world model part); refused, leaving the file as it
     /// was, when the file does not hold what the change expects.
-    pub fn apply_to(&self, file: &mut SceneFile) -> Result<(), String> {
+    pub fn apply_to(&self, file: &mut SceneFile) -> Result<(), Misfit> {
         self.delta().apply(file)
     }
 
     /// Undoes the change on a scene file it was applied to.
-    pub fn revert(&self, file: &mut SceneFile) -> Result<(), String> {
+    pub fn revert(&self, file: &mut SceneFile) -> Result<(), Misfit> {
         self.delta().inverse().apply(file)
     }
 }
@@ -213,7 +213,11 @@ fn finish(scene: &Scene, explanation: Explanation, rebuttal: &str, outcome: Outc
         return Recovered { report: RecoverReport { explanation, recovery }, change: None, scene: None };
     }
     let mut file = scene.file.clone();
-    let next = match change.apply_to(&mut file).and_then(|()| scene.rebuilt(file).map_err(|e| e.to_string())) {
+    let next = match change
+        .apply_to(&mut file)
+        .map_err(|e| e.to_string())
+        .and_then(|()| scene.rebuilt(file).map_err(|e| e.to_string()))
+    {
         Ok(next) => next,
         // Everything was checked against the scene before; should the rebuilt scene still not
         // validate, the model is left as it was and the person is told.
