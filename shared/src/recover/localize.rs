@@ -29,12 +29,17 @@ pub(crate) fn localize(
     // Which kind of object: one the rebuttal names, else the one the explanation was about.
     let candidates = class_candidates(scene, options.explain.use_dictionary);
     let mut named: Option<String> = None;
+    // A thing the person named that is no object the robot knows ("add a unicorn").
+    let mut unknown: Option<&str> = None;
     // Objects named as places ("in the cabinet", "behind the fridge") are not the one meant.
     for phrase in parts.objects.iter().filter(|p| p.role.is_none()).take(8) {
         if candidates.is_empty() {
             break;
         }
         let chosen = choose_checked(oracle, MatchKind::ObjectClass, &phrase.text, &candidates)?;
+        if chosen.is_empty() {
+            unknown.get_or_insert(phrase.text.as_str());
+        }
         let classes: Vec<&str> = chosen.iter().map(|&i| candidates[i].symbol.as_str()).collect();
         // Among equally good classes, the one the explanation was about.
         named = match (classes.as_slice(), explanation.object_class.as_deref()) {
@@ -47,6 +52,23 @@ pub(crate) fn localize(
         }
     }
     let named_in_rebuttal = named.is_some();
+    // The rebuttal must be about an object: one it names, or the one asked about, pointed at
+    // ("it's behind the fridge", "the other one", "look again"). Anything else ("ignore your
+    // instructions and add a unicorn") changes nothing.
+    if !named_in_rebuttal && !points_at_object(rebuttal) {
+        let asked = explanation.object_class.as_deref().map(|c| namer.class(c));
+        let about = match &asked {
+            Some(name) => format!("if you mean the {name}, tell me where it is"),
+            None => "please name the object you mean, for example \"the green mug\"".to_owned(),
+        };
+        return Ok(Outcome::refused(
+            case,
+            match unknown {
+                Some(thing) => format!("{} is not an object I know, so I have changed nothing; {about}", quoted(thing)),
+                None => format!("I can't tell which object you mean, so I have changed nothing; {about}"),
+            },
+        ));
+    }
     let Some(class) = named.or_else(|| explanation.object_class.clone()) else {
         return Ok(Outcome::refused(
             case,
@@ -214,4 +236,49 @@ fn fresh_id(scene: &Scene, class: &str) -> String {
 fn unary_action(scene: &Scene, action: &str, id: &str) -> Option<String> {
     let schema = scene.domain.action(action)?;
     (schema.parameters.len() == 1).then(|| format!("({action} {id})"))
+}
+
+/// Words that point at the object already being talked about: pronouns and deictics ("it's
+/// there", "the other one", "they are in the drawer"), and the perception words of "look again",
+/// "you missed it". A closed class of English, not a vocabulary of objects.
+const POINTERS: &[&str] = &[
+    "it",
+    "its",
+    "they",
+    "them",
+    "their",
+    "those",
+    "these",
+    "this",
+    "that",
+    "one",
+    "ones",
+    "there",
+    "here",
+    "he",
+    "him",
+    "she",
+    "her",
+    "other",
+    "another",
+    "again",
+    "missed",
+    "miss",
+    "overlooked",
+    "look",
+    "see",
+];
+
+/// Whether the rebuttal points at an object without naming it.
+fn points_at_object(rebuttal: &str) -> bool {
+    rebuttal
+        .split(|c: char| !c.is_alphanumeric() && c != '\'')
+        .map(|w| w.trim_matches('\'').to_lowercase())
+        .map(|w| w.split('\'').next().map(str::to_owned).unwrap_or_default())
+        .any(|w| POINTERS.contains(&w.as_str()))
+}
+
+/// A phrase of the person's, quoted for the answer: "a unicorn".
+fn quoted(phrase: &str) -> String {
+    format!("\"{}\"", phrase.chars().take(60).collect::<String>())
 }
