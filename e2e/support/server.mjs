@@ -48,9 +48,10 @@ export class Server {
    * Starts `reconcile serve`. Options: `scene` (a name in assets/scenes, default the kitchen),
    * `tokens` ({operator, viewer}) or none (loopback without tokens: an operator), `llmUrl` (then
    * the language-model oracle, `RECONCILE_LLM_URL`), `robotUrl` (then a robot behind rosbridge at
-   * that WebSocket address), `log` (a file the server's output goes to).
+   * that WebSocket address), `log` (a file the server's output goes to), `web` (false: no web
+   * app, for the soak test, which needs no browser).
    */
-  static async start({ scene = 'kitchen', tokens = null, llmUrl = null, robotUrl = null, log = null } = {}) {
+  static async start({ scene = 'kitchen', tokens = null, llmUrl = null, robotUrl = null, log = null, web = true } = {}) {
     const folder = fs.mkdtempSync(path.join(os.tmpdir(), 'reconcile-e2e-'));
     const server = new Server();
     server.folder = folder;
@@ -60,6 +61,7 @@ export class Server {
     server.llmUrl = llmUrl;
     server.robotUrl = robotUrl;
     server.log = log;
+    server.web = web;
     server.port = await freePort();
     server.url = `http://127.0.0.1:${server.port}`;
     await server.launch();
@@ -67,12 +69,13 @@ export class Server {
   }
 
   async launch() {
-    for (const file of [BIN, path.join(WEB_DIR, 'index.html')]) {
+    for (const file of this.web ? [BIN, path.join(WEB_DIR, 'index.html')] : [BIN]) {
       if (!fs.existsSync(file)) {
         throw new Error(`${file} is missing: build it first (cargo xtask test-e2e builds the server and the web app)`);
       }
     }
-    const args = ['serve', '--addr', `127.0.0.1:${this.port}`, '--scene', this.scene, '--db', this.db, '--web-dir', WEB_DIR];
+    const args = ['serve', '--addr', `127.0.0.1:${this.port}`, '--scene', this.scene, '--db', this.db];
+    if (this.web) args.push('--web-dir', WEB_DIR);
     const env = { ...process.env, RUST_LOG: process.env.RUST_LOG ?? 'info' };
     for (const name of Object.keys(env)) {
       if (name.startsWith('RECONCILE_')) delete env[name];

@@ -1,5 +1,5 @@
 //! Developer and CI entry point: `cargo xtask run | test | test-e2e | demo | screenshots |
-//! measure-web | lexicon | bench | tidy | fuzz | llm-server | test-llm | bench-llm`.
+//! measure-web | soak | lexicon | bench | tidy | fuzz | llm-server | test-llm | bench-llm`.
 //!
 //! One place for what a newcomer and CI do, so the README's two commands stay true on a fresh
 //! machine: every step installs what it needs (a rustup target, Trunk, wasm-bindgen-cli, wasm-opt,
@@ -46,6 +46,10 @@ fn main() -> Result<()> {
             web::build_server()?;
             web::e2e(&args[1..])
         }
+        Some("soak") => {
+            web::build_server()?;
+            web::soak(&args[1..])
+        }
         Some("screenshots") => web::capture(web::Capture::Screenshots),
         Some("measure-web") => web::capture(web::Capture::Measurements),
         Some("lexicon") => lexicon::run(&args[1..]),
@@ -64,6 +68,7 @@ fn main() -> Result<()> {
                  \x20 build-web    only build the web app into dist/ (trunk build --release, tools installed as needed)\n\
                  \x20 test-browser only run the web app's tests in headless Chromium\n\
                  \x20 test-e2e     build the web app and the release server and run the end-to-end flows of e2e/ (a filter such as `03` runs one)\n\
+                 \x20 soak         the release server under mixed load, killed and restarted at random, then checked: nothing lost, nothing repeated, the replayed model is the served one [--minutes N] [--seed S]\n\
                  \x20 screenshots  write docs/screenshots/*.png of the web app against a scratch release server\n\
                  \x20 measure-web  print the release .wasm size (raw, gzip) and the median time to an answerable page\n\
                  \x20 bench        run the criterion benchmarks and print their medians\n\

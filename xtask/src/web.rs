@@ -188,6 +188,28 @@ pub fn e2e(filter: &[String]) -> Result<()> {
     result
 }
 
+/// Where the soak test leaves its report and the server's log.
+pub const SOAK_OUT: &str = "target/soak";
+
+/// The soak test (`e2e/soak/soak.mjs`): the release server under mixed load with kills and
+/// restarts for `--minutes N` (default 2), then every acknowledged change checked against the
+/// database and the replayed model against the served one. `args` go to the script
+/// (`--minutes N`, `--seed S`). The caller builds the release server.
+pub fn soak(args: &[String]) -> Result<()> {
+    ensure_node_modules()?;
+    let folder = root().join(E2E);
+    let result = run(
+        "soak (release server, kills and restarts)",
+        Command::new("node")
+            .current_dir(&folder)
+            .arg(folder.join("soak/soak.mjs"))
+            .args(args)
+            .env("RECONCILE_BIN", root().join("target/release/reconcile")),
+    );
+    eprintln!("report and server log: {SOAK_OUT}/");
+    result
+}
+
 /// Throwaway tokens of the scratch server, so the screenshots show both roles.
 const OPERATOR_TOKEN: &str = "screenshots-operator";
 const VIEWER_TOKEN: &str = "screenshots-viewer";
