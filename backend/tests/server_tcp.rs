@@ -28,7 +28,8 @@ async fn serve_answers_over_tcp_and_streams_turns_to_every_browser() {
     assert_eq!(get(&server.url("/api/world"), None).await.0, 401);
     // Its log goes to a pipe here, not a terminal: plain text, no colour codes.
     let logged = server.log.lock().unwrap().clone();
-    assert!(logged.iter().any(|l| l.contains("INFO")), "{logged:?}");
+    // (Whether the first lines are INFO or WARN depends on whether a web app is built.)
+    assert!(logged.iter().any(|l| l.contains(" INFO ") || l.contains(" WARN ")), "{logged:?}");
     assert!(logged.iter().all(|l| !l.contains('\u{1b}')), "no ANSI escapes in a piped log: {logged:?}");
 
     // Two browsers: one with the header, one with the query parameter EventSource needs.
@@ -209,6 +210,64 @@ async fn idle_sockets_are_closed_and_cannot_crowd_out_requests() {
     for _ in 0..3 {
         assert_eq!(client.get(server.url("/healthz")).send().await.unwrap().status(), 200);
     }
+}
+
+/// A client that begins a request and then sends a byte now and then (slowloris) is closed after
+/// the header timeout, and so is a kept-alive connection left idle.
+#[tokio::test]
+async fn slow_heads_and_idle_kept_alive_connections_are_closed() {
+    use std::time::{Duration, Instant};
+    use tokio::io::{AsyncReadExt, AsyncWriteExt};
+    let dir = tempfile::tempdir().unwrap();
+    let db = dir.path().join("r.db");
+    let scene = scene("kitchen.json");
+    let server = Server::start(
+        &[
+            "--scene",
+            scene.to_str().unwrap(),
+            "--db",
+            db.to_str().unwrap(),
+            "--first-request-timeout-s",
+            "5",
+            "--header-timeout-s",
+            "1",
+            "--idle-timeout-s",
+            "1.5",
+        ],
+        &[],
+    );
+    let address = server.base.trim_start_matches("http://").to_owned();
+    // Slowloris: a byte every 300 ms, each within the first-request timeout, never ending the head.
+    let mut slow = tokio::net::TcpStream::connect(&address).await.unwrap();
+    let started = Instant::now();
+    let mut closed = false;
+    for byte in b"GET /healthz HTTP/1.1\r\nHost: x\r\nX-Slow: ".iter().cycle().take(200) {
+        if slow.write_all(&[*byte]).await.is_err() {
+            closed = true;
+            break;
+        }
+        tokio::time::sleep(Duration::from_millis(300)).await;
+        let mut buf = [0_u8; 256];
+        if let Ok(Ok(n)) = tokio::time::timeout(Duration::from_millis(1), slow.read(&mut buf)).await {
+            // Closed (0) or answered with an error: either way the head was not waited for.
+            closed = n == 0 || buf.starts_with(b"HTTP/1.1 4");
+            if closed {
+                break;
+            }
+        }
+    }
+    assert!(closed, "a head trickled for {:?} was still being waited for", started.elapsed());
+    // A kept-alive connection: one request answered, then silence; the server closes it.
+    let mut kept = tokio::net::TcpStream::connect(&address).await.unwrap();
+    kept.write_all(b"GET /healthz HTTP/1.1\r\nHost: 127.0.0.1\r\n\r\n").await.unwrap();
+    let mut answer = vec![0_u8; 4096];
+    let n = kept.read(&mut answer).await.unwrap();
+    assert!(answer[..n].starts_with(b"HTTP/1.1 200"), "{}", String::from_utf8_lossy(&answer[..n]));
+    let rest = tokio::time::timeout(Duration::from_secs(10), kept.read(&mut answer)).await;
+    assert!(matches!(rest, Ok(Ok(0)) | Ok(Err(_))), "an idle kept-alive connection is closed: {rest:?}");
+    // The server still answers.
+    let (status, _) = get(&server.url("/healthz"), None).await;
+    assert_eq!(status, 200);
 }
 
 #[test]

@@ -481,6 +481,15 @@ async function main() {
   await server.launch();
   const { changes, extras } = await checkHistory('after the clean stop');
   await checkReplay('after the clean stop', changes);
+  // The check itself: a change that was acknowledged but is not in the history must be caught.
+  const before = failures.length;
+  acked.push({ kind: 'recovery', changes: [{ op: 'add', literal: '(never_made soak$0)' }] });
+  await checkHistory('self-check');
+  const caught = failures.length > before;
+  failures.splice(before);
+  acked.pop();
+  if (!caught) fail('the history check did not notice an acknowledged change missing from the history');
+  else console.log('self-check: a missing acknowledged change is caught (the FAILED line above is expected)');
   await server.stop();
   await model.close();
   await robot.close();

@@ -79,6 +79,22 @@ pub struct ServeArgs {
     /// A connection that sends no request within this many seconds is closed.
     #[arg(long, default_value_t = 10.0)]
     first_request_timeout_s: f64,
+    /// A connection that takes longer than this many seconds to send a request's head, once
+    /// begun, is closed (a client trickling bytes to hold its place).
+    #[arg(long, default_value_t = 10.0)]
+    header_timeout_s: f64,
+    /// A connection with no byte sent either way for this many seconds is closed. Event streams
+    /// are sent a comment every 15 s, so keep it above that.
+    #[arg(long, default_value_t = 120.0)]
+    idle_timeout_s: f64,
+}
+
+/// A positive number of seconds from a flag.
+fn seconds(value: f64, flag: &str) -> Result<Duration> {
+    Duration::try_from_secs_f64(value)
+        .ok()
+        .filter(|d| !d.is_zero())
+        .ok_or_else(|| anyhow::anyhow!("--{flag} must be a number of seconds above 0"))
 }
 
 /// Runs `reconcile serve`.
@@ -112,10 +128,9 @@ pub fn run(args: ServeArgs) -> Result<()> {
         workers: args.workers.unwrap_or((2 * cores).max(4)),
         limits: super::listen::Limits {
             max_connections: args.max_connections.max(1),
-            first_request: Duration::try_from_secs_f64(args.first_request_timeout_s)
-                .ok()
-                .filter(|d| !d.is_zero())
-                .ok_or_else(|| anyhow::anyhow!("--first-request-timeout-s must be a number of seconds above 0"))?,
+            first_request: seconds(args.first_request_timeout_s, "first-request-timeout-s")?,
+            header: seconds(args.header_timeout_s, "header-timeout-s")?,
+            idle: seconds(args.idle_timeout_s, "idle-timeout-s")?,
         },
     })
 }

@@ -49,10 +49,16 @@ impl Server {
         std::thread::spawn(move || {
             for line in BufReader::new(stderr).lines() {
                 let Ok(line) = line else { break };
-                if let Some(rest) = line.split(" on http://").nth(1) {
-                    let _ = found.send(rest.split_whitespace().next().unwrap_or_default().to_owned());
-                }
+                // Kept before the address is announced, so a test that reads the log once the
+                // server is up finds the line that said so.
+                let address = line
+                    .split(" on http://")
+                    .nth(1)
+                    .map(|rest| rest.split_whitespace().next().unwrap_or_default().to_owned());
                 lines.lock().unwrap().push(line);
+                if let Some(address) = address {
+                    let _ = found.send(address);
+                }
             }
         });
         match address.recv_timeout(PATIENCE) {
