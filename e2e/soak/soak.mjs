@@ -438,7 +438,9 @@ async function main() {
   let finalLife = null;
   const killer = (async () => {
     while (Date.now() < killsUntil) {
-      await sleep(between(15_000, 60_000));
+      // Every 15 to 60 s; in a short run (the minute of `cargo xtask test`), every 10 to 20 s.
+      const total = MINUTES * 60_000;
+      await sleep(between(Math.min(15_000, total / 6), Math.min(60_000, total / 3)));
       if (Date.now() >= killsUntil) break;
       samples.push({ at_s: Math.round((Date.now() - started) / 1000), before_kill: true, ...sample(server.child.pid) });
       alive = false;

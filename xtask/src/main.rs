@@ -64,7 +64,7 @@ fn main() -> Result<()> {
                 "usage: cargo xtask <command>\n\n\
                  \x20 run          build everything, show the kitchen's explanations, and serve the kitchen twin with the web app on 127.0.0.1:8080\n\
                  \x20 demo         only show the explanations of the kitchen scene\n\
-                 \x20 test         everything CI checks: tools, fmt, clippy (native and wasm32), the core's purity, the web build, tests native and in headless Chromium, the end-to-end flows\n\
+                 \x20 test         everything CI checks: tools, fmt, clippy (native and wasm32), the core's purity, the web build, tests native and in headless Chromium, the end-to-end flows, a minute of the soak\n\
                  \x20 build-web    only build the web app into dist/ (trunk build --release, tools installed as needed)\n\
                  \x20 test-browser only run the web app's tests in headless Chromium\n\
                  \x20 test-e2e     build the web app and the release server and run the end-to-end flows of e2e/ (a filter such as `03` runs one)\n\
@@ -177,6 +177,8 @@ fn test_steps(steps: &mut Steps) -> Result<()> {
     steps.step("tests (web app, headless Chromium)", || web::browser_tests(&tools))?;
     steps.step("release server", web::build_server)?;
     steps.step("tests (end to end, headless Chromium)", || web::e2e(&[]))?;
+    // One minute of the soak: kills and restarts under load, every acknowledged change checked.
+    steps.step("soak (1 minute)", || web::soak(&["--minutes".into(), "1".into()]))?;
     Ok(())
 }
 
