@@ -1,11 +1,12 @@
 //! Criterion benchmarks of the explanation pipeline on generated kitchens of 10 to 10000
-//! instances (the paper's queries, embedded lexical oracle), and of the whole action graph.
+//! instances (the paper's queries, embedded lexical oracle), of the whole action graph, and of
+//! loading the embedded lexicon.
 //!
 //! `cargo xtask bench`; the medians are in the README.
 
 use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
 use reconcile_core::explain::{ExplainOptions, explain};
-use reconcile_core::lexical::LexicalOracle;
+use reconcile_core::lexical::{LexicalOracle, Lexicon};
 use reconcile_core::scene::{Scene, build_scene};
 use reconcile_core::synth::kitchen_world;
 use std::hint::black_box;
@@ -70,9 +71,17 @@ fn loading(c: &mut Criterion) {
     group.finish();
 }
 
+/// Parsing the embedded lexicon, as the first query of a process or a page does once.
+fn lexicon_load(c: &mut Criterion) {
+    let mut group = c.benchmark_group("lexicon");
+    group.sample_size(10);
+    group.bench_function("parse_embedded", |b| b.iter(|| black_box(Lexicon::parse_embedded())));
+    group.finish();
+}
+
 criterion_group! {
     name = benches;
     config = Criterion::default().sample_size(30).warm_up_time(std::time::Duration::from_millis(500)).measurement_time(std::time::Duration::from_secs(2));
-    targets = explain_by_size, explain_cold, full_graph, loading
+    targets = explain_by_size, explain_cold, full_graph, loading, lexicon_load
 }
 criterion_main!(benches);

@@ -9,15 +9,19 @@
 //! Language is matched to symbols by an [`Oracle`]; every index it returns is checked. When the
 //! oracle fails, the pipeline runs again on the embedded lexical oracle and says so
 //! (`degraded`). Beyond the paper: a reference that fits several classes or instances equally
-//! well gets a clarifying question, and a blocked action comes with what would enable it.
+//! well gets a clarifying question (also when several instances are each blocked by their own
+//! state), a place the person names ("the book on the armchair", "the glass by the kettle")
+//! picks the instance by the world model's relations and the twin's positions, and a blocked
+//! action comes with what would enable it.
 
 use crate::graph::{Assessment, GroundAction, ObjectId};
-use crate::lexical::LexicalOracle;
+use crate::lexical::{LexicalOracle, place_of};
 use crate::naming::{Namer, capitalise, join_and};
 use crate::oracle::{Candidate, MatchKind, ObjectPhrase, Oracle, OracleError, choose_checked};
 use crate::plan::{already_done, enabling_actions};
 use crate::scene::Scene;
 use crate::wire::{Divergence, Explanation, TraceStep};
+use std::ops::ControlFlow;
 use thiserror::Error;
 
 /// The longest query the pipeline reads, in characters.
@@ -156,6 +160,23 @@ struct Object {
     class: Class,
 }
 
+/// What the query is about once its classes and skills are known.
+struct Target {
+    /// The primary phrase's class, when it is known.
+    class: Option<String>,
+    /// Its instances, narrowed to the place the person named.
+    instances: Option<Vec<ObjectId>>,
+    /// The instances of the other phrases that a skill's parameters take.
+    secondary: Vec<Vec<ObjectId>>,
+    /// Whether the query names an object at all.
+    has_object: bool,
+}
+
+/// The twin's nearest instance is clearly the nearest when the next one is this many times
+/// farther, and this many metres.
+const CLEARLY_NEARER: f64 = 1.3;
+const NEARER_BY_M: f64 = 0.15;
+
 struct Pipeline<'a> {
     scene: &'a Scene,
     oracle: &'a mut dyn Oracle,
@@ -266,10 +287,43 @@ impl<'a> Pipeline<'a> {
         })
     }
 
+    /// The paper's flowchart, one step a method: the query read (step 0), the object database
+    /// (step 1), the skill the action phrase names, the available actions (step 2), the world
+    /// model (step 3) and the blocked actions (step 4).
     fn run(mut self, query: &str) -> Result<Explanation, OracleError> {
+        let (action_phrase, phrases) = self.read(query)?;
+        let mut out = self.blank(action_phrase.clone(), phrases.first().map(|p| p.text.clone()));
+        let objects = match self.object_database(&out, phrases)? {
+            ControlFlow::Break(answer) => return Ok(answer),
+            ControlFlow::Continue(objects) => objects,
+        };
+        let Some(action_phrase) = action_phrase else {
+            // Nothing to ask about an object the robot has not seen: say so first.
+            if let Some(unseen) = self.not_observed(&mut out, &objects) {
+                return Ok(unseen);
+            }
+            return Ok(self.ask_for_action(out, &objects));
+        };
+        let schemas = self.skills(&mut out, &action_phrase, &objects)?;
+        let target = self.target(&mut out, &objects, &schemas)?;
+        let searches = self.searches(&schemas, &target);
+        if let Some(available) = self.available(&out, &searches, &target) {
+            return Ok(available);
+        }
+        if let Some(unseen) = self.not_observed(&mut out, &objects) {
+            return Ok(unseen);
+        }
+        if let (Some(class), Some(instances)) = (&target.class, &target.instances) {
+            self.note(3, "world_model", format!("{} instance(s) of {class}", instances.len()));
+        }
+        Ok(self.blocked(out, &searches, &schemas, &action_phrase, &target))
+    }
+
+    /// Step 0: the query's action phrase and object phrases, the object the question is about
+    /// first (the first one not introduced as a source or a tool).
+    fn read(&mut self, query: &str) -> Result<(Option<String>, Vec<ObjectPhrase>), OracleError> {
         let parts = self.oracle.read_query(query)?;
         let action_phrase = parts.action.map(|a| a.chars().take(MAX_PHRASE_CHARS).collect::<String>());
-        // The object the question is about: the first one not introduced as a source or tool.
         let mut phrases = parts.objects;
         phrases.iter_mut().for_each(|p| p.text = p.text.chars().take(MAX_PHRASE_CHARS).collect());
         phrases.retain(|p| !p.text.trim().is_empty());
@@ -279,7 +333,6 @@ impl<'a> Pipeline<'a> {
             let p = phrases.remove(primary);
             phrases.insert(0, p);
         }
-        let query_object = phrases.first().map(|p| p.text.clone());
         self.note(
             0,
             "query",
@@ -294,9 +347,16 @@ impl<'a> Pipeline<'a> {
                 }
             ),
         );
-        let mut out = self.blank(action_phrase.clone(), query_object);
+        Ok((action_phrase, phrases))
+    }
 
-        // Step 1: the object database.
+    /// Step 1: each phrase's class in the object database; `D_GO` for one that matches none, a
+    /// question back when several observed classes fit equally well.
+    fn object_database(
+        &mut self,
+        out: &Explanation,
+        phrases: Vec<ObjectPhrase>,
+    ) -> Result<ControlFlow<Explanation, Vec<Object>>, OracleError> {
         let class_candidates = self.class_candidates();
         let mut objects = Vec::new();
         for phrase in phrases {
@@ -310,41 +370,42 @@ impl<'a> Pipeline<'a> {
             objects.push(Object { phrase, class });
         }
         if let Some(unknown) = objects.iter().find(|o| matches!(o.class, Class::Unknown)) {
-            let doing = match &action_phrase {
+            let doing = match &out.query_action {
                 Some(a) => format!(", so I cannot {a} it"),
                 None => String::new(),
             };
-            out.divergence = Some(Divergence::GeneralObject);
-            out.explanation = format!(
+            let mut answer = out.clone();
+            answer.divergence = Some(Divergence::GeneralObject);
+            answer.explanation = format!(
                 "I don't know what {} is: it is not among the objects I have learned{doing}.",
                 with_indefinite_article(&unknown.phrase.text)
             );
-            return Ok(self.finish(out));
+            return Ok(ControlFlow::Break(self.finish(answer)));
         }
-        if let Some(question) = objects.iter().find_map(|o| match &o.class {
+        if let Some((phrase, classes)) = objects.iter().find_map(|o| match &o.class {
             Class::Ambiguous { classes, observed: true } => Some((o.phrase.text.clone(), classes.clone())),
             _ => None,
         }) {
-            let (phrase, classes) = question;
             let names: Vec<String> = classes.iter().map(|c| format!("the {}", self.namer.class(c))).collect();
-            out.explanation = format!("Which {phrase} do you mean: {}?", join_or(&names));
-            out.candidates = classes;
+            let mut answer = out.clone();
+            answer.explanation = format!("Which {phrase} do you mean: {}?", join_or(&names));
+            answer.candidates = classes;
             self.note(1, "object_database", "several classes fit equally well: asking".into());
-            return Ok(self.finish(out));
+            return Ok(ControlFlow::Break(self.finish(answer)));
         }
+        Ok(ControlFlow::Continue(objects))
+    }
 
-        // Which skill the action phrase means.
-        let Some(action_phrase) = action_phrase else {
-            // Nothing to ask about an object the robot has not seen: say so first.
-            if let Some(unseen) = self.not_observed(&mut out, &objects) {
-                return Ok(unseen);
-            }
-            return Ok(self.ask_for_action(out, &objects));
-        };
+    /// Which skills the action phrase names. The prepositions of the objects belong to the verb
+    /// too: "take ... out of" is `take_out`, "put ... in" is `place_in`, "put ... on" is `place`.
+    fn skills(
+        &mut self,
+        out: &mut Explanation,
+        action_phrase: &str,
+        objects: &[Object],
+    ) -> Result<Vec<usize>, OracleError> {
         let action_candidates = self.action_candidates();
-        // The prepositions of the objects belong to the verb too: "take ... out of" is take_out,
-        // "put ... in" is place_in, "put ... on" is place.
-        let mut with_roles = action_phrase.clone();
+        let mut with_roles = action_phrase.to_owned();
         for role in objects.iter().filter_map(|o| o.phrase.role.as_deref()) {
             if !with_roles.split_whitespace().any(|w| w == role) {
                 with_roles.push(' ');
@@ -370,120 +431,213 @@ impl<'a> Pipeline<'a> {
         if let [only] = schema_names.as_slice() {
             out.action = Some(only.clone());
         }
+        Ok(schemas)
+    }
 
+    /// The instances the query is about: those of the primary phrase's class, narrowed to the
+    /// ones in the place the person named ("the book on the armchair", "the glass by the
+    /// kettle"), and the instances of the other phrases.
+    fn target(&mut self, out: &mut Explanation, objects: &[Object], schemas: &[usize]) -> Result<Target, OracleError> {
         let primary = objects.first();
-        let primary_class = primary.and_then(|o| match &o.class {
+        let class = primary.and_then(|o| match &o.class {
             Class::Known(c) => Some(c.clone()),
             _ => None,
         });
-        out.object_class = primary_class.clone();
-        let primary_instances: Option<Vec<ObjectId>> = primary_class.as_ref().map(|c| self.instances(c));
-        let secondary: Vec<Vec<ObjectId>> = objects
+        out.object_class = class.clone();
+        let mut instances: Option<Vec<ObjectId>> = class.as_ref().map(|c| self.instances(c));
+        let mut secondary: Vec<Vec<ObjectId>> = Vec::new();
+        // Places: the primary phrase's own ("the glass by the kettle"), and another phrase that
+        // no parameter of the skills takes beside the object ("bring me the book *from the
+        // shelf*").
+        let mut places: Vec<(String, Vec<ObjectId>, bool)> = Vec::new();
+        if let (Some(o), Some(_)) = (primary, &instances)
+            && let Some(place) = place_of(&o.phrase.text)
+        {
+            let landmarks = self.landmarks(&place.landmark)?;
+            if !landmarks.is_empty() {
+                places.push((o.phrase.text.clone(), landmarks, place.nearby));
+            }
+        }
+        for o in objects.iter().skip(1) {
+            let Class::Known(c) = &o.class else { continue };
+            let others = self.instances(c);
+            if others.is_empty() {
+                continue;
+            }
+            let fits = instances.as_deref().is_none_or(|primary| {
+                schemas.iter().any(|&s| primary.iter().any(|&p| others.iter().any(|&x| self.fits_beside(s, p, x))))
+            });
+            if fits || o.phrase.role.is_none() {
+                secondary.push(others);
+            } else {
+                places.push((o.phrase.text.clone(), others, false));
+            }
+        }
+        if let Some(all) = instances.as_mut() {
+            for (phrase, landmarks, nearby) in places {
+                let (placed, how) = self.placed(all, &landmarks, nearby);
+                if placed.len() < all.len() && !placed.is_empty() {
+                    let names: Vec<&str> = placed.iter().map(|&i| self.scene.grounder.object_name(i)).collect();
+                    self.note(3, "world_model", format!("\"{phrase}\" is {} by {how}", names.join(", ")));
+                    *all = placed;
+                }
+            }
+        }
+        Ok(Target { class, instances, secondary, has_object: primary.is_some() })
+    }
+
+    /// The instances of the classes a landmark phrase names.
+    fn landmarks(&mut self, phrase: &str) -> Result<Vec<ObjectId>, OracleError> {
+        let candidates = self.class_candidates();
+        let chosen = self.choose(MatchKind::ObjectClass, phrase, &candidates)?;
+        Ok(chosen.iter().flat_map(|&i| self.instances(&candidates[i].symbol)).collect())
+    }
+
+    /// Whether `schema` takes `other` in a parameter beside one that takes `primary`.
+    fn fits_beside(&self, schema: usize, primary: ObjectId, other: ObjectId) -> bool {
+        let grounder = &self.scene.grounder;
+        let mine = grounder.parameters_accepting(schema, primary);
+        grounder.parameters_accepting(schema, other).iter().any(|p| mine.iter().any(|m| m != p))
+    }
+
+    /// The instances in a place: those the world model relates to a landmark (`(on book$1
+    /// armchair$7)`), else the one the twin has clearly nearest to it, else those the world
+    /// model puts on or in the same thing as the landmark; all of them when none of these
+    /// tells. The second value says how.
+    fn placed(&self, instances: &[ObjectId], landmarks: &[ObjectId], nearby: bool) -> (Vec<ObjectId>, &'static str) {
+        let grounder = &self.scene.grounder;
+        let name = |i: ObjectId| grounder.object_name(i);
+        let landmark_names: Vec<&str> = landmarks.iter().map(|&l| name(l)).collect();
+        let related: Vec<ObjectId> = instances
             .iter()
-            .skip(1)
-            .filter_map(|o| match &o.class {
-                Class::Known(c) => Some(self.instances(c)),
-                _ => None,
+            .copied()
+            .filter(|&i| {
+                self.scene.atoms.iter().any(|a| {
+                    a.args.iter().any(|x| x == name(i)) && a.args.iter().any(|x| landmark_names.contains(&x.as_str()))
+                })
             })
-            .filter(|i| !i.is_empty())
             .collect();
+        if !related.is_empty() {
+            return (related, "the world model's relations");
+        }
+        if let Some(nearest) = self.nearest(instances, &landmark_names) {
+            return (vec![nearest], "the twin's positions");
+        }
+        if nearby {
+            // Two things on the same worktop are by each other.
+            let supports = |n: &str| -> Vec<(String, String)> {
+                self.scene
+                    .atoms
+                    .iter()
+                    .filter(|a| a.args.len() == 2 && a.args[0] == n)
+                    .map(|a| (a.predicate.clone(), a.args[1].clone()))
+                    .collect()
+            };
+            let theirs: Vec<(String, String)> = landmark_names.iter().flat_map(|l| supports(l)).collect();
+            let shared: Vec<ObjectId> =
+                instances.iter().copied().filter(|&i| supports(name(i)).iter().any(|s| theirs.contains(s))).collect();
+            if !shared.is_empty() {
+                return (shared, "the world model's relations");
+            }
+        }
+        (instances.to_vec(), "")
+    }
+
+    /// The instance the twin has nearest to any landmark, when it is clearly the nearest.
+    fn nearest(&self, instances: &[ObjectId], landmarks: &[&str]) -> Option<ObjectId> {
+        let twin = self.scene.twin.as_ref()?;
+        let position = |id: &str| twin.truth.instances.iter().find(|t| t.id == id).map(|t| t.position);
+        let marks: Vec<[f64; 3]> = landmarks.iter().filter_map(|l| position(l)).collect();
+        if marks.is_empty() {
+            return None;
+        }
+        let mut distances: Vec<(f64, ObjectId)> = Vec::new();
+        for &i in instances {
+            let p = position(self.scene.grounder.object_name(i))?;
+            let d = marks
+                .iter()
+                .map(|m| ((p[0] - m[0]).powi(2) + (p[1] - m[1]).powi(2) + (p[2] - m[2]).powi(2)).sqrt())
+                .fold(f64::INFINITY, f64::min);
+            distances.push((d, i));
+        }
+        distances.sort_by(|a, b| a.0.total_cmp(&b.0));
+        match distances.as_slice() {
+            [(d, best), (second, _), ..] if *second >= d * CLEARLY_NEARER + NEARER_BY_M => Some(*best),
+            _ => None,
+        }
+    }
+
+    /// The parameter bindings to search: the skills with the target's instances bound. Only
+    /// the groundings that involve as many of the named objects as any does: "put the mug in the
+    /// microwave" is about the microwave, not about putting the mug on a table.
+    fn searches(&self, schemas: &[usize], target: &Target) -> Vec<(usize, Vec<Option<ObjectId>>)> {
+        let primary = target.instances.as_deref().unwrap_or(&[]);
         let mut searches: Vec<(usize, Vec<Option<ObjectId>>)> = schemas
             .iter()
             .flat_map(|&schema| {
-                self.fixings(schema, primary.is_some(), primary_instances.as_deref().unwrap_or(&[]), &secondary)
+                self.fixings(schema, target.has_object, primary, &target.secondary)
                     .into_iter()
                     .map(move |fixed| (schema, fixed))
             })
             .collect();
-        // Only the groundings that involve as many of the named objects as any does: "put the
-        // mug in the microwave" is about the microwave, not about putting the mug on a table.
         let coverage = |fixed: &[Option<ObjectId>]| fixed.iter().filter(|f| f.is_some()).count();
         let most = searches.iter().map(|(_, f)| coverage(f)).max().unwrap_or(0);
         searches.retain(|(_, f)| coverage(f) == most);
+        searches
+    }
 
-        // Step 2: the available actions.
+    /// Step 2: `FD` when a matching action is available after all.
+    fn available(
+        &mut self,
+        out: &Explanation,
+        searches: &[(usize, Vec<Option<ObjectId>>)],
+        target: &Target,
+    ) -> Option<Explanation> {
         let grounder = &self.scene.grounder;
         let state = &self.scene.state;
-        for (schema, fixed) in &searches {
-            let schema = *schema;
-            {
-                if let Some(found) = grounder.best(state, schema, fixed, 0) {
-                    let rendered = grounder.render_action(&found.action);
-                    self.note(2, "action_graph.available", format!("{rendered} is available"));
-                    out.divergence = Some(Divergence::False);
-                    out.action = Some(grounder.schema_name(schema).to_owned());
-                    out.object_instance = self.primary_instance(&found.action, primary_instances.as_deref());
-                    out.available_action = Some(rendered);
-                    out.explanation = format!(
-                        "Actually, I can {} right now: it is among the actions I can offer you.",
-                        self.say_action(&found.action)
-                    );
-                    return Ok(self.finish(out));
-                }
+        for (schema, fixed) in searches {
+            if let Some(found) = grounder.best(state, *schema, fixed, 0) {
+                let rendered = grounder.render_action(&found.action);
+                self.note(2, "action_graph.available", format!("{rendered} is available"));
+                let mut answer = out.clone();
+                answer.divergence = Some(Divergence::False);
+                answer.action = Some(grounder.schema_name(*schema).to_owned());
+                answer.object_instance = self.primary_instance(&found.action, target.instances.as_deref());
+                answer.available_action = Some(rendered);
+                answer.explanation = format!(
+                    "Actually, I can {} right now: it is among the actions I can offer you.",
+                    self.say_action(&found.action)
+                );
+                return Some(self.finish(answer));
             }
         }
         self.note(2, "action_graph.available", "no matching action is available".into());
+        None
+    }
 
-        // Step 3: the world model.
-        if let Some(unseen) = self.not_observed(&mut out, &objects) {
-            return Ok(unseen);
-        }
-        if let (Some(class), Some(instances)) = (&primary_class, &primary_instances) {
-            self.note(3, "world_model", format!("{} instance(s) of {class}", instances.len()));
-        }
-
-        // Step 4: the blocked actions.
-        let mut blocked: Vec<Assessment> = Vec::new();
-        for (schema, fixed) in &searches {
-            if let Some(found) = grounder.best(state, *schema, fixed, usize::MAX) {
-                blocked.push(found);
-            }
-        }
+    /// Step 4: `D_SA` with the unmet preconditions of the blocked action closest to possible
+    /// and what would enable it; a question back when several instances are blocked and
+    /// the person has not said which; `D_GA` when nothing is blocked either.
+    fn blocked(
+        &mut self,
+        mut out: Explanation,
+        searches: &[(usize, Vec<Option<ObjectId>>)],
+        schemas: &[usize],
+        action_phrase: &str,
+        target: &Target,
+    ) -> Explanation {
+        let grounder = &self.scene.grounder;
+        let state = &self.scene.state;
+        let mut blocked: Vec<Assessment> =
+            searches.iter().filter_map(|(schema, fixed)| grounder.best(state, *schema, fixed, usize::MAX)).collect();
         if blocked.is_empty() {
-            return Ok(self.not_trained(out, &schemas, &action_phrase, primary_instances.as_deref()));
+            return self.not_trained(out, schemas, action_phrase, target.instances.as_deref());
         }
-
-        // Several instances of the class, blocked for different reasons: ask which one.
-        if let Some(instances) = primary_instances.as_deref().filter(|i| i.len() > 1) {
-            let mut reasons: Vec<(ObjectId, Vec<String>)> = Vec::new();
-            for &instance in instances {
-                let mine = blocked.iter().filter(|a| a.action.args.contains(&instance)).min_by_key(|a| a.unmet.len());
-                if let Some(a) = mine {
-                    let predicates = grounder
-                        .unmet_conditions(a)
-                        .into_iter()
-                        .map(|u| {
-                            u.literal.map_or(u.text, |(atom, positive)| {
-                                format!("{}{}", if positive { "" } else { "not " }, atom.predicate)
-                            })
-                        })
-                        .collect();
-                    reasons.push((instance, predicates));
-                }
-            }
-            let names: Vec<String> = reasons.iter().map(|(o, _)| grounder.object_name(*o).to_owned()).collect();
-            if reasons.len() > 1
-                && reasons.iter().any(|(_, r)| *r != reasons[0].1)
-                && let Some(answer) = self.answer_among(&names)
-                && let Some(chosen) = grounder.object(&answer)
-            {
-                self.note(4, "action_graph.blocked", format!("the person chose {answer}"));
-                blocked.retain(|a| a.action.args.contains(&chosen));
-            } else if reasons.len() > 1 && reasons.iter().any(|(_, r)| *r != reasons[0].1) {
-                let class = primary_class.clone().unwrap_or_default();
-                out.candidates = reasons.iter().map(|(o, _)| grounder.object_name(*o).to_owned()).collect();
-                out.explanation = format!(
-                    "I see {} {}, and they are blocked for different reasons: which one do you mean?",
-                    reasons.len(),
-                    plural(&self.namer.class(&class))
-                );
-                self.note(4, "action_graph.blocked", "several instances are blocked differently: asking".into());
-                return Ok(self.finish(out));
-            }
+        if let Some(question) = self.which_instance(&mut out, &mut blocked, target) {
+            return question;
         }
-
         let Some(best) = blocked.iter().min_by_key(|a| a.unmet.len()).cloned() else {
-            return Ok(self.not_trained(out, &schemas, &action_phrase, primary_instances.as_deref()));
+            return self.not_trained(out, schemas, action_phrase, target.instances.as_deref());
         };
         let rendered = grounder.render_action(&best.action);
         let unmet = grounder.unmet_conditions(&best);
@@ -494,7 +648,7 @@ impl<'a> Pipeline<'a> {
         );
         out.divergence = Some(Divergence::SpecificAction);
         out.action = Some(grounder.schema_name(best.action.schema).to_owned());
-        out.object_instance = self.primary_instance(&best.action, primary_instances.as_deref());
+        out.object_instance = self.primary_instance(&best.action, target.instances.as_deref());
         out.blocked_action = Some(rendered);
         out.unmet_preconditions = unmet.iter().map(|u| u.text.clone()).collect();
         let reasons: Vec<String> = unmet
@@ -533,7 +687,85 @@ impl<'a> Pipeline<'a> {
             self.note(4, "action_graph.blocked", format!("enabled by {}", out.enabling_actions.join(" ")));
         }
         out.explanation = explanation;
-        Ok(self.finish(out))
+        self.finish(out)
+    }
+
+    /// Several instances of the class are blocked: the person's answer picks one (`blocked`
+    /// keeps only its actions), or they are asked which one they mean. An instance is asked
+    /// about when what blocks it is about the instance itself: "the glass" with two glasses
+    /// neither of which the robot holds is either of them, but a full hand blocks both alike
+    /// and the answer says so without asking.
+    fn which_instance(
+        &mut self,
+        out: &mut Explanation,
+        blocked: &mut Vec<Assessment>,
+        target: &Target,
+    ) -> Option<Explanation> {
+        let instances = target.instances.as_deref().filter(|i| i.len() > 1)?;
+        let grounder = &self.scene.grounder;
+        let mut reasons: Vec<(ObjectId, Vec<String>, bool)> = Vec::new();
+        for &instance in instances {
+            let mine = blocked.iter().filter(|a| a.action.args.contains(&instance)).min_by_key(|a| a.unmet.len());
+            if let Some(a) = mine {
+                let name = grounder.object_name(instance);
+                let unmet = grounder.unmet_conditions(a);
+                let about_it = unmet.iter().any(|u| {
+                    u.literal.as_ref().is_some_and(|(atom, _)| atom.args.iter().any(|x| x == name))
+                        || u.alternatives.iter().any(|(atom, _)| atom.args.iter().any(|x| x == name))
+                });
+                let predicates = unmet
+                    .into_iter()
+                    .map(|u| {
+                        u.literal.map_or(u.text, |(atom, positive)| {
+                            format!("{}{}", if positive { "" } else { "not " }, atom.predicate)
+                        })
+                    })
+                    .collect();
+                reasons.push((instance, predicates, about_it));
+            }
+        }
+        if reasons.len() < 2 {
+            return None;
+        }
+        let differ = reasons.iter().any(|(_, r, _)| *r != reasons[0].1);
+        if !differ && !reasons.iter().all(|(_, _, about_it)| *about_it) {
+            return None;
+        }
+        let names: Vec<String> = reasons.iter().map(|(o, _, _)| grounder.object_name(*o).to_owned()).collect();
+        if let Some(answer) = self.answer_among(&names)
+            && let Some(chosen) = self.scene.grounder.object(&answer)
+        {
+            self.note(4, "action_graph.blocked", format!("the person chose {answer}"));
+            blocked.retain(|a| a.action.args.contains(&chosen));
+            return None;
+        }
+        let class = target.class.clone().unwrap_or_default();
+        let mut question = out.clone();
+        question.candidates = names;
+        let things = plural(&self.namer.class(&class));
+        question.explanation = if differ {
+            format!(
+                "I see {} {things}, and they are blocked for different reasons: which one do you mean?",
+                reasons.len()
+            )
+        } else {
+            format!(
+                "I see {} {things}, and I can't {} {} of them yet, each for the same reason: which one do you mean?",
+                reasons.len(),
+                out.query_action.as_deref().unwrap_or("use"),
+                if reasons.len() == 2 { "either" } else { "any" }
+            )
+        };
+        self.note(
+            4,
+            "action_graph.blocked",
+            if differ {
+                "several instances are blocked differently: asking".into()
+            } else {
+                "several instances are blocked alike, each by its own state: asking".into()
+            },
+        );
+        Some(self.finish(question))
     }
 
     /// Step 3: `D_SO` when a named object's class has no instance in the world model.

@@ -129,12 +129,22 @@ impl<'a> Namer<'a> {
         lexical::tokens(symbol).join(" ")
     }
 
-    /// The verb of an action schema: `pour_from` -> "pour".
+    /// The verb of an action schema: `pour_from` -> "pour", and a phrasal verb whole: `pick_up`
+    /// -> "pick up".
     pub fn verb(&self, schema: &str) -> String {
         if let Some(phrase) = action_templates().get(schema) {
             return phrase.split_whitespace().take_while(|w| !w.starts_with('{')).collect::<Vec<_>>().join(" ");
         }
-        lexical::tokens(schema).first().cloned().unwrap_or_else(|| schema.to_owned())
+        let words = lexical::tokens(schema);
+        match words.as_slice() {
+            [verb, particle]
+                if PARTICLES.contains(&particle.as_str())
+                    && Lexicon::embedded().is_verb(&format!("{verb}_{particle}")) =>
+            {
+                format!("{verb} {particle}")
+            }
+            _ => words.first().cloned().unwrap_or_else(|| schema.to_owned()),
+        }
     }
 
     /// A ground action in words: `(pour_from thermos$3 mug_green$2)` -> "pour from the thermos
@@ -146,6 +156,9 @@ impl<'a> Namer<'a> {
         }
         let words = lexical::tokens(schema);
         let Some((verb, rest)) = words.split_first() else { return schema.to_owned() };
+        if let Some(phrase) = phrasal_action(verb, rest, &names) {
+            return phrase;
+        }
         let mut phrase = vec![verb.clone()];
         let mut names = names.into_iter();
         if let Some(first) = names.next() {
@@ -206,6 +219,37 @@ impl<'a> Namer<'a> {
         }
     }
 }
+
+/// A phrasal skill (`pick_up`, `put_back`, `hang_up`, `turn_down`) said as English puts a
+/// phrasal verb with its objects: the particle after the first ("pick the book up"), the second
+/// where the particle puts it ("from the armchair", "out of the machine", "on the shelf").
+fn phrasal_action(verb: &str, rest: &[String], names: &[String]) -> Option<String> {
+    let [particle] = rest else { return None };
+    if !PARTICLES.contains(&particle.as_str()) || !Lexicon::embedded().is_verb(&format!("{verb}_{particle}")) {
+        return None;
+    }
+    let (first, others) = names.split_first()?;
+    let mut phrase = format!("{verb} {first} {particle}");
+    for (i, other) in others.iter().enumerate() {
+        let joint = match (i, particle.as_str()) {
+            (0, "up" | "down") => "from",
+            (0, "out") => "of",
+            (0, "off") => "",
+            (0, _) => "on",
+            _ => "and",
+        };
+        if !joint.is_empty() {
+            phrase.push(' ');
+            phrase.push_str(joint);
+        }
+        phrase.push(' ');
+        phrase.push_str(other);
+    }
+    Some(phrase)
+}
+
+/// Verb particles a phrasal skill's name may end in.
+const PARTICLES: &[&str] = &["up", "down", "out", "off", "on", "in", "back", "away", "over"];
 
 fn fill(template: &str, names: &[String]) -> String {
     let mut out = template.to_owned();

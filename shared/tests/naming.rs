@@ -43,3 +43,38 @@ fn class_names_follow_the_description_then_the_modifiers() {
     }
     assert_eq!(namer.object("lamp_floor$1"), "the floor lamp");
 }
+
+#[test]
+fn phrasal_skills_put_the_particle_after_the_object() {
+    let scene = serde_json::json!({
+        "format": "reconcile-scene/1",
+        "domain": DOMAIN,
+        "object_database": [
+            {"class": "book_red", "type": "thing"},
+            {"class": "armchair", "type": "thing"},
+            {"class": "radio", "type": "thing"}
+        ],
+        "world_model": {
+            "instances": [
+                {"id": "book_red$1", "class": "book_red"},
+                {"id": "armchair$2", "class": "armchair"},
+                {"id": "radio$3", "class": "radio"}
+            ],
+            "state": []
+        }
+    });
+    let scene = load_scene("room.json", &scene.to_string(), &mut |_| Err("inline".into())).unwrap();
+    let namer = Namer::new(&scene, true);
+    let table: [(&str, &[&str], &str); 5] = [
+        ("pick_up", &["book_red$1", "armchair$2"], "pick the red book up from the armchair"),
+        ("put_back", &["book_red$1", "armchair$2"], "put the red book back on the armchair"),
+        ("take_out", &["book_red$1", "armchair$2"], "take the red book out of the armchair"),
+        ("turn_down", &["radio$3"], "turn the radio down"),
+        // Not a phrasal verb: the generic phrase.
+        ("place_on", &["book_red$1", "armchair$2"], "place the red book on the armchair"),
+    ];
+    for (schema, args, said) in table {
+        assert_eq!(namer.action(schema, args), said, "{schema}");
+    }
+    assert_eq!(namer.verb("pick_up"), "pick up");
+}

@@ -47,6 +47,11 @@ pub(crate) struct Entry {
     pub nouns: Vec<(u32, u8)>,
     pub verbs: Vec<(u32, u8)>,
     pub adjectives: Vec<(u32, u8)>,
+    /// Senses from the wide vocabulary (whole WordNet files, `N`/`V` lines): they relate a word
+    /// to others ("brolly" is an umbrella, "lower" is turning down) but make it no household
+    /// noun or verb of the sentence reader.
+    pub wide_nouns: Vec<(u32, u8)>,
+    pub wide_verbs: Vec<(u32, u8)>,
     pub modifier: Option<Modifier>,
     /// Action concepts with a membership weight.
     pub concepts: Vec<(u16, f32)>,
@@ -121,6 +126,17 @@ impl Lexicon {
         LEXICON.get_or_init(|| Lexicon::parse(WORDNET, WORDS, HOUSEHOLD))
     }
 
+    /// Parses the embedded text anew, as [`Lexicon::embedded`] does once per process (or page):
+    /// for measuring what loading the lexicon costs.
+    pub fn parse_embedded() -> Lexicon {
+        Lexicon::parse(WORDNET, WORDS, HOUSEHOLD)
+    }
+
+    /// The embedded data's files and their sizes in bytes.
+    pub fn embedded_sizes() -> [(&'static str, usize); 3] {
+        [("wordnet.tsv", WORDNET.len()), ("words.txt", WORDS.len()), ("household.tsv", HOUSEHOLD.len())]
+    }
+
     /// Builds a lexicon from the text of `wordnet.tsv`, `words.txt` and `household.tsv`.
     /// Malformed lines are skipped.
     pub fn parse(wordnet: &str, words: &str, household: &str) -> Lexicon {
@@ -128,15 +144,16 @@ impl Lexicon {
         for line in wordnet.lines() {
             let f: Vec<&str> = line.split('\t').collect();
             match f.first().copied() {
-                Some(kind @ ("n" | "v" | "a")) if f.len() >= 5 => {
+                Some(kind @ ("n" | "v" | "a" | "N" | "V")) if f.len() >= 5 => {
                     let Ok(id) = f[1].parse::<u32>() else {
                         continue;
                     };
                     let pos = match kind {
-                        "n" => Pos::Noun,
-                        "v" => Pos::Verb,
+                        "n" | "N" => Pos::Noun,
+                        "v" | "V" => Pos::Verb,
                         _ => Pos::Adjective,
                     };
+                    let wide = matches!(kind, "N" | "V");
                     let idx = id as usize;
                     if lex.synsets.len() <= idx {
                         lex.synsets.resize_with(idx + 1, Synset::default);
@@ -149,10 +166,12 @@ impl Lexicon {
                         let (word, rank) = w.rsplit_once('/').unwrap_or((w, "99"));
                         let rank = rank.parse::<u8>().unwrap_or(99);
                         let e = lex.entries.entry(word.to_string()).or_default();
-                        let list = match pos {
-                            Pos::Noun => &mut e.nouns,
-                            Pos::Verb => &mut e.verbs,
-                            Pos::Adjective => &mut e.adjectives,
+                        let list = match (pos, wide) {
+                            (Pos::Noun, false) => &mut e.nouns,
+                            (Pos::Verb, false) => &mut e.verbs,
+                            (Pos::Noun, true) => &mut e.wide_nouns,
+                            (Pos::Verb, true) => &mut e.wide_verbs,
+                            (Pos::Adjective, _) => &mut e.adjectives,
                         };
                         list.push((id, rank));
                     }
@@ -167,6 +186,8 @@ impl Lexicon {
             e.nouns.sort_by_key(|x| x.1);
             e.verbs.sort_by_key(|x| x.1);
             e.adjectives.sort_by_key(|x| x.1);
+            e.wide_nouns.sort_by_key(|x| x.1);
+            e.wide_verbs.sort_by_key(|x| x.1);
         }
         for w in words.lines() {
             let w = w.trim();
@@ -201,6 +222,7 @@ impl Lexicon {
 
     fn read_household(&mut self, text: &str) {
         let mut isa: Vec<(String, String)> = Vec::new();
+        let mut aliases: Vec<(String, String)> = Vec::new();
         let mut modifier_words: Vec<(String, Modifier)> = Vec::new();
         for line in text.lines() {
             let line = line.trim();
@@ -234,6 +256,9 @@ impl Lexicon {
                     }
                 }
                 "isa" if f.len() >= 3 => isa.push((f[1].to_string(), f[2].to_string())),
+                "alias" if f.len() >= 3 => {
+                    aliases.extend(f[2..].iter().map(|standard| (f[1].to_string(), (*standard).to_string())));
+                }
                 "contrary" if f.len() >= 4 => {
                     let dim = intern(&mut self.dimensions, f[1]);
                     let positive = intern(&mut self.values, f[2]);
@@ -269,6 +294,22 @@ impl Lexicon {
                             classes.push(class);
                         }
                     }
+                }
+            }
+        }
+        // A regional or colloquial name relates to what its standard words name.
+        for (word, standard) in aliases {
+            let Some(senses) = self
+                .entries
+                .get(&standard)
+                .map(|e| e.nouns.iter().chain(&e.wide_nouns).map(|(s, _)| (*s, 1u8)).collect::<Vec<_>>())
+            else {
+                continue;
+            };
+            let e = self.entries.entry(word).or_default();
+            for sense in senses {
+                if !e.nouns.iter().chain(&e.wide_nouns).any(|(s, _)| *s == sense.0) {
+                    e.wide_nouns.insert(0, sense);
                 }
             }
         }
@@ -505,7 +546,39 @@ impl Lexicon {
         self.base_form(&w, Pos::Noun)
             .or_else(|| self.base_form(&w, Pos::Verb))
             .or_else(|| self.base_form(&w, Pos::Adjective))
+            .or_else(|| self.wide_base_form(&w, Pos::Noun))
+            .or_else(|| self.wide_base_form(&w, Pos::Verb))
             .unwrap_or(w)
+    }
+
+    /// The base form of `word` in the wide vocabulary only ("brollies" -> brolly, "hoovering"
+    /// -> hoover), for relating words the household selection does not have.
+    pub(crate) fn wide_base_form(&self, word: &str, pos: Pos) -> Option<String> {
+        let has = |w: &str| {
+            self.entries.get(w).is_some_and(|e| match pos {
+                Pos::Noun => !e.wide_nouns.is_empty(),
+                Pos::Verb => !e.wide_verbs.is_empty(),
+                Pos::Adjective => false,
+            })
+        };
+        if has(word) {
+            return Some(word.to_string());
+        }
+        if let Some(b) = self.exceptions.get(word).and_then(|bases| bases.iter().find(|b| has(b))) {
+            return Some(b.clone());
+        }
+        let rules: &[(&str, &str)] = match pos {
+            Pos::Noun => &[("ies", "y"), ("ses", "s"), ("xes", "x"), ("ches", "ch"), ("shes", "sh"), ("s", "")],
+            Pos::Verb => {
+                &[("ies", "y"), ("es", "e"), ("es", ""), ("s", ""), ("ed", "e"), ("ed", ""), ("ing", "e"), ("ing", "")]
+            }
+            Pos::Adjective => &[],
+        };
+        rules.iter().find_map(|(suffix, repl)| {
+            let stem = word.strip_suffix(suffix).filter(|s| s.len() >= 2)?;
+            let cand = format!("{stem}{repl}");
+            has(&cand).then_some(cand)
+        })
     }
 
     /// Whether `word` is an English word the lexicon knows (any WordNet lemma that is sense-tagged,
@@ -665,7 +738,8 @@ impl Lexicon {
         let Some(e) = self.entries.get(lemma) else {
             return map;
         };
-        let senses = if pos == Pos::Noun { &e.nouns } else { &e.verbs };
+        let senses =
+            if pos == Pos::Noun { e.nouns.iter().chain(&e.wide_nouns) } else { e.verbs.iter().chain(&e.wide_verbs) };
         for (s, _) in senses {
             for (a, h) in self.synsets.get(*s as usize).map(|s| s.ancestors.as_slice()).unwrap_or(&[]) {
                 let slot = map.entry(*a).or_insert(u8::MAX);
@@ -684,7 +758,7 @@ impl Lexicon {
             return 0.0;
         };
         let mut best = 0.0f32;
-        for (s, _) in &e.nouns {
+        for (s, _) in e.nouns.iter().chain(&e.wide_nouns) {
             let Some(syn) = self.synsets.get(*s as usize) else {
                 continue;
             };
@@ -724,11 +798,11 @@ impl Lexicon {
                 }
             }
         }
-        for (sa, _) in &ea.verbs {
+        for (sa, _) in ea.verbs.iter().chain(&ea.wide_verbs) {
             let Some(syn_a) = self.synsets.get(*sa as usize) else {
                 continue;
             };
-            for (sb, _) in &eb.verbs {
+            for (sb, _) in eb.verbs.iter().chain(&eb.wide_verbs) {
                 let Some(syn_b) = self.synsets.get(*sb as usize) else {
                     continue;
                 };

@@ -22,6 +22,9 @@ const CONTENT_WEIGHT: f32 = 0.65;
 /// A phrase word that is one part of a candidate's compound name ("mobile" for "mobile phone")
 /// names it this surely, when the word is no household noun of its own.
 const PART_OF_NAME: f32 = 0.8;
+/// A phrase's head that a candidate's name has among its words, when it names the candidate only
+/// as a kind of its head (a hardcover is a book): enough to tell it from another book.
+const SAID_IN_NAME: f32 = 0.06;
 /// At most this many words of a phrase or description are looked at.
 const MAX_PHRASE_WORDS: usize = 16;
 
@@ -40,7 +43,10 @@ struct Probe {
 
 fn probe(lex: &Lexicon, word: &str, pos: Pos, cache: &mut HashMap<String, Option<String>>) -> Probe {
     let lemma = match pos {
-        Pos::Verb => lex.base_form(word, Pos::Verb).unwrap_or_else(|| lex.lemma(word)),
+        Pos::Verb => lex
+            .base_form(word, Pos::Verb)
+            .or_else(|| lex.wide_base_form(word, Pos::Verb))
+            .unwrap_or_else(|| lex.lemma(word)),
         _ => lex.base_form(word, Pos::Noun).unwrap_or_else(|| lex.lemma(word)),
     };
     let known = lex.is_known_word(word) || lex.entry(&lemma).is_some();
@@ -212,14 +218,33 @@ fn closed_compound(lex: &Lexicon, closed: &str, last: &str) -> bool {
 fn chunks(lex: &Lexicon, text: &str) -> Vec<Vec<String>> {
     let mut out: Vec<Vec<String>> = vec![Vec::new()];
     let mut count = 0;
-    for p in words(text) {
+    let pieces = words(text);
+    let mut i = 0;
+    while i < pieces.len() {
         if count >= MAX_PHRASE_WORDS {
             break;
         }
-        let Piece::Word(w) = p else {
+        let Piece::Word(w) = &pieces[i] else {
             out.push(Vec::new());
+            i += 1;
             continue;
         };
+        // Multiword prepositions: "next to", "in front of", "on top of".
+        let mut w = w.clone();
+        i += 1;
+        for n in [2usize, 1] {
+            let joined: Option<Vec<&str>> = pieces.get(i..i + n).and_then(|ps| {
+                ps.iter().map(|p| if let Piece::Word(x) = p { Some(x.as_str()) } else { None }).collect()
+            });
+            if let Some(rest) = joined {
+                let candidate = format!("{w}_{}", rest.join("_"));
+                if lex.has_class(&candidate, WordClass::Prep) {
+                    w = candidate;
+                    i += n;
+                    break;
+                }
+            }
+        }
         count += 1;
         if lex.has_class(&w, WordClass::Det) || lex.has_class(&w, WordClass::Conj) {
             continue;
@@ -428,7 +453,13 @@ fn word_score(lex: &Lexicon, p: &Probe, t: &Term, pos: Pos) -> f32 {
         let n = p.text.chars().count().min(t.raw.chars().count());
         let max = max_typos(n);
         if max > 0 {
-            let d = edit_distance(&p.text, &t.raw, max).min(edit_distance(&p.text, &t.lemma, max));
+            let mut d = edit_distance(&p.text, &t.raw, max).min(edit_distance(&p.text, &t.lemma, max));
+            // "swich on" for `switch_on`: the verb of a phrasal skill.
+            if pos == Pos::Verb
+                && let Some((verb, _)) = t.lemma.split_once('_')
+            {
+                d = d.min(edit_distance(&p.text, verb, max));
+            }
             if d <= max {
                 best = best.max(0.85 - 0.07 * (d as f32 - 1.0));
             }
@@ -525,7 +556,12 @@ fn score_object(lex: &Lexicon, p: &ObjectPhrase, v: &View) -> f32 {
             }
             // What the thing holds or has ("drawers") is specific: no general type rescued it.
             let named = if own_known && own_best < THRESHOLD { 0.0 } else { best };
-            named.max(best_content)
+            // "the hardcover" of a "blue hardcover book" beside a "red paperback book": a subkind
+            // of the head said in the very words of one candidate's name names that one.
+            let said = named < 0.95
+                && h.modifier.is_none()
+                && v.words.iter().any(|t| t.before_head && (t.lemma == h.lemma || t.raw == h.text));
+            named.max(best_content) + if said && named >= THRESHOLD { SAID_IN_NAME } else { 0.0 }
         }
         None => 0.6,
     };

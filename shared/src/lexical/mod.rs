@@ -4,10 +4,15 @@
 //! `cargo xtask lexicon`, and hand-written `household.tsv`); [`Lexicon`] parses it once.
 //! [`LexicalOracle`] reads queries ([`query`]) and chooses candidates ([`matcher`]): the head
 //! noun (or verb) must match the candidate's head concept by lemma, synonym, hypernymy or a
-//! small typo; modifiers such as colours then agree, disagree or veto.
+//! small typo; modifiers such as colours then agree, disagree or veto. The lexicon has two
+//! layers: the household selection, which the sentence reader treats as household nouns and
+//! verbs, and a wide vocabulary (whole WordNet files, and `alias` lines for regional names) that
+//! only relates words ("brolly" is an umbrella, "lower" is turning down). [`place_of`] splits
+//! the place off an object phrase ("the glass I left *by the kettle*") for the pipeline.
 
 mod lexicon;
 mod matcher;
+mod place;
 mod query;
 mod rebuttal;
 mod tokens;
@@ -18,6 +23,7 @@ mod tests;
 use std::collections::HashMap;
 
 pub use lexicon::{Lexicon, Modifier, Pos};
+pub use place::{Place, place_of};
 pub use tokens::tokens;
 
 use crate::oracle::{Candidate, Choice, MatchKind, Oracle, OracleError, QueryParts, RebuttalParts};

@@ -230,12 +230,41 @@ fn person_between(lex: &Lexicon, toks: &[Tok], from: usize, to: usize) -> bool {
         && between.iter().any(|t| lex.has_class(&t.text, WordClass::SelfRef) || t.text == "me" || t.text == "us")
 }
 
+/// Subject pronouns that open a relative clause after a noun.
+const RELATIVE_SUBJECTS: &[&str] = &["i", "we", "you", "u", "he", "she", "they"];
+
+/// The end of a relative clause at `idx` ("I left", "you put down"): a subject pronoun and a
+/// verb, with its particles, followed by a place or nothing.
+fn relative_clause(lex: &Lexicon, toks: &[Tok], idx: usize) -> Option<usize> {
+    if !RELATIVE_SUBJECTS.contains(&toks.get(idx)?.text.as_str()) {
+        return None;
+    }
+    let verb = toks.get(idx + 1)?;
+    if verb.cls != Cls::Content || lex.base_form(&verb.text, Pos::Verb).is_none() {
+        return None;
+    }
+    let mut end = idx + 2;
+    while toks.get(end).is_some_and(|t| t.cls == Cls::Particle) {
+        end += 1;
+    }
+    match toks.get(end) {
+        None => Some(end),
+        Some(t) if t.cls == Cls::Break || (t.cls == Cls::Prep || t.particle) => Some(end),
+        _ => None,
+    }
+}
+
 /// Reads one sentence.
 fn read_sentence(lex: &Lexicon, toks: &[Tok]) -> Reader {
     let mut r = Reader::default();
     // What came before: Break/Frame/Conj mean a verb may follow.
     let mut prev = Cls::Break;
+    // Words of a relative clause that are skipped ("the glass *I left* by the kettle").
+    let mut skip_to = 0;
     for (idx, t) in toks.iter().enumerate() {
+        if idx < skip_to {
+            continue;
+        }
         let next = toks.get(idx + 1);
         let just_after_action = r.action_at.is_some_and(|a| a + 1 == idx);
         let clause_ends =
@@ -301,6 +330,18 @@ fn read_sentence(lex: &Lexicon, toks: &[Tok]) -> Reader {
                 r.role = if prev == Cls::Frame && r.action.is_none() { None } else { Some(t.text.clone()) };
             }
             Cls::Frame => {
+                // "the glass I left by the kettle", "the mug you put behind the bread bin": a
+                // relative clause of a pronoun and a verb says who put the thing where; the
+                // place after it is the thing's.
+                if let Some(end) = relative_clause(lex, toks, idx)
+                    && r.action.is_some()
+                    && r.np_has_noun
+                {
+                    r.flush(lex);
+                    skip_to = end;
+                    prev = Cls::Content;
+                    continue;
+                }
                 if r.in_np && lex.is_noun(&lex.lemma(&t.text)) {
                     r.np.push(t.text.clone());
                     r.np_has_noun = true;
@@ -402,6 +443,16 @@ fn light_verb(lex: &Lexicon, r: &mut Reader) {
         let verb = lex.base_form(w, Pos::Verb);
         let action_noun = verb.as_deref().is_some_and(|v| lex.is_action_word(v)) || !lex.is_noun(&lex.lemma(w));
         indefinite && o.role.is_none() && verb.is_some() && action_noun
+    });
+    // "give the rug a hoover": a thing given something is no recipient, so the second,
+    // indefinite phrase that is also a verb is the action.
+    let found = found.or_else(|| {
+        let (Some(first), Some(second)) = (r.objects.first(), r.objects.get(1)) else { return None };
+        let mut ws = second.text.split_whitespace();
+        let (Some(w), None) = (ws.next(), ws.next()) else { return None };
+        let thing = first.text.split_whitespace().last().is_some_and(|h| lex.is_noun(&lex.lemma(h)));
+        let doubled = first.role.is_none() && second.role.is_none() && r.indefinite.get(1) == Some(&true);
+        (thing && doubled && lex.base_form(w, Pos::Verb).is_some()).then_some(1)
     });
     if let Some(i) = found {
         let o = r.objects.remove(i);

@@ -511,3 +511,37 @@ fn choosing_states() {
     );
     report();
 }
+
+/// The wide vocabulary and the aliases relate words the household selection lacks, without
+/// making them household words of the sentence reader; places split off object phrases.
+#[test]
+fn wide_vocabulary_aliases_and_places() {
+    let related: [(&str, &str, f32); 6] = [
+        ("brolly", "umbrella", 0.9),
+        ("loo", "toilet", 0.9),
+        ("jumper", "sweater", 0.9),
+        ("clicker", "remote_control", 0.9),
+        ("mobile", "mobile_phone", 0.9),
+        ("hardcover", "book", 0.7),
+    ];
+    for (a, b, at_least) in related {
+        let s = lex().noun_similarity(a, b);
+        assert!(s >= at_least, "{a} ~ {b}: {s}");
+    }
+    assert!(lex().verb_similarity("lower", "turn_down") >= 0.8);
+    assert!(lex().verb_similarity("hoover", "vacuum") >= 0.8);
+    assert!(lex().noun_similarity("brolly", "mug") < 0.5);
+    // Wide words are no household nouns: "put it on charge", "the mobile" read as before.
+    assert!(!lex().is_noun("charge") && !lex().is_noun("mobile") && !lex().is_noun("brolly"));
+    let place = place_of("glass I left by the kettle").unwrap();
+    assert_eq!((place.thing.as_str(), place.preposition.as_str(), place.landmark.as_str()), ("glass", "by", "kettle"));
+    assert!(place.nearby);
+    let place = place_of("book on top of the Billy").unwrap();
+    assert_eq!(
+        (place.thing.as_str(), place.preposition.as_str(), place.landmark.as_str()),
+        ("book", "on_top_of", "billy")
+    );
+    assert!(!place.nearby);
+    assert_eq!(place_of("cup of tea"), None);
+    assert_eq!(place_of("green mug"), None);
+}
