@@ -1,13 +1,24 @@
 //! The action graph (docs/CONTRACT.md section 2): every action schema grounded over the world's objects
 //! by type, each ground action either available or blocked by its unmet preconditions.
 //!
-//! Worlds may hold thousands of instances, so nothing here materialises the whole graph unless
-//! asked to ([`Grounder::full_graph`]). A query grounds only the schema it is about, with the
-//! objects it names bound, and [`Grounder::best`] searches the remaining parameters by branch
-//! and bound: values that the state supports are tried first, and all unsupported values are
-//! skipped at once when they cannot beat the best grounding found so far.
+//! Worlds may hold thousands of instances and schemas five parameters, so nothing here tries
+//! every tuple of objects. The available actions are found by joins over the state's atoms
+//! (`join`, shared by [`Grounder::applicable`], [`Grounder::available_actions`],
+//! [`Grounder::graph`] and [`Grounder::best`] with no budget). The graph lists them in full, and
+//! of the blocked actions one page of those whose static preconditions hold (the others can never
+//! become available), with a count of what it left out ([`ActionGraph::omitted`]). A query
+//! grounds only the schema it is about, with the objects it names bound, and [`Grounder::best`]
+//! with a budget searches the remaining parameters by branch and bound: values that the state
+//! supports are tried first, all unsupported values are skipped at once when they cannot beat
+//! the best grounding found so far, and so is a branch whose atoms already have no match.
+//! [`Grounder::exhaustive_graph`] assesses every tuple: the reference the joins are tested
+//! against, for small worlds.
+
+mod join;
 
 use crate::pddl::{Atom, Condition, Domain, EffectItem, OBJECT_TYPE, Term, TypedName};
+use join::{Join, Order};
+use std::borrow::Cow;
 use std::collections::{HashMap, HashSet};
 use std::sync::Arc;
 use thiserror::Error;
@@ -50,8 +61,31 @@ pub struct UnmetCondition {
 pub struct ActionGraph {
     /// Available ground actions, sorted.
     pub available: Vec<String>,
-    /// Blocked ground actions, sorted, each with its unmet preconditions.
+    /// Blocked ground actions, sorted, each with its unmet preconditions: one page of those whose
+    /// static preconditions hold (see [`GraphPage`]).
     pub blocked: Vec<(String, Vec<String>)>,
+    /// The blocked ground actions left out: those that can never become available (an unmet
+    /// precondition over a static predicate) and those outside the page.
+    pub omitted: u64,
+}
+
+/// Which blocked actions a graph lists: after skipping `offset` of them, at most `limit`, in the
+/// order of their rendered names, among those whose static preconditions hold.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct GraphPage {
+    pub offset: usize,
+    pub limit: usize,
+}
+
+impl GraphPage {
+    /// The page [`Grounder::full_graph`] lists: the first [`GraphPage::DEFAULT_LIMIT`].
+    pub const DEFAULT_LIMIT: usize = 10_000;
+}
+
+impl Default for GraphPage {
+    fn default() -> Self {
+        GraphPage { offset: 0, limit: GraphPage::DEFAULT_LIMIT }
+    }
 }
 
 /// Why a world could not be grounded.
@@ -111,6 +145,11 @@ struct Schema {
     conjuncts: Vec<Cond>,
     /// For each conjunct, the parameters it mentions (quantified variables excluded).
     conjunct_params: Vec<Vec<usize>>,
+    /// For each parameter, the conjuncts that mention it.
+    param_conjuncts: Vec<Vec<usize>>,
+    /// For each conjunct, whether it mentions static predicates (and equality) only: no action
+    /// can change whether it holds.
+    static_conjunct: Vec<bool>,
     effects: Vec<Eff>,
 }
 
@@ -210,6 +249,28 @@ impl State {
             .chain(self.added.by_predicate.get(&predicate).into_iter().flatten())
     }
 
+    /// At most how many true atoms have `object` at argument `position` of `predicate`.
+    fn count_argument(&self, predicate: u32, position: u32, object: ObjectId) -> usize {
+        let key = (predicate, position, object);
+        self.base.by_argument.get(&key).map_or(0, Vec::len) + self.added.by_argument.get(&key).map_or(0, Vec::len)
+    }
+
+    /// At most how many atoms of `predicate` are true.
+    fn count_predicate(&self, predicate: u32) -> usize {
+        self.base.by_predicate.get(&predicate).map_or(0, Vec::len)
+            + self.added.by_predicate.get(&predicate).map_or(0, Vec::len)
+    }
+
+    /// What distinguishes this state from the one it was made from by [`Grounder::apply`]: two
+    /// states that share their origin are equal exactly when their differences are.
+    pub fn difference(&self) -> StateDifference {
+        let mut added: Vec<AtomKey> = self.added.atoms.iter().cloned().collect();
+        let mut deleted: Vec<AtomKey> = self.deleted.iter().cloned().collect();
+        added.sort_unstable();
+        deleted.sort_unstable();
+        StateDifference { added, deleted }
+    }
+
     /// How many atoms are true.
     pub fn len(&self) -> usize {
         self.base.atoms.len() - self.deleted.len() + self.added.atoms.len()
@@ -218,6 +279,14 @@ impl State {
     pub fn is_empty(&self) -> bool {
         self.len() == 0
     }
+}
+
+/// The atoms a state adds to and deletes from its origin, comparable and hashable: a key for
+/// the states a search has seen.
+#[derive(Debug, Clone, PartialEq, Eq, Hash)]
+pub struct StateDifference {
+    added: Vec<AtomKey>,
+    deleted: Vec<AtomKey>,
 }
 
 /// A domain compiled against a set of objects: everything needed to ground actions quickly.
@@ -234,6 +303,8 @@ pub struct Grounder {
     predicate_ids: HashMap<String, u32>,
     predicate_names: Vec<String>,
     predicate_params: Vec<Vec<Vec<u32>>>,
+    /// For each predicate, whether no action's effect mentions it.
+    static_predicates: Vec<bool>,
     schemas: Vec<Schema>,
 }
 
@@ -286,6 +357,7 @@ impl Grounder {
             predicate_ids: HashMap::new(),
             predicate_names: Vec::new(),
             predicate_params: Vec::new(),
+            static_predicates: Vec::new(),
             schemas: Vec::new(),
         };
 
@@ -335,6 +407,17 @@ impl Grounder {
             let schema = grounder.compile_schema(action)?;
             grounder.schemas.push(schema);
         }
+        let mut changed = vec![false; grounder.predicate_names.len()];
+        for schema in &grounder.schemas {
+            for effect in &schema.effects {
+                mark_changed(effect, &mut changed);
+            }
+        }
+        grounder.static_predicates = changed.iter().map(|c| !c).collect();
+        for schema in &mut grounder.schemas {
+            schema.static_conjunct =
+                schema.conjuncts.iter().map(|c| only_static(c, &grounder.static_predicates)).collect();
+        }
         Ok(grounder)
     }
 
@@ -349,7 +432,7 @@ impl Grounder {
         let mut conjuncts = Vec::new();
         flatten_and(&action.precondition, &mut |c| conjuncts.push(c.clone()));
         let conjuncts = conjuncts.iter().map(|c| self.compile_cond(c, &mut vars)).collect::<Result<Vec<_>, _>>()?;
-        let conjunct_params = conjuncts
+        let conjunct_params: Vec<Vec<usize>> = conjuncts
             .iter()
             .map(|c| {
                 let mut mentioned = Vec::new();
@@ -362,7 +445,22 @@ impl Grounder {
             .collect();
         let effects =
             action.effects.iter().map(|e| self.compile_effect(e, &mut vars)).collect::<Result<Vec<_>, _>>()?;
-        Ok(Schema { name: action.name.clone(), params, var_names: vars, conjuncts, conjunct_params, effects })
+        let mut param_conjuncts = vec![Vec::new(); params.len()];
+        for (c, mentioned) in conjunct_params.iter().enumerate() {
+            for &p in mentioned {
+                param_conjuncts[p].push(c);
+            }
+        }
+        Ok(Schema {
+            name: action.name.clone(),
+            params,
+            var_names: vars,
+            static_conjunct: vec![false; conjuncts.len()],
+            conjuncts,
+            conjunct_params,
+            param_conjuncts,
+            effects,
+        })
     }
 
     fn compile_term(&self, term: &Term, vars: &[String]) -> Result<T, GroundError> {
@@ -479,6 +577,24 @@ impl Grounder {
         self.schemas.len()
     }
 
+    /// How many parameters `schema` takes.
+    pub fn schema_arity(&self, schema: usize) -> usize {
+        self.schemas[schema].params.len()
+    }
+
+    /// Whether no action changes `predicate` (false for a predicate the domain does not declare).
+    pub fn is_static(&self, predicate: &str) -> bool {
+        self.predicate_ids.get(predicate).is_some_and(|&p| self.static_predicates[p as usize])
+    }
+
+    /// How many groundings all schemas have together, by type (at most `u64::MAX`).
+    pub fn grounding_count(&self) -> u64 {
+        self.schemas
+            .iter()
+            .map(|s| s.params.iter().map(|p| self.candidate_count(p) as u64).fold(1u64, u64::saturating_mul))
+            .fold(0u64, u64::saturating_add)
+    }
+
     pub fn schema_name(&self, schema: usize) -> &str {
         &self.schemas[schema].name
     }
@@ -498,6 +614,22 @@ impl Grounder {
             .filter(|(_, alternatives)| alternatives.iter().any(|t| types.binary_search(t).is_ok()))
             .map(|(i, _)| i)
             .collect()
+    }
+
+    /// The objects that may fill a parameter of these types, in declaration order, borrowed
+    /// when there is a single type.
+    fn candidates_of(&self, alternatives: &[u32]) -> Cow<'_, [ObjectId]> {
+        match alternatives {
+            [single] => self.objects_of_type.get(*single as usize).map_or(Cow::Borrowed(&[][..]), |o| Cow::Borrowed(o)),
+            _ => Cow::Owned(self.candidates(alternatives)),
+        }
+    }
+
+    fn candidate_count(&self, alternatives: &[u32]) -> usize {
+        match alternatives {
+            [single] => self.objects_of_type.get(*single as usize).map_or(0, Vec::len),
+            _ => self.candidates(alternatives).len(),
+        }
     }
 
     fn candidates(&self, alternatives: &[u32]) -> Vec<ObjectId> {
@@ -691,6 +823,16 @@ impl Grounder {
         // Fixed parameters first, then the free ones in order.
         let mut order: Vec<usize> = (0..arity).filter(|&i| fixed.get(i).copied().flatten().is_some()).collect();
         order.extend((0..arity).filter(|&i| fixed.get(i).copied().flatten().is_none()));
+        if budget == 0 {
+            // Only an available grounding will do: the join finds the first one in this order.
+            let required = vec![true; s.conjuncts.len()];
+            let mut found = None;
+            Join::new(self, state, schema, &required, Order::Given(&order)).run(fixed, &mut |args| {
+                found = Some(args.to_vec());
+                false
+            });
+            return found.map(|args| Assessment { action: GroundAction { schema, args }, unmet: Vec::new() });
+        }
         // The conjuncts that become fully bound at each depth of the search.
         let mut due: Vec<Vec<usize>> = vec![Vec::new(); arity + 1];
         for (c, mentioned) in s.conjunct_params.iter().enumerate() {
@@ -710,6 +852,11 @@ impl Grounder {
             unmet: Vec::new(),
             best: None,
             bound: budget.saturating_add(1),
+            atoms_due: (0..s.conjuncts.len())
+                .filter(|&c| matches!(s.conjuncts[c], Cond::Atom(..)))
+                .filter_map(|c| due.iter().position(|d| d.contains(&c)).map(|d| (c, d)))
+                .collect(),
+            bound_params: vec![false; arity],
         };
         // Conjuncts over no parameter at all (zero-arity predicates, constants).
         let mut count = 0;
@@ -728,19 +875,102 @@ impl Grounder {
         })
     }
 
-    /// Every grounding of every schema, assessed: the whole graph, sorted.
+    /// The applicable groundings of `schema` with `fixed[i]` in parameter `i` where given, by
+    /// joins over the state (in no particular order).
+    pub fn applicable(&self, state: &State, schema: usize, fixed: &[Option<ObjectId>]) -> Vec<GroundAction> {
+        let s = &self.schemas[schema];
+        if fixed.iter().enumerate().any(|(i, f)| f.is_some_and(|o| i >= s.params.len() || !self.fits(o, &s.params[i])))
+        {
+            return Vec::new();
+        }
+        let required = vec![true; s.conjuncts.len()];
+        let mut found = Vec::new();
+        Join::new(self, state, schema, &required, Order::Selective).run(fixed, &mut |args| {
+            found.push(GroundAction { schema, args: args.to_vec() });
+            true
+        });
+        found
+    }
+
+    /// The whole graph with the default page of blocked actions ([`GraphPage::default`]): for
+    /// worlds of the size of a kitchen, every grounding, sorted.
     pub fn full_graph(&self, state: &State) -> ActionGraph {
+        self.graph(state, GraphPage::default())
+    }
+
+    /// The available ground actions in full and one page of the blocked ones whose static
+    /// preconditions hold, both sorted, with how many blocked ones were left out.
+    pub fn graph(&self, state: &State, page: GraphPage) -> ActionGraph {
+        let mut graph = ActionGraph { available: self.available_actions(state), ..ActionGraph::default() };
+        // Rendered names sort by schema name, then argument names, each followed by its
+        // separator: a space, or the closing parenthesis after the last one.
+        let rank = |separator: &str| -> Vec<u32> {
+            let mut objects: Vec<u32> = (0..self.object_names.len() as u32).collect();
+            objects.sort_by_cached_key(|&o| format!("{}{separator}", self.object_names[o as usize]));
+            let mut rank = vec![0; objects.len()];
+            for (r, &o) in objects.iter().enumerate() {
+                rank[o as usize] = r as u32;
+            }
+            rank
+        };
+        let (inner, last) = (rank(" "), rank(")"));
+        let mut schemas: Vec<usize> = (0..self.schemas.len()).collect();
+        schemas.sort_by_cached_key(|&i| {
+            let s = &self.schemas[i];
+            format!("{}{}", s.name, if s.params.is_empty() { ")" } else { " " })
+        });
+        let mut skipped = 0;
+        for schema in schemas {
+            if graph.blocked.len() >= page.limit {
+                break;
+            }
+            let s = &self.schemas[schema];
+            let required = s.static_conjunct.clone();
+            let mut join = Join::new(self, state, schema, &required, Order::Sorted { inner: &inner, last: &last });
+            join.run(&[], &mut |args| {
+                let action = GroundAction { schema, args: args.to_vec() };
+                let assessment = self.assess(state, &action);
+                if assessment.is_available() {
+                    return true;
+                }
+                if skipped < page.offset {
+                    skipped += 1;
+                    return true;
+                }
+                graph.blocked.push((self.render_action(&action), self.render_unmet(&assessment)));
+                graph.blocked.len() < page.limit
+            });
+        }
+        let listed = (graph.available.len() + graph.blocked.len()) as u64;
+        graph.omitted = self.grounding_count().saturating_sub(listed);
+        graph
+    }
+
+    /// Every grounding of every schema, assessed one by one: the reference the joins are checked
+    /// against. Its cost is the number of groundings, so it is for small worlds only.
+    pub fn exhaustive_graph(&self, state: &State) -> ActionGraph {
         let mut graph = ActionGraph::default();
         for schema in 0..self.schemas.len() {
-            self.for_each_grounding(schema, &mut |g: &Grounder, action: GroundAction| {
-                let assessment = g.assess(state, &action);
-                let name = g.render_action(&action);
+            let domains: Vec<Vec<ObjectId>> = self.schemas[schema].params.iter().map(|p| self.candidates(p)).collect();
+            if domains.iter().any(Vec::is_empty) {
+                continue;
+            }
+            let mut index = vec![0usize; domains.len()];
+            loop {
+                let action = GroundAction { schema, args: index.iter().zip(&domains).map(|(&i, d)| d[i]).collect() };
+                let assessment = self.assess(state, &action);
                 if assessment.is_available() {
-                    graph.available.push(name);
+                    graph.available.push(self.render_action(&action));
                 } else {
-                    graph.blocked.push((name, g.render_unmet(&assessment)));
+                    graph.blocked.push((self.render_action(&action), self.render_unmet(&assessment)));
                 }
-            });
+                // Odometer increment, last parameter fastest.
+                let Some(position) = (0..domains.len()).rev().find(|&p| index[p] + 1 < domains[p].len()) else {
+                    break;
+                };
+                index[position] += 1;
+                index[position + 1..].iter_mut().for_each(|i| *i = 0);
+            }
         }
         graph.available.sort();
         graph.blocked.sort();
@@ -749,14 +979,10 @@ impl Grounder {
 
     /// Only the available ground actions, sorted.
     pub fn available_actions(&self, state: &State) -> Vec<String> {
-        let mut available = Vec::new();
-        for schema in 0..self.schemas.len() {
-            self.for_each_grounding(schema, &mut |g: &Grounder, action: GroundAction| {
-                if g.assess(state, &action).is_available() {
-                    available.push(g.render_action(&action));
-                }
-            });
-        }
+        let mut available: Vec<String> = (0..self.schemas.len())
+            .flat_map(|s| self.applicable(state, s, &[]))
+            .map(|a| self.render_action(&a))
+            .collect();
         available.sort();
         available
     }
@@ -768,17 +994,9 @@ impl Grounder {
         for schema in 0..self.schemas.len() {
             for &object in objects {
                 for position in self.parameters_accepting(schema, object) {
-                    let domains: Vec<Vec<ObjectId>> = self.schemas[schema]
-                        .params
-                        .iter()
-                        .enumerate()
-                        .map(|(i, p)| if i == position { vec![object] } else { self.candidates(p) })
-                        .collect();
-                    self.for_each_in(schema, &domains, &mut |g: &Grounder, action: GroundAction| {
-                        if g.assess(state, &action).is_available() {
-                            available.push(g.render_action(&action));
-                        }
-                    });
+                    let mut fixed = vec![None; position + 1];
+                    fixed[position] = Some(object);
+                    available.extend(self.applicable(state, schema, &fixed).iter().map(|a| self.render_action(a)));
                 }
             }
         }
@@ -787,34 +1005,91 @@ impl Grounder {
         available
     }
 
-    fn for_each_grounding(&self, schema: usize, f: &mut dyn FnMut(&Grounder, GroundAction)) {
-        let domains: Vec<Vec<ObjectId>> = self.schemas[schema].params.iter().map(|p| self.candidates(p)).collect();
-        self.for_each_in(schema, &domains, f);
-    }
+    // ----- relevance ---------------------------------------------------------------------------
 
-    /// Calls `f` for every grounding of `schema` with parameter `i` ranging over `domains[i]`.
-    fn for_each_in(&self, schema: usize, domains: &[Vec<ObjectId>], f: &mut dyn FnMut(&Grounder, GroundAction)) {
-        if domains.iter().any(Vec::is_empty) {
-            return;
+    /// The schemas that may take part in a shortest plan enabling `target`: those whose effects
+    /// change a predicate that `target`'s precondition mentions, or that the precondition of a
+    /// schema already found relevant mentions (or the condition of its conditional effects).
+    /// An action of any other schema changes nothing that matters, so dropping it from a plan
+    /// leaves a shorter plan that works.
+    pub fn relevant_schemas(&self, target: usize) -> Vec<bool> {
+        let mut predicates = vec![false; self.predicate_names.len()];
+        for c in &self.schemas[target].conjuncts {
+            cond_predicates(c, &mut predicates);
         }
-        let mut index = vec![0usize; domains.len()];
+        let mut relevant = vec![false; self.schemas.len()];
         loop {
-            let args = index.iter().zip(domains).map(|(&i, d)| d[i]).collect();
-            f(self, GroundAction { schema, args });
-            // Odometer increment, last parameter fastest.
-            let mut position = domains.len();
-            loop {
-                if position == 0 {
-                    return;
+            let mut grew = false;
+            for (i, schema) in self.schemas.iter().enumerate() {
+                let mut changed = vec![false; predicates.len()];
+                schema.effects.iter().for_each(|e| mark_changed(e, &mut changed));
+                if relevant[i] || !changed.iter().zip(&predicates).any(|(c, p)| *c && *p) {
+                    continue;
                 }
-                position -= 1;
-                index[position] += 1;
-                if index[position] < domains[position].len() {
-                    break;
-                }
-                index[position] = 0;
+                relevant[i] = true;
+                grew = true;
+                schema.conjuncts.iter().for_each(|c| cond_predicates(c, &mut predicates));
+                schema.effects.iter().for_each(|e| effect_condition_predicates(e, &mut predicates));
+            }
+            if !grew {
+                return relevant;
             }
         }
+    }
+
+    /// Whether one of the assessment's unmet preconditions is static: then no sequence of actions
+    /// can make the action available.
+    pub fn blocked_for_ever(&self, assessment: &Assessment) -> bool {
+        assessment.unmet.iter().any(|&c| self.schemas[assessment.action.schema].static_conjunct[c])
+    }
+
+    /// The schemas and partial bindings whose action may make the assessment's first unmet
+    /// precondition true: the only candidates for the last step of an enabling plan, which must
+    /// make every unmet precondition true. `None` when that precondition is not a literal or a
+    /// disjunction of literals (any action of [`Grounder::schemas_changing_unmet`] may then do).
+    pub fn last_step_candidates(&self, assessment: &Assessment) -> Option<Vec<(usize, Vec<Option<ObjectId>>)>> {
+        let first = self.unmet_conditions(assessment).into_iter().next()?;
+        let literals: Vec<(Atom, bool)> = first.literal.into_iter().chain(first.alternatives).collect();
+        if literals.is_empty() {
+            return None;
+        }
+        let mut candidates = Vec::new();
+        for (atom, positive) in &literals {
+            candidates.extend(self.achievers(atom, *positive));
+            // Conditional and quantified effects are not unified: their schemas come unbound.
+            let predicate = self.predicate_ids.get(&atom.predicate).copied();
+            for (index, schema) in self.schemas.iter().enumerate() {
+                let mut nested = vec![false; self.predicate_names.len()];
+                schema
+                    .effects
+                    .iter()
+                    .filter(|e| matches!(e, Eff::When(..) | Eff::Forall(..)))
+                    .for_each(|e| mark_changed(e, &mut nested));
+                if predicate.is_some_and(|p| nested[p as usize]) {
+                    candidates.push((index, vec![None; schema.params.len()]));
+                }
+            }
+        }
+        candidates.sort();
+        candidates.dedup();
+        Some(candidates)
+    }
+
+    /// The schemas whose effects change a predicate of one of the assessment's unmet
+    /// preconditions: the only ones whose action can be the last step of an enabling plan.
+    pub fn schemas_changing_unmet(&self, assessment: &Assessment) -> Vec<bool> {
+        let mut predicates = vec![false; self.predicate_names.len()];
+        for &c in &assessment.unmet {
+            cond_predicates(&self.schemas[assessment.action.schema].conjuncts[c], &mut predicates);
+        }
+        self.schemas
+            .iter()
+            .map(|schema| {
+                let mut changed = vec![false; predicates.len()];
+                schema.effects.iter().for_each(|e| mark_changed(e, &mut changed));
+                changed.iter().zip(&predicates).any(|(c, p)| *c && *p)
+            })
+            .collect()
     }
 
     // ----- effects ---------------------------------------------------------------------------
@@ -1082,9 +1357,44 @@ struct Search<'a> {
     best: Option<(Vec<ObjectId>, Vec<usize>)>,
     /// A grounding is only worth keeping with fewer unmet conjuncts than this.
     bound: usize,
+    /// For each positive atom of the precondition, the depth at which it becomes due.
+    atoms_due: Vec<(usize, usize)>,
+    /// Which parameters are bound at the current depth.
+    bound_params: Vec<bool>,
 }
 
 impl Search<'_> {
+    /// How many positive atoms not yet due are unmet whatever the parameters still free: no
+    /// true atom matches the objects already bound in them. A lower bound on what is to come,
+    /// so a branch that cannot beat the best grounding is cut before it is searched.
+    fn certainly_unmet(&self, depth: usize) -> usize {
+        let schema = self.schema;
+        self.atoms_due
+            .iter()
+            .filter(|&&(_, due)| due > depth)
+            .filter(|&&(c, _)| {
+                let Cond::Atom(predicate, args) = &schema.conjuncts[c] else { return false };
+                let bound_value = |a: &T| match a {
+                    T::Obj(o) => Some(*o),
+                    T::Var(v) if *v < self.bound_params.len() && self.bound_params[*v] => Some(self.binding[*v]),
+                    T::Var(_) => None,
+                };
+                let Some((position, object)) = args
+                    .iter()
+                    .enumerate()
+                    .filter_map(|(i, a)| bound_value(a).map(|o| (i, o)))
+                    .min_by_key(|&(i, o)| self.state.count_argument(*predicate, i as u32, o))
+                else {
+                    return false;
+                };
+                !self
+                    .state
+                    .with_argument(*predicate, position as u32, object)
+                    .any(|key| args.iter().enumerate().all(|(i, a)| bound_value(a).is_none_or(|o| o == key[i + 1])))
+            })
+            .count()
+    }
+
     fn descend(&mut self, depth: usize, count: usize) {
         if depth == self.order.len() {
             let arity = self.order.len();
@@ -1197,9 +1507,12 @@ impl Search<'_> {
                 count += 1;
             }
         }
-        if count < self.bound {
+        self.bound_params[param] = true;
+        if count < self.bound && (depth + 1 == self.order.len() || count + self.certainly_unmet(depth + 1) < self.bound)
+        {
             self.descend(depth + 1, count);
         }
+        self.bound_params[param] = false;
         self.unmet.truncate(mark);
     }
 
@@ -1279,5 +1592,50 @@ fn cond_vars(cond: &Cond, out: &mut Vec<usize>) {
             cond_vars(b, out);
         }
         Cond::Exists(_, body) | Cond::Forall(_, body) => cond_vars(body, out),
+    }
+}
+
+/// Marks the predicates that an effect adds or deletes.
+fn mark_changed(effect: &Eff, changed: &mut [bool]) {
+    match effect {
+        Eff::Add(p, _) | Eff::Del(p, _) => changed[*p as usize] = true,
+        Eff::When(_, effects) | Eff::Forall(_, effects) => effects.iter().for_each(|e| mark_changed(e, changed)),
+    }
+}
+
+/// Whether a condition mentions static predicates and equality only.
+fn only_static(cond: &Cond, static_predicates: &[bool]) -> bool {
+    match cond {
+        Cond::True | Cond::Eq(..) => true,
+        Cond::Atom(p, _) => static_predicates[*p as usize],
+        Cond::Not(inner) | Cond::Exists(_, inner) | Cond::Forall(_, inner) => only_static(inner, static_predicates),
+        Cond::And(parts) | Cond::Or(parts) => parts.iter().all(|p| only_static(p, static_predicates)),
+        Cond::Imply(a, b) => only_static(a, static_predicates) && only_static(b, static_predicates),
+    }
+}
+
+/// Marks the predicates a condition mentions.
+fn cond_predicates(cond: &Cond, out: &mut [bool]) {
+    match cond {
+        Cond::True | Cond::Eq(..) => {}
+        Cond::Atom(p, _) => out[*p as usize] = true,
+        Cond::Not(inner) | Cond::Exists(_, inner) | Cond::Forall(_, inner) => cond_predicates(inner, out),
+        Cond::And(parts) | Cond::Or(parts) => parts.iter().for_each(|p| cond_predicates(p, out)),
+        Cond::Imply(a, b) => {
+            cond_predicates(a, out);
+            cond_predicates(b, out);
+        }
+    }
+}
+
+/// Marks the predicates the conditions of conditional effects mention.
+fn effect_condition_predicates(effect: &Eff, out: &mut [bool]) {
+    match effect {
+        Eff::Add(..) | Eff::Del(..) => {}
+        Eff::When(cond, effects) => {
+            cond_predicates(cond, out);
+            effects.iter().for_each(|e| effect_condition_predicates(e, out));
+        }
+        Eff::Forall(_, effects) => effects.iter().for_each(|e| effect_condition_predicates(e, out)),
     }
 }

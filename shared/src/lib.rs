@@ -5,9 +5,11 @@
 //! `wasm32-unknown-unknown` and native alike. Where the outside world is needed (a file, a
 //! language model), the caller passes it in: text, a closure, or an [`oracle::Oracle`].
 
+pub mod alfred;
 pub mod eval;
 pub mod explain;
 pub mod graph;
+pub mod invariants;
 pub mod lexical;
 pub mod llm;
 pub mod naming;

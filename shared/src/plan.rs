@@ -1,13 +1,34 @@
 //! What would make a blocked action possible: the shortest sequence of actions, each available
 //! when its turn comes, after which the blocked action is available ("I could grasp the thermos
-//! first").
+//! first"), or the word that there is none within the bound.
 //!
-//! The search is backward-chaining with iterative deepening: it picks an unmet precondition,
-//! an action whose effect achieves it, makes that action possible the same way, and checks the
-//! whole sequence forward by applying the effects. It grounds only the achievers of what is
-//! unmet, never the whole graph, so it stays cheap on large worlds.
+//! Two searches. The first guesses by backward chaining with iterative deepening: it picks an
+//! unmet precondition, an action whose effect achieves it, makes that action possible the same
+//! way, and checks the whole sequence forward by applying the effects. It grounds only the
+//! achievers of what is unmet, so it is cheap, and it finds the usual plans (grasp the thermos
+//! first), but it tries one grounding per achiever, so it can miss a plan. The second is
+//! complete: a breadth-first search over states, whose successors are the available actions
+//! of the relevant schemas only ([`Grounder::relevant_schemas`]), found by the join grounder,
+//! with the last step restricted to the schemas that change an unmet precondition. It runs only
+//! up to one step fewer than the guess, so a plan is returned only when no shorter one exists,
+//! and when the guess found nothing it proves that nothing exists within the bound.
 
-use crate::graph::{GroundAction, Grounder, State};
+use crate::graph::{GroundAction, Grounder, ObjectId, State, StateDifference};
+use std::collections::{HashMap, HashSet};
+
+/// A schema with some of its parameters fixed.
+type PartialAction = (usize, Vec<Option<ObjectId>>);
+
+/// What would make an action possible.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum Enabling {
+    /// It is available already.
+    Available,
+    /// A shortest sequence of actions (never empty), each available in turn, after which it is.
+    Plan(Vec<GroundAction>),
+    /// No sequence of at most this many actions makes it available.
+    NoneWithin(usize),
+}
 
 /// The shortest enabling sequence of at most `max_steps` actions, or `None` when there is none
 /// within that many steps (or the target is already available: then `Some(vec![])`).
@@ -17,7 +38,100 @@ pub fn enabling_actions(
     target: &GroundAction,
     max_steps: usize,
 ) -> Option<Vec<GroundAction>> {
-    (0..=max_steps).find_map(|depth| search(grounder, state, target, depth, &mut Vec::new()))
+    match enabling_plan(grounder, state, target, max_steps) {
+        Enabling::Available => Some(Vec::new()),
+        Enabling::Plan(plan) => Some(plan),
+        Enabling::NoneWithin(_) => None,
+    }
+}
+
+/// What would make `target` available within `max_steps` actions: see [`Enabling`].
+pub fn enabling_plan(grounder: &Grounder, state: &State, target: &GroundAction, max_steps: usize) -> Enabling {
+    let assessment = grounder.assess(state, target);
+    if assessment.is_available() {
+        return Enabling::Available;
+    }
+    if grounder.blocked_for_ever(&assessment) {
+        return Enabling::NoneWithin(max_steps);
+    }
+    let guess = (1..=max_steps).find_map(|depth| search(grounder, state, target, depth, &mut Vec::new()));
+    let bound = guess.as_ref().map_or(max_steps, |plan| plan.len() - 1);
+    match (breadth_first(grounder, state, target, bound), guess) {
+        (Some(shorter), _) => Enabling::Plan(shorter),
+        (None, Some(plan)) => Enabling::Plan(plan),
+        (None, None) => Enabling::NoneWithin(max_steps),
+    }
+}
+
+/// A shortest plan of at most `max_steps` actions after which `target` is available, by
+/// breadth-first search over the states the relevant available actions lead to. Among plans
+/// of the same length, the first in the order of schemas, then of arguments.
+pub fn breadth_first(
+    grounder: &Grounder,
+    state: &State,
+    target: &GroundAction,
+    max_steps: usize,
+) -> Option<Vec<GroundAction>> {
+    if max_steps == 0 {
+        return None;
+    }
+    let relevant = grounder.relevant_schemas(target.schema);
+    let mut seen: HashSet<StateDifference> = HashSet::from([state.difference()]);
+    let mut last_steps: HashMap<Vec<usize>, Vec<PartialAction>> = HashMap::new();
+    let mut layer: Vec<(State, Vec<GroundAction>)> = vec![(state.clone(), Vec::new())];
+    for depth in 0..max_steps {
+        let last_step = depth + 1 == max_steps;
+        let mut next = Vec::new();
+        for (current, plan) in &layer {
+            let mut actions: Vec<GroundAction> = Vec::new();
+            if last_step {
+                // The last step must make every precondition still unmet true: the first one
+                // says which actions may.
+                let assessment = grounder.assess(current, target);
+                if grounder.blocked_for_ever(&assessment) {
+                    continue;
+                }
+                // The target is fixed, so which actions may be last depends only on which of its
+                // preconditions are unmet: computed once for each such set.
+                let last = last_steps.entry(assessment.unmet.clone()).or_insert_with(|| {
+                    grounder.last_step_candidates(&assessment).unwrap_or_else(|| {
+                        let useful = grounder.schemas_changing_unmet(&assessment);
+                        (0..grounder.schema_count()).filter(|&s| useful[s]).map(|s| (s, Vec::new())).collect()
+                    })
+                });
+                for (schema, fixed) in last.iter() {
+                    actions.extend(grounder.applicable(current, *schema, fixed));
+                }
+            } else {
+                for schema in (0..grounder.schema_count()).filter(|&s| relevant[s]) {
+                    actions.extend(grounder.applicable(current, schema, &[]));
+                }
+            }
+            actions.sort_by(|a, b| (a.schema, &a.args).cmp(&(b.schema, &b.args)));
+            actions.dedup();
+            {
+                for action in actions {
+                    let after = grounder.apply(current, &action);
+                    if !seen.insert(after.difference()) {
+                        continue;
+                    }
+                    let mut longer = plan.clone();
+                    longer.push(action);
+                    if grounder.assess(&after, target).is_available() {
+                        return Some(longer);
+                    }
+                    if !last_step {
+                        next.push((after, longer));
+                    }
+                }
+            }
+        }
+        if next.is_empty() {
+            return None;
+        }
+        layer = next;
+    }
+    None
 }
 
 fn search(

@@ -81,7 +81,7 @@ fn best_agrees_with_brute_force() {
 fn check_best(grounder: &Grounder, state: &State, label: &str) {
     {
         let problem = std::path::Path::new(label);
-        let graph = grounder.full_graph(state);
+        let graph = grounder.exhaustive_graph(state);
         let unmet_of = |action: &str| -> usize {
             if graph.available.iter().any(|a| a == action) {
                 return 0;

@@ -1,13 +1,75 @@
-//! Which literals cannot hold together, read from the domain's own actions: an action that
-//! needs `Q`, deletes it and adds `P` (grasp needs an empty hand, empties it no more, and
-//! grasps) says that `P` and `Q` exclude each other, for the objects the action binds.
+//! Which literals cannot hold together, read from the domain's own actions, in two tiers.
 //!
-//! Such a rule is only a hint, so it is kept only if the current state never has both true at
-//! once. A person asserting "you are holding the thermos" then also makes `(hand_empty)` false,
-//! and the change says it was implied.
+//! First the mutex groups that invariant synthesis proves from the domain
+//! ([`crate::invariants`]), kept when the current state satisfies them: grasp needs an empty
+//! hand, empties it no more, and grasps, and every other action that grasps or frees the hand
+//! does the same, so `(hand_empty)` and the `(grasped ?o)` atoms form a group of which at most
+//! one is true. What a group says holds in every state the robot can reach.
+//!
+//! Then the hints of single actions, which a domain often means but does not enforce: an action
+//! that needs `Q`, deletes it and adds `P` says that `P` and `Q` exclude each other, for the
+//! objects the action binds. Placing a grasped object on a surface says that an object on a
+//! surface is not grasped, although grasping it does not delete `on`. A hint is kept only if the
+//! current state never has both true at once.
+//!
+//! A person asserting "you are holding the thermos" then also makes `(hand_empty)` false (a
+//! group) and `(on thermos$3 table$7)` false (a hint), and the change says both were implied.
 
 use crate::graph::{Grounder, State};
+use crate::invariants::Invariants;
 use crate::pddl::{Atom, Condition, Domain, EffectItem, Term};
+
+/// The exclusions of a domain that the state does not contradict.
+#[derive(Debug, Clone, Default)]
+pub struct Exclusions {
+    invariants: Invariants,
+    hints: Hints,
+}
+
+impl Exclusions {
+    pub fn new(domain: &Domain, grounder: &Grounder, state: &State) -> Self {
+        let atoms = grounder.atoms(state);
+        Exclusions { invariants: Invariants::new(domain, &atoms), hints: Hints::new(domain, &atoms) }
+    }
+
+    /// The true atoms that must become false when `atom` becomes true.
+    pub fn conflicts(&self, atom: &Atom, atoms: &[Atom]) -> Vec<Atom> {
+        let mut out = self.invariants.mutex_with(atom, atoms);
+        out.extend(self.hints.conflicts(atom, atoms));
+        out.sort();
+        out.dedup();
+        out
+    }
+
+    /// For a denied atom, the atom that must then hold: the two exclude each other over the
+    /// same arguments (open and closed), as a proved group of two or as hints both ways, and the
+    /// state has exactly one of them true for every object it mentions either of.
+    pub fn complement(&self, atom: &Atom, atoms: &[Atom]) -> Option<Atom> {
+        let other = match self.invariants.partner(atom) {
+            Some(other) => other.to_owned(),
+            None => return self.hints.complement(atom, atoms),
+        };
+        exactly_one(atom, &other, atoms).then(|| Atom { predicate: other, args: atom.args.clone() })
+    }
+}
+
+/// Whether every object with an atom of `atom`'s predicate or of `other` has exactly one.
+fn exactly_one(atom: &Atom, other: &str, atoms: &[Atom]) -> bool {
+    let mut subjects: Vec<&Vec<String>> =
+        atoms.iter().filter(|a| a.predicate == other || a.predicate == atom.predicate).map(|a| &a.args).collect();
+    subjects.sort();
+    subjects.dedup();
+    subjects.iter().all(|args| {
+        let has = |p: &str| atoms.iter().any(|a| a.predicate == p && a.args == **args);
+        has(other) != has(&atom.predicate)
+    })
+}
+
+/// The hints of single actions that the state does not contradict.
+#[derive(Debug, Clone, Default)]
+struct Hints {
+    rules: Vec<Rule>,
+}
 
 /// An argument of the excluded literal: a position of the excluding one, a constant, or any.
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -26,12 +88,6 @@ struct Rule {
     slots: Vec<Slot>,
 }
 
-/// The exclusion rules of a domain that the state does not contradict.
-#[derive(Debug, Clone, Default)]
-pub struct Exclusions {
-    rules: Vec<Rule>,
-}
-
 fn top_level_atoms(condition: &Condition, out: &mut Vec<(String, Vec<Term>)>) {
     match condition {
         Condition::And(parts) => parts.iter().for_each(|p| top_level_atoms(p, out)),
@@ -40,8 +96,8 @@ fn top_level_atoms(condition: &Condition, out: &mut Vec<(String, Vec<Term>)>) {
     }
 }
 
-impl Exclusions {
-    pub fn new(domain: &Domain, grounder: &Grounder, state: &State) -> Self {
+impl Hints {
+    fn new(domain: &Domain, atoms: &[Atom]) -> Self {
         let mut rules: Vec<Rule> = Vec::new();
         for action in &domain.actions {
             let mut needs = Vec::new();
@@ -88,15 +144,14 @@ impl Exclusions {
                 }
             }
         }
-        let atoms = grounder.atoms(state);
         rules.retain(|rule| {
-            atoms.iter().filter(|a| a.predicate == rule.when).all(|a| excluded_by(rule, a, &atoms).is_empty())
+            atoms.iter().filter(|a| a.predicate == rule.when).all(|a| excluded_by(rule, a, atoms).is_empty())
         });
-        Exclusions { rules }
+        Hints { rules }
     }
 
     /// The true atoms that must become false when `atom` becomes true.
-    pub fn conflicts(&self, atom: &Atom, atoms: &[Atom]) -> Vec<Atom> {
+    fn conflicts(&self, atom: &Atom, atoms: &[Atom]) -> Vec<Atom> {
         let mut out: Vec<Atom> = Vec::new();
         for rule in &self.rules {
             // `atom` excludes ...
@@ -121,7 +176,7 @@ impl Exclusions {
     /// For a denied atom, the atom that must then hold: the pair excludes each other both ways
     /// over the same arguments (open and closed), and the state has exactly one of them true
     /// for every object it mentions either of.
-    pub fn complement(&self, atom: &Atom, atoms: &[Atom]) -> Option<Atom> {
+    fn complement(&self, atom: &Atom, atoms: &[Atom]) -> Option<Atom> {
         let identity = |r: &Rule| {
             r.slots.iter().enumerate().all(|(i, s)| *s == Slot::Position(i)) && r.slots.len() == r.when_arity
         };
@@ -135,16 +190,7 @@ impl Exclusions {
                     .any(|back| back.when == atom.predicate && back.excluded == r.when && identity(back))
         })?;
         let other = &partner.when;
-        // Every object with one of the two has exactly one.
-        let mut subjects: Vec<&Vec<String>> =
-            atoms.iter().filter(|a| a.predicate == *other || a.predicate == atom.predicate).map(|a| &a.args).collect();
-        subjects.sort();
-        subjects.dedup();
-        let exactly_one = subjects.iter().all(|args| {
-            let has = |p: &str| atoms.iter().any(|a| a.predicate == p && a.args == **args);
-            has(other) != has(&atom.predicate)
-        });
-        exactly_one.then(|| Atom { predicate: other.clone(), args: atom.args.clone() })
+        exactly_one(atom, other, atoms).then(|| Atom { predicate: other.clone(), args: atom.args.clone() })
     }
 }
 
