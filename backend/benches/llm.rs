@@ -11,7 +11,7 @@
 //! episodes' queries against the real server, whose calls, tokens and wall time are measured,
 //! with the degraded share and its reasons; then the measured token counts priced with the
 //! Mistral cost above, on paper.
-#![allow(clippy::unwrap_used, clippy::expect_used, reason = "a benchmark fails loudly")]
+#![expect(clippy::unwrap_used, reason = "a benchmark fails loudly")]
 
 #[path = "../tests/llm/real.rs"]
 mod real;

@@ -5,7 +5,7 @@
 //! `cargo bench -p reconcile-backend --bench load -- [--connections N] [--seconds S]`
 //! (defaults 32 and 10). Every request is answered, its turn logged to SQLite, before the next
 //! one is sent on that connection.
-#![allow(clippy::unwrap_used, clippy::expect_used, reason = "a benchmark fails loudly")]
+#![expect(clippy::unwrap_used, clippy::expect_used, reason = "a benchmark fails loudly")]
 
 use http_body_util::{BodyExt, Full};
 use hyper::Request;

@@ -264,7 +264,6 @@ impl HttpTransport {
 
 #[cfg(test)]
 mod tests {
-    #![allow(clippy::unwrap_used, reason = "tests fail loudly")]
     use super::*;
 
     /// URL, model, key and timeout in seconds.

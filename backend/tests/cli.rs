@@ -1,6 +1,6 @@
 //! The `reconcile` binary as an integrator uses it (docs/CONTRACT.md section 3): JSON and plain output,
 //! exit code 0 on an answer and 2 on bad input with the reason on stderr.
-#![allow(clippy::unwrap_used, clippy::expect_used, reason = "tests fail loudly")]
+#![expect(clippy::unwrap_used, reason = "tests fail loudly")]
 
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};

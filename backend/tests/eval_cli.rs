@@ -1,6 +1,6 @@
 //! `reconcile eval` on small fixture folders and on the whole dataset: the contract's JSON,
 //! the files of `--out`, and refusals with exit code 2.
-#![allow(clippy::unwrap_used, clippy::expect_used, reason = "tests fail loudly")]
+#![expect(clippy::unwrap_used, reason = "tests fail loudly")]
 
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};

@@ -1,7 +1,7 @@
 //! `reconcile eval --baseline naive` and `--judge llm` against a scripted chat-completions
 //! server on loopback: what is sent (model, temperature, key, a prompt without the robot's
 //! models), how answers are read, and the agreement of the two judges.
-#![allow(clippy::unwrap_used, clippy::expect_used, reason = "tests fail loudly")]
+#![expect(clippy::unwrap_used, reason = "tests fail loudly")]
 
 use axum::Router;
 use axum::extract::State;

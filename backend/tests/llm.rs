@@ -2,7 +2,7 @@
 //! test: what reconcile sends (model, temperature, nested schema with the live enums, system
 //! prompt, bearer token) and what comes out of `explain` for good answers, errors, delays,
 //! malformed and hallucinated answers and dropped connections. No network beyond loopback.
-#![allow(clippy::unwrap_used, clippy::expect_used, reason = "tests fail loudly")]
+#![expect(clippy::unwrap_used, reason = "tests fail loudly")]
 
 #[path = "llm/scripted.rs"]
 mod scripted;

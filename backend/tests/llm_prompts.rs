@@ -1,7 +1,7 @@
 //! The prompts' few-shot examples use words that no query or rebuttal of an episode or a test
 //! uses, so a model that copies an example ("greenish cup" for "the green mug") is caught by
 //! the grounding check instead of passing for a good reading.
-#![allow(clippy::unwrap_used, clippy::expect_used, reason = "tests fail loudly")]
+#![expect(clippy::unwrap_used, reason = "tests fail loudly")]
 
 use std::collections::BTreeSet;
 use std::path::{Path, PathBuf};

@@ -6,7 +6,7 @@
 //! killed mid-request and a wrong API key are answered by the embedded oracle.
 //!
 //! `#[ignore]`d in a plain `cargo test`: `cargo xtask test-llm` builds the server and runs them.
-#![allow(clippy::unwrap_used, clippy::expect_used, reason = "tests fail loudly")]
+#![expect(clippy::unwrap_used, reason = "tests fail loudly")]
 
 #[path = "llm/real.rs"]
 mod real;

@@ -4,7 +4,6 @@
 //!
 //! The recovery test uses the contract's kitchen example and passes once the core's recovery
 //! (issue 3) lands.
-#![allow(clippy::unwrap_used, clippy::expect_used, reason = "tests fail loudly")]
 
 mod server_support;
 

@@ -1,7 +1,7 @@
 //! The web app in a real browser (wasm-bindgen-test, headless Chromium): components mounted into
 //! fresh elements on fake browser services and a fake server that answers with the core, and the
 //! pure logic beneath them (badge words, backoff, naming the choices, the JSON Lines export).
-#![allow(clippy::unwrap_used, clippy::expect_used, reason = "tests fail loudly")]
+#![expect(clippy::unwrap_used, clippy::expect_used, reason = "tests fail loudly")]
 
 use leptos::prelude::*;
 use reconcile_core::lexical::LexicalOracle;

@@ -1,7 +1,7 @@
 //! The core in the browser gives the native answers: the paper's five kitchen examples, a question
 //! back, two recoveries and the twin's perception, computed by the same code as
 //! `shared/tests/golden.rs` and compared with the same golden file.
-#![allow(clippy::unwrap_used, clippy::expect_used, reason = "tests fail loudly")]
+#![expect(clippy::unwrap_used, reason = "tests fail loudly")]
 
 use wasm_bindgen_test::{wasm_bindgen_test, wasm_bindgen_test_configure};
 

@@ -1,7 +1,7 @@
 //! The renderer in a real browser: the camera models, picking against the core's perception on
 //! every bundled scene, a WebGL2 frame read back pixel by pixel, and (printed, never asserted)
 //! frame times for both views on the kitchen and on a generated scene of 2000 boxes.
-#![allow(clippy::unwrap_used, clippy::expect_used, reason = "tests fail loudly")]
+#![expect(clippy::unwrap_used, reason = "tests fail loudly")]
 
 use reconcile_core::scene::{Scene, SceneFile, TruthInstance, build_scene, load_scene};
 use reconcile_core::twin::{Pose, Twin};

@@ -1,5 +1,4 @@
 //! Helpers shared by the core's integration tests: loading scenes and fixtures from `assets/`.
-#![allow(clippy::unwrap_used, clippy::expect_used, reason = "tests fail loudly")]
 #![allow(dead_code, reason = "each test binary uses part of these helpers")]
 
 use reconcile_core::scene::{Scene, SceneError, load_scene};

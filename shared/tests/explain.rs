@@ -1,7 +1,7 @@
 //! The explanation pipeline end to end with the embedded lexical oracle: each divergence from
 //! several phrasings (the paper's example queries, paraphrases, typos, synonyms, a query naming
 //! no object, one naming no known action), on two scenes.
-#![allow(clippy::unwrap_used, clippy::expect_used, reason = "tests fail loudly")]
+#![expect(clippy::unwrap_used, reason = "tests fail loudly")]
 
 mod common;
 

@@ -1,7 +1,6 @@
 //! The golden answers the web app's copy of the core must reproduce in the browser
 //! (`frontend/tests/core_parity.rs`): computed natively here and compared with
 //! `golden/browser_parity.json` (`UPDATE_EXPECT=1` rewrites it).
-#![allow(clippy::unwrap_used, clippy::expect_used, reason = "tests fail loudly")]
 
 #[path = "golden/parity.rs"]
 mod parity;

@@ -1,7 +1,7 @@
 //! The action graph on classic planning domains: the applicable actions of each fixture problem
 //! (checked by hand, in `assets/pddl/**/<problem>.expected.json`), and the query-time search
 //! `Grounder::best` agreeing with brute force over the full graph.
-#![allow(clippy::unwrap_used, clippy::expect_used, reason = "tests fail loudly")]
+#![expect(clippy::unwrap_used, reason = "tests fail loudly")]
 
 mod common;
 

@@ -1,7 +1,7 @@
 //! Grounding by joins checked against brute force: on the generated household problem (the
 //! ALFRED-scale fixture, at small sizes and along walks of applied actions), and on random small
 //! domains and states from a seeded generator. Also the paged listing of blocked actions.
-#![allow(clippy::unwrap_used, clippy::expect_used, reason = "tests fail loudly")]
+#![expect(clippy::unwrap_used, reason = "tests fail loudly")]
 
 use reconcile_core::alfred::{self, Rng};
 use reconcile_core::graph::{ActionGraph, GraphPage, GroundAction, Grounder, State};

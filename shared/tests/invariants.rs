@@ -1,7 +1,7 @@
 //! Mutex groups synthesised from the domain: the ones a planner finds in the classic domains
 //! and the kitchen, and no reachable state breaking any of them (random walks on the fixtures
 //! and the household problem).
-#![allow(clippy::unwrap_used, clippy::expect_used, reason = "tests fail loudly")]
+#![expect(clippy::unwrap_used, reason = "tests fail loudly")]
 
 mod common;
 

@@ -10,7 +10,7 @@
 //! phrase whose head is known, colloquial names, unknown verbs compared with the skills by
 //! meaning, and two instances blocked for the same reason. Rebuttals: negated states of either
 //! polarity, pronouns and "that one", perfect tense with particles, and evidence clauses.
-#![allow(clippy::unwrap_used, clippy::expect_used, reason = "tests fail loudly")]
+#![expect(clippy::unwrap_used, reason = "tests fail loudly")]
 
 use reconcile_core::explain::{ExplainOptions, explain, explain_answered};
 use reconcile_core::lexical::LexicalOracle;

@@ -4,7 +4,7 @@
 //! typos of frame words; the choice of skills by phrasal verbs and results, and of classes by
 //! part names, compounds and contents; rebuttals with pronouns, parts, evidence clauses and
 //! negated states.
-#![allow(clippy::unwrap_used, clippy::expect_used, reason = "tests fail loudly")]
+#![expect(clippy::unwrap_used, reason = "tests fail loudly")]
 
 use reconcile_core::lexical::LexicalOracle;
 use reconcile_core::oracle::{Candidate, Choice, MatchKind, Oracle};

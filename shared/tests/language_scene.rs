@@ -3,7 +3,7 @@
 //! `powered` and `locked` as states of power and locking). Question frames, particles split from
 //! their verb, light verbs, verb plus result, trailing sentences, part names, typos, and
 //! rebuttals with pronouns, parts, evidence clauses and negated states of either polarity.
-#![allow(clippy::unwrap_used, clippy::expect_used, reason = "tests fail loudly")]
+#![expect(clippy::unwrap_used, reason = "tests fail loudly")]
 
 use reconcile_core::explain::{ExplainOptions, explain};
 use reconcile_core::lexical::LexicalOracle;

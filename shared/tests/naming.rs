@@ -1,6 +1,5 @@
 //! Names a person would say: a class's words in the order its description says them ("the
 //! floor lamp", not "the lamp floor"), modifiers before the noun otherwise.
-#![allow(clippy::unwrap_used, clippy::expect_used, reason = "tests fail loudly")]
 
 use reconcile_core::naming::Namer;
 use reconcile_core::scene::load_scene;

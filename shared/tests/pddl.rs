@@ -5,7 +5,7 @@
 //! are checked here against a small brute-force grounder, so the hand-written oracles, the
 //! fixtures and the parser agree with each other.
 
-#![allow(clippy::expect_used, clippy::unwrap_used)] // Tests may fail loudly.
+#![expect(clippy::expect_used, reason = "tests fail loudly")] // Tests may fail loudly.
 
 use std::collections::BTreeSet;
 use std::path::PathBuf;

@@ -1,6 +1,6 @@
 //! The explanation pipeline's logic, with a scripted oracle so that what is tested is the search
 //! in the robot's models, not language matching (that is `lexical.rs` and `explain.rs`).
-#![allow(clippy::unwrap_used, clippy::expect_used, reason = "tests fail loudly")]
+#![expect(clippy::unwrap_used, reason = "tests fail loudly")]
 
 mod common;
 

@@ -1,7 +1,7 @@
 //! Enabling plans checked forward and against brute force: on small household problems and on
 //! the classic fixtures, every plan found makes its target available step by step, no shorter
 //! plan exists, and when none is found within the bound, brute force finds none either.
-#![allow(clippy::unwrap_used, clippy::expect_used, reason = "tests fail loudly")]
+#![expect(clippy::unwrap_used, reason = "tests fail loudly")]
 
 mod common;
 

@@ -1,6 +1,5 @@
 //! Loading scene files: the shipped scenes load, and every kind of bad scene is refused with a
 //! message naming the file, the place and the reason.
-#![allow(clippy::unwrap_used, clippy::expect_used, reason = "tests fail loudly")]
 
 mod common;
 

@@ -1,6 +1,6 @@
 //! The twin's geometry against hand-worked cases: perception by the contract's centre rule, the
 //! viewpoint search against a brute-force scan of the same grid, and movements in words.
-#![allow(clippy::unwrap_used, clippy::expect_used, reason = "tests fail loudly")]
+#![expect(clippy::unwrap_used, reason = "tests fail loudly")]
 
 use reconcile_core::scene::TwinFile;
 use reconcile_core::twin::{

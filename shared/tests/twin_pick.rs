@@ -1,6 +1,6 @@
 //! Picking against the twin: the first box a ray enters, hand-worked cases, and agreement with
 //! perception on every truth object of the bundled scenes from a ring of poses.
-#![allow(clippy::unwrap_used, clippy::expect_used, reason = "tests fail loudly")]
+#![expect(clippy::unwrap_used, reason = "tests fail loudly")]
 
 use nalgebra::{Point3, Vector3};
 use reconcile_core::scene::{SceneFile, TwinFile};

@@ -4,7 +4,7 @@
 //! without them, or when the server does not come up, starting one fails loudly: a test that was
 //! asked for never skips.
 #![allow(dead_code, reason = "the tests and the benchmark each use part of it")]
-#![allow(clippy::unwrap_used, clippy::expect_used, reason = "a test fixture fails loudly")]
+#![expect(clippy::unwrap_used, reason = "a test fixture fails loudly")]
 
 use std::path::PathBuf;
 use std::process::{Child, Command, Stdio};

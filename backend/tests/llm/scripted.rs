@@ -4,7 +4,7 @@
 //! Shared by `tests/llm.rs` and `benches/llm.rs`. `kitchen_model` answers the paper's five
 //! kitchen queries correctly, for both strategies' questions.
 #![allow(dead_code, reason = "the tests and the benchmark each use part of it")]
-#![allow(clippy::unwrap_used, clippy::expect_used, reason = "a test fixture fails loudly")]
+#![expect(clippy::unwrap_used, reason = "a test fixture fails loudly")]
 
 use std::net::SocketAddr;
 use std::sync::atomic::{AtomicUsize, Ordering};

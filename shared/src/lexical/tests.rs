@@ -1,5 +1,5 @@
 //! Table-driven tests of the lexicon, the query reader and the matcher.
-#![allow(clippy::unwrap_used, clippy::type_complexity)]
+#![expect(clippy::type_complexity, reason = "tests fail loudly")]
 
 use super::*;
 use crate::oracle::ObjectPhrase;
