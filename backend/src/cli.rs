@@ -5,10 +5,11 @@ use anyhow::{Context, Result, anyhow};
 use clap::{Args, Parser, Subcommand, ValueEnum};
 use reconcile_backend::oracles::{OracleFor, OracleKind, StrategyKind, choose_oracle};
 use reconcile_core::explain::{ExplainOptions, explain};
-use reconcile_core::graph::Grounder;
+use reconcile_core::graph::{GraphPage, Grounder};
+use reconcile_core::oracle::CameraFrame;
 use reconcile_core::pddl::{parse_domain, parse_problem};
 use reconcile_core::recover::{RecoverOptions, recover};
-use reconcile_core::wire::{ActionsReport, ChangeOp, Explanation, RecoveryCase};
+use reconcile_core::wire::{ActionsPage, ActionsReport, ChangeOp, Explanation, RecoveryCase};
 use std::io::Write;
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -29,9 +30,13 @@ enum Command {
     /// Explain a query, then recover from the person's rebuttal.
     Recover(RecoverArgs),
     /// Serve the live robot model over HTTP and the web app (docs/CONTRACT.md section 5).
-    Serve(crate::server::cli::ServeArgs),
+    Serve(Box<crate::server::cli::ServeArgs>),
     /// Run a folder of episodes and report accuracy per unit (the paper's experiments B1, B2).
     Eval(crate::eval::EvalArgs),
+    /// List the changes a server recorded in its database (`--format jsonl` exports them).
+    History(crate::server::history::HistoryArgs),
+    /// Replay a server's database onto its scene and write the scene as the robot believed it.
+    Replay(crate::server::history::ReplayArgs),
 }
 
 #[derive(Debug, Args)]
@@ -57,6 +62,10 @@ struct RecoverArgs {
     /// How the language model is asked: `fused` (one question per explanation) or `stepwise`.
     #[arg(long, value_enum, default_value_t = StrategyKind::Fused)]
     strategy: StrategyKind,
+    /// A JPEG picture of the robot's camera: a language model that sees images is asked where
+    /// the missed object is in it (`D_SO`, and `FD` when the person insists).
+    #[arg(long, value_name = "FILE.jpg")]
+    camera_frame: Option<PathBuf>,
     #[command(flatten)]
     common: Common,
 }
@@ -111,6 +120,13 @@ struct ActionsArgs {
     /// Print only the available actions.
     #[arg(long)]
     available_only: bool,
+    /// List at most N blocked actions (those whose static preconditions hold, sorted); the
+    /// rest are counted in `omitted`.
+    #[arg(long, value_name = "N", default_value_t = GraphPage::DEFAULT_LIMIT)]
+    limit: usize,
+    /// Skip the first K of those blocked actions.
+    #[arg(long, value_name = "K", default_value_t = 0)]
+    offset: usize,
     /// Accepted on every subcommand (docs/CONTRACT.md section 4); the action graph needs no
     /// semantic matcher, so it changes nothing here.
     #[arg(long, value_enum)]
@@ -133,8 +149,10 @@ pub fn main() -> ExitCode {
         Command::Explain(args) => run_explain(args),
         Command::Actions(args) => run_actions(args),
         Command::Recover(args) => run_recover(args),
-        Command::Serve(args) => crate::server::cli::run(args),
+        Command::Serve(args) => crate::server::cli::run(*args),
         Command::Eval(args) => crate::eval::run(args),
+        Command::History(args) => crate::server::history::run_history(args),
+        Command::Replay(args) => crate::server::history::run_replay(args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
@@ -199,12 +217,32 @@ fn print_explanation(e: &Explanation) -> Result<()> {
     Ok(())
 }
 
+/// The largest camera picture `recover --camera-frame` reads (bytes).
+const MAX_CAMERA_FRAME_BYTES: u64 = 8 * 1024 * 1024;
+
+/// `--camera-frame`: a JPEG file. No base pose comes with it: a position from it is in the robot's own frame.
+fn read_camera_frame(path: &std::path::Path) -> Result<CameraFrame> {
+    let size =
+        std::fs::metadata(path).map_err(|e| anyhow!("{}: cannot read the camera frame: {e}", path.display()))?.len();
+    if size > MAX_CAMERA_FRAME_BYTES {
+        return Err(anyhow!("{}: the camera frame is larger than {MAX_CAMERA_FRAME_BYTES} bytes", path.display()));
+    }
+    let data = std::fs::read(path).map_err(|e| anyhow!("{}: cannot read the camera frame: {e}", path.display()))?;
+    let frame = CameraFrame { media_type: "image/jpeg".into(), data, base: None };
+    if !frame.is_jpeg() {
+        return Err(anyhow!("{}: the camera frame is not a JPEG image", path.display()));
+    }
+    Ok(frame)
+}
+
 fn run_recover(args: RecoverArgs) -> Result<()> {
     let scene = read_scene(&args.scene)?;
     let target = OracleFor { scene: &scene, strategy: args.strategy, use_dictionary: !args.no_dictionary };
     let mut oracle = choose_oracle(args.oracle, target)?;
+    let camera = args.camera_frame.as_deref().map(read_camera_frame).transpose()?;
     let options = RecoverOptions {
         explain: ExplainOptions { use_dictionary: !args.no_dictionary, ..ExplainOptions::default() },
+        camera,
         ..RecoverOptions::default()
     };
     let recovered =
@@ -272,15 +310,22 @@ fn run_actions(args: ActionsArgs) -> Result<()> {
         }
         _ => return Err(anyhow!("give --scene FILE, or --domain FILE and --problem FILE")),
     };
-    let report = if args.available_only {
-        ActionsReport { available: grounder.available_actions(&state), blocked: None }
+    let page = if args.available_only {
+        ActionsPage {
+            report: ActionsReport { available: grounder.available_actions(&state), blocked: None },
+            omitted: None,
+        }
     } else {
-        let graph = grounder.full_graph(&state);
-        ActionsReport { available: graph.available, blocked: Some(graph.blocked.into_iter().collect()) }
+        let graph = grounder.graph(&state, GraphPage { offset: args.offset, limit: args.limit });
+        ActionsPage {
+            report: ActionsReport { available: graph.available, blocked: Some(graph.blocked.into_iter().collect()) },
+            omitted: (graph.omitted > 0).then_some(graph.omitted),
+        }
     };
     match args.common.format {
-        Format::Json => print_json(&report),
+        Format::Json => print_json(&page),
         Format::Text => {
+            let report = &page.report;
             let mut out = std::io::stdout().lock();
             writeln!(out, "Available now ({}):", report.available.len())?;
             for a in &report.available {
@@ -291,6 +336,9 @@ fn run_actions(args: ActionsArgs) -> Result<()> {
                 for (a, unmet) in blocked {
                     writeln!(out, "  {a}  needs {}", unmet.join(" "))?;
                 }
+            }
+            if let Some(omitted) = page.omitted {
+                writeln!(out, "Left out: {omitted} blocked action(s) (never possible, or beyond --limit/--offset).")?;
             }
             Ok(())
         }

@@ -7,6 +7,8 @@
 
 use thiserror::Error;
 
+pub use crate::llm::ImageLocation;
+
 /// An object phrase read from a query, with the words that introduced it.
 #[derive(Debug, Clone, PartialEq, Eq, Default)]
 pub struct ObjectPhrase {
@@ -120,6 +122,46 @@ pub trait Oracle {
 
     /// Reads the claims and object phrases of a rebuttal.
     fn read_rebuttal(&mut self, rebuttal: &str) -> Result<RebuttalParts, OracleError>;
+
+    /// Whether the oracle can look at a camera image ([`Oracle::locate_in`]). The embedded
+    /// matcher reads text only.
+    fn sees_images(&self) -> bool {
+        false
+    }
+
+    /// Where the camera frame shows the object `phrase` means, `Ok(None)` when it is not in it
+    /// (or the oracle cannot see images). The answer is only a claim: the caller checks it.
+    fn locate_in(&mut self, phrase: &str, frame: &CameraFrame) -> Result<Option<ImageLocation>, OracleError> {
+        let _ = (phrase, frame);
+        Ok(None)
+    }
+}
+
+/// A picture the robot's camera took, for the camera question of recovery: the image's bytes,
+/// its media type (`image/jpeg`, ...) and, when known, the robot's base pose `[x, y, yaw_degrees]`
+/// when it took it. The shell fills it from the robot link's latest frame (or a file).
+#[derive(Clone, PartialEq)]
+pub struct CameraFrame {
+    pub media_type: String,
+    pub data: Vec<u8>,
+    pub base: Option<[f64; 3]>,
+}
+
+impl CameraFrame {
+    /// Whether the frame is a JPEG image, the one kind the camera question sends.
+    pub fn is_jpeg(&self) -> bool {
+        crate::llm::questions::is_jpeg(&self.data)
+    }
+}
+
+impl std::fmt::Debug for CameraFrame {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("CameraFrame")
+            .field("media_type", &self.media_type)
+            .field("bytes", &self.data.len())
+            .field("base", &self.base)
+            .finish()
+    }
 }
 
 /// Asks `oracle` which candidates `phrase` means and checks the answer: the indices chosen,

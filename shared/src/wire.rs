@@ -99,6 +99,17 @@ pub struct ActionsReport {
     pub blocked: Option<BTreeMap<String, Vec<String>>>,
 }
 
+/// [`ActionsReport`] with the count of blocked actions it left out, as `reconcile actions` and
+/// `GET /api/actions` answer (docs/CONTRACT.md section 2): `omitted` only when some were (those
+/// that can never become available, and those outside the page `limit` and `offset` chose).
+#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
+pub struct ActionsPage {
+    #[serde(flatten)]
+    pub report: ActionsReport,
+    #[serde(skip_serializing_if = "Option::is_none", default)]
+    pub omitted: Option<u64>,
+}
+
 /// The robot's current world model (`GET /api/world`).
 #[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
 pub struct WorldReport {
@@ -315,6 +326,57 @@ pub struct HistoryEntry {
     /// For a change that was undone: the undo that reverted it.
     #[serde(default)]
     pub undone_by: Option<i64>,
+    /// For a change by the robot: the person's corrections that its fresh observations overrode
+    /// (docs/CONTRACT.md section 5.7, "Corrections stay"). Left out when there are none.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub conflicts: Vec<CorrectionConflict>,
+}
+
+/// A person's correction that a fresh observation of the robot contradicted. The observation is
+/// adopted, and the conflict is recorded with the robot's change and announced (the `conflict`
+/// event), so that nobody's word is dropped silently.
+#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
+pub struct CorrectionConflict {
+    /// The literal, e.g. `(open microwave$5)`, or the instance id the two disagree on.
+    pub subject: String,
+    /// `literal` or `instance`.
+    pub kind: String,
+    /// The change that made the correction (a recovery, or an undo of a robot change).
+    pub correction: i64,
+    /// What the correction holds: the literal is true (the instance is there), or not.
+    pub corrected: bool,
+    /// What the robot now observes.
+    pub observed: bool,
+    /// Why the observation counts as fresh: `changed` (the robot's own value of it changed since
+    /// its previous report) or `acknowledged` (the robot said it had applied the correction).
+    pub evidence: String,
+}
+
+/// The answer of `GET /api/history` with paging: a [`HistoryReport`] (the same `changes` and
+/// `turns`, so callers that read only those keep working) and where the next, older page starts.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct HistoryPage {
+    /// The page's changes, oldest first (as [`HistoryReport::changes`]); pages go from the
+    /// newest changes back.
+    pub changes: Vec<HistoryEntry>,
+    pub turns: Vec<ConversationTurn>,
+    /// The live model's version the page was read at.
+    pub model_version: u64,
+    /// Give it as `?before=` for the next older page; `null` when there are no older changes.
+    pub next_cursor: Option<i64>,
+}
+
+/// A conflict between the person's corrections and the robot's observations, as the `conflict`
+/// event of `GET /api/events` carries it.
+#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
+pub struct ConflictEvent {
+    /// `conflict`.
+    #[serde(rename = "type")]
+    pub kind: String,
+    pub model_version: u64,
+    /// The robot's change that adopted the observations.
+    pub change: i64,
+    pub conflicts: Vec<CorrectionConflict>,
 }
 
 /// Which request a conversation turn answered.
@@ -393,10 +455,32 @@ pub struct RobotWorldMessage {
     /// The base pose `[x, y, yaw_degrees]` in the scene's frame, if the robot knows it.
     #[serde(default)]
     pub base: Option<[f64; 3]>,
+    /// The `model_version` of the latest `reconcile-change/1` message the robot has applied to
+    /// its own model, if it applies them: its report of every correction up to there is then
+    /// fresh evidence.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub acknowledged_change: Option<u64>,
 }
 
 /// The format tag of [`RobotWorldMessage`].
 pub const ROBOT_WORLD_FORMAT: &str = "reconcile-world/1";
+
+/// What the server publishes to the robot after every change of the live model (ROS bridge: the
+/// `data` of a `std_msgs/String` on the change topic), format `reconcile-change/1`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct RobotChangeMessage {
+    pub format: String,
+    /// The live model's version after the change (the change's id).
+    pub model_version: u64,
+    /// The change; `null` in the message sent when the link (re)connects, which only says what
+    /// the model is now.
+    pub change: Option<HistoryEntry>,
+    /// The whole live world model after the change (`format` `reconcile-world/1`, without `base`).
+    pub world: RobotWorldMessage,
+}
+
+/// The format tag of [`RobotChangeMessage`].
+pub const ROBOT_CHANGE_FORMAT: &str = "reconcile-change/1";
 
 /// What the server pushes to every browser on `GET /api/events` (server-sent events; the SSE
 /// event name is the `type`).

@@ -1,7 +1,7 @@
 //! Recovery from the person's rebuttal (docs/CONTRACT.md section 3, `recover`), end to end with the
 //! embedded oracle: the paper's examples, contradictions resolved from the domain, refusals that
 //! leave the model unchanged, twin-verified movements, direct adds, and undo.
-#![allow(clippy::unwrap_used, clippy::expect_used, reason = "tests fail loudly")]
+#![expect(clippy::unwrap_used, reason = "tests fail loudly")]
 
 mod common;
 
@@ -286,4 +286,221 @@ fn a_rebuttal_must_name_or_point_at_its_object() {
         let r = run(&scene, query, rebuttal);
         assert_eq!(r.report.recovery.added_instances, ["mug_green$8"], "{rebuttal}: {}", r.report.recovery.explanation);
     }
+}
+
+/// The embedded matcher with eyes: it reads text as the embedded oracle does and answers the
+/// camera question as scripted, counting the times it was asked.
+struct Seeing {
+    lexical: LexicalOracle,
+    answer: Result<Option<reconcile_core::llm::ImageLocation>, reconcile_core::oracle::OracleError>,
+    asked: Vec<String>,
+}
+
+impl reconcile_core::oracle::Oracle for Seeing {
+    fn name(&self) -> &str {
+        "seeing"
+    }
+    fn read_query(
+        &mut self,
+        query: &str,
+    ) -> Result<reconcile_core::oracle::QueryParts, reconcile_core::oracle::OracleError> {
+        self.lexical.read_query(query)
+    }
+    fn choose(
+        &mut self,
+        kind: reconcile_core::oracle::MatchKind,
+        phrase: &str,
+        candidates: &[reconcile_core::oracle::Candidate],
+    ) -> Result<reconcile_core::oracle::Choice, reconcile_core::oracle::OracleError> {
+        self.lexical.choose(kind, phrase, candidates)
+    }
+    fn read_rebuttal(
+        &mut self,
+        rebuttal: &str,
+    ) -> Result<reconcile_core::oracle::RebuttalParts, reconcile_core::oracle::OracleError> {
+        self.lexical.read_rebuttal(rebuttal)
+    }
+    fn sees_images(&self) -> bool {
+        true
+    }
+    fn locate_in(
+        &mut self,
+        phrase: &str,
+        frame: &reconcile_core::oracle::CameraFrame,
+    ) -> Result<Option<reconcile_core::llm::ImageLocation>, reconcile_core::oracle::OracleError> {
+        assert!(frame.is_jpeg());
+        self.asked.push(phrase.to_owned());
+        self.answer.clone()
+    }
+}
+
+fn without_twin() -> Scene {
+    let mut file = common::scene("kitchen").file;
+    file.twin = None;
+    let folder = common::assets().join("scenes");
+    let mut read = |f: &str| std::fs::read_to_string(folder.join(f)).map_err(|e| e.to_string());
+    reconcile_core::scene::build_scene("kitchen.json", file, &mut read).unwrap()
+}
+
+fn frame(base: Option<[f64; 3]>) -> reconcile_core::oracle::CameraFrame {
+    reconcile_core::oracle::CameraFrame {
+        media_type: "image/jpeg".into(),
+        data: vec![0xFF, 0xD8, 0xFF, 0xE0, 0x00, 0x10],
+        base,
+    }
+}
+
+fn located(
+    horizontal: reconcile_core::llm::Horizontal,
+    distance: reconcile_core::llm::Distance,
+    bbox: Option<[f64; 4]>,
+) -> reconcile_core::llm::ImageLocation {
+    reconcile_core::llm::ImageLocation { horizontal, distance, bbox }
+}
+
+/// Recovers the purple mug (`D_SO`) with the scripted camera answer and the frame.
+fn seen(
+    scene: &Scene,
+    answer: Result<Option<reconcile_core::llm::ImageLocation>, reconcile_core::oracle::OracleError>,
+    frame: Option<reconcile_core::oracle::CameraFrame>,
+) -> (Recovered, Vec<String>) {
+    seen_after(scene, ("Why can you not grasp the purple mug?", "but it is right there"), answer, frame)
+}
+
+/// As [`seen`], for another query and rebuttal.
+fn seen_after(
+    scene: &Scene,
+    (query, rebuttal): (&str, &str),
+    answer: Result<Option<reconcile_core::llm::ImageLocation>, reconcile_core::oracle::OracleError>,
+    frame: Option<reconcile_core::oracle::CameraFrame>,
+) -> (Recovered, Vec<String>) {
+    let mut oracle = Seeing { lexical: LexicalOracle::new(), answer, asked: Vec::new() };
+    let options = RecoverOptions { camera: frame, ..RecoverOptions::default() };
+    let r = recover(scene, query, rebuttal, &mut oracle, &options).unwrap();
+    (r, oracle.asked)
+}
+
+fn added_extra(r: &Recovered) -> serde_json::Map<String, serde_json::Value> {
+    let instance = r.scene.as_ref().unwrap().file.world_model.instances.last().unwrap();
+    instance.extra.clone().into_iter().collect()
+}
+
+#[test]
+fn without_a_twin_the_camera_answer_places_the_object() {
+    use reconcile_core::llm::{Distance, Horizontal};
+    let scene = without_twin();
+    // Straight ahead, a little way off, from a robot at (1, 2) facing +y.
+    let answer = Ok(Some(located(Horizontal::Centre, Distance::Middle, Some([0.4, 0.3, 0.6, 0.5]))));
+    let (r, asked) = seen(&scene, answer, Some(frame(Some([1.0, 2.0, 90.0]))));
+    assert_eq!(asked, ["lilac mug"]);
+    let rec = &r.report.recovery;
+    assert!(rec.accepted, "{}", rec.explanation);
+    assert!(!r.report.explanation.degraded);
+    assert_eq!(rec.added_instances, ["mug_lilac$8"]);
+    assert!(rec.explanation.starts_with("I looked at my camera picture and found the lilac mug in the middle of the picture, a little way off (about 1.8 m ahead)"), "{}", rec.explanation);
+    assert!(rec.now_available.contains(&"(grasp mug_lilac$8)".to_owned()));
+    let extra = added_extra(&r);
+    assert_eq!(extra["source"], "camera");
+    assert_eq!(extra["position"], serde_json::json!([1.0, 3.8, 0.84]));
+
+    // On the left, near, from where the frame does not say: the robot's own frame.
+    let answer = Ok(Some(located(Horizontal::Left, Distance::Near, None)));
+    let (r, _) = seen(&scene, answer, Some(frame(None)));
+    let rec = &r.report.recovery;
+    assert!(
+        rec.explanation
+            .contains("on the left of the picture, within my reach (about 70 cm ahead and 30 cm to my left)"),
+        "{}",
+        rec.explanation
+    );
+    let position = added_extra(&r)["position"].clone();
+    let [x, y, _] = serde_json::from_value::<[f64; 3]>(position).unwrap();
+    assert!(x > 0.6 && y > 0.3, "{x} {y}");
+}
+
+#[test]
+fn a_bad_or_empty_camera_answer_falls_back_to_the_direct_add() {
+    use reconcile_core::llm::{Distance, Horizontal};
+    use reconcile_core::oracle::OracleError;
+    let scene = without_twin();
+    let (plain, _) = seen(&scene, Ok(None), None);
+    // Not in the picture: today's direct add, and the robot says it looked.
+    let (r, asked) = seen(&scene, Ok(None), Some(frame(None)));
+    assert_eq!(asked.len(), 1);
+    let rec = &r.report.recovery;
+    assert!(
+        rec.explanation.starts_with(
+            "I looked at my camera picture but could not find the lilac mug in it. I have no digital twin"
+        ),
+        "{}",
+        rec.explanation
+    );
+    assert_eq!(rec.added_instances, plain.report.recovery.added_instances);
+    assert!(!added_extra(&r).contains_key("source"));
+    assert!(!r.report.explanation.degraded);
+    // A box outside the picture, a nonsense answer (the oracle's own rejection) or a base that
+    // is not a pose: the embedded matcher answers the whole recovery, degraded, with the reason.
+    let outside = Ok(Some(located(Horizontal::Right, Distance::Far, Some([1.5, 0.2, 2.5, 0.4]))));
+    let nonsense = Err(OracleError::InvalidAnswer("the answer was not JSON".into()));
+    let contradictory = Ok(Some(located(Horizontal::Left, Distance::Near, Some([0.8, 0.2, 0.95, 0.4]))));
+    for (answer, reason) in [
+        (outside, "the camera answer's position is not within my camera's view"),
+        (contradictory, "the camera answer's box and the side of the picture it names disagree"),
+        (nonsense, "the answer was not JSON"),
+    ] {
+        let (r, _) = seen(&scene, answer, Some(frame(None)));
+        let rec = &r.report.recovery;
+        assert!(r.report.explanation.degraded);
+        assert!(
+            r.report.explanation.degraded_reason.as_deref().unwrap().contains(reason),
+            "{:?}",
+            r.report.explanation.degraded_reason
+        );
+        assert_eq!(rec.explanation, plain.report.recovery.explanation);
+        assert_eq!(rec.added_instances, plain.report.recovery.added_instances);
+        assert!(!added_extra(&r).contains_key("source"));
+    }
+    // A good answer from a base pose far out of any room: no usable position either.
+    let answer = Ok(Some(located(Horizontal::Centre, Distance::Near, None)));
+    let (r, _) = seen(&scene, answer, Some(frame(Some([5000.0, 0.0, 0.0]))));
+    assert!(r.report.explanation.degraded);
+    let why = r.report.explanation.degraded_reason.clone().unwrap();
+    assert!(why.contains("the robot's base pose is more than 1000 m out"), "{why}");
+    assert_eq!(r.report.recovery.explanation, plain.report.recovery.explanation);
+    // A frame that is no JPEG is not asked about.
+    let mut png = frame(None);
+    png.data = b"\x89PNG\r\n".to_vec();
+    let (r, asked) = seen(&scene, Ok(None), Some(png));
+    assert!(asked.is_empty());
+    assert_eq!(r.report.recovery.explanation, plain.report.recovery.explanation);
+}
+
+/// The person insists on another green mug (`FD`), which stands behind the fridge in the twin.
+const TWIN_TURN: (&str, &str) = ("why can't you grasp the greenish cup", "no, the other green mug, behind the fridge");
+
+#[test]
+fn with_a_twin_the_camera_answer_is_a_hint_and_the_twin_judges() {
+    use reconcile_core::llm::{Distance, Horizontal};
+    let scene = common::scene("kitchen");
+    let (plain, asked) = seen_after(&scene, TWIN_TURN, Ok(None), None);
+    assert!(asked.is_empty());
+    let answer = Ok(Some(located(Horizontal::Right, Distance::Far, None)));
+    let (r, asked) = seen_after(&scene, TWIN_TURN, answer, Some(frame(None)));
+    assert_eq!(asked, ["green mug"]);
+    let rec = &r.report.recovery;
+    // The same verified movement and added instances as without the camera, with the picture's words.
+    assert_eq!(rec.movement_suggestion, plain.report.recovery.movement_suggestion);
+    assert!(rec.movement_suggestion.as_ref().unwrap().verified);
+    assert_eq!(rec.added_instances, plain.report.recovery.added_instances);
+    assert!(
+        rec.explanation.starts_with(plain.report.recovery.explanation.split(" Now I can").next().unwrap()),
+        "{}",
+        rec.explanation
+    );
+    assert!(
+        rec.explanation.contains("My camera picture shows it too, on the right of the picture, far off"),
+        "{}",
+        rec.explanation
+    );
+    assert!(!added_extra(&r).contains_key("source"));
 }

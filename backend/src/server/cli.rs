@@ -67,6 +67,10 @@ pub struct ServeArgs {
     /// The topic the suggested base movements are published on (geometry_msgs/Pose2D).
     #[arg(long, default_value = "/reconcile/base_move")]
     ros_move_topic: String,
+    /// The topic every change of the live model is published on (std_msgs/String holding
+    /// reconcile-change/1 JSON).
+    #[arg(long, default_value = "/reconcile/change")]
+    ros_change_topic: String,
     /// The longest wait between reconnection attempts, in milliseconds.
     #[arg(long, default_value_t = 10_000)]
     rosbridge_max_backoff_ms: u64,
@@ -107,6 +111,7 @@ pub fn run(args: ServeArgs) -> Result<()> {
             config.world_topic = args.ros_world_topic;
             config.camera_topic = args.ros_camera_topic;
             config.move_topic = args.ros_move_topic;
+            config.change_topic = args.ros_change_topic;
             config.max_backoff = Duration::from_millis(args.rosbridge_max_backoff_ms.max(1));
             config.initial_backoff = config.initial_backoff.min(config.max_backoff);
             RobotChoice::Rosbridge(config)

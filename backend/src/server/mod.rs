@@ -6,11 +6,13 @@
 //! - [`store`]: the SQLite change log and conversation log;
 //! - [`workers`]: the threads that run the core pipeline, one long-lived oracle each;
 //! - [`robot`]: the robot link (the twin, or rosbridge);
-//! - [`routes`], [`auth`], [`error`]: the HTTP surface.
+//! - [`routes`], [`auth`], [`error`]: the HTTP surface;
+//! - [`history`]: `reconcile history` and `reconcile replay`, which read a database afterwards.
 
 pub mod auth;
 pub mod cli;
 pub mod error;
+pub mod history;
 pub mod listen;
 pub mod live;
 pub mod robot;
@@ -22,7 +24,7 @@ pub mod workers;
 mod tests;
 
 use crate::files::{read_scene, read_text};
-use anyhow::{Context, Result, anyhow, bail};
+use anyhow::{Context, Result, bail};
 use auth::Tokens;
 use axum::Router;
 use axum::extract::DefaultBodyLimit;
@@ -238,17 +240,20 @@ pub fn load_live_scene(path: &Path) -> Result<Scene> {
         let folder = path.parent().map(Path::to_path_buf).unwrap_or_default();
         file.domain = read_text(&folder.join(&file.domain))?;
     }
-    live::rebuild(&scene.file_name, file).map_err(|e| anyhow!("{e}"))
+    Ok(live::rebuild(&scene.file_name, file)?)
 }
 
 /// Loads the scene, opens and replays the database, starts the workers and the robot link.
 /// Needs a tokio runtime (the robot link runs on it).
 pub fn prepare(options: &ServeOptions) -> Result<AppState> {
     let scene = load_live_scene(&options.scene)?;
-    let (store, changes) = store::open(&options.db, options.start_over)
-        .with_context(|| format!("cannot open the database `{}`", options.db.display()))?;
-    let replayed = changes.len();
-    let live = LiveModel::replay(scene, changes, store).map_err(|e| anyhow!("`{}`: {e}", options.db.display()))?;
+    let (live, replayed) = match LiveModel::open(scene, &options.db, options.start_over) {
+        Ok(opened) => opened,
+        Err(live::ReplayError::Store(e)) => {
+            return Err(e).with_context(|| format!("cannot open the database `{}`", options.db.display()));
+        }
+        Err(e) => bail!("`{}`: {e}", options.db.display()),
+    };
     let live = Arc::new(live);
     if replayed > 0 {
         tracing::info!(replayed, version = live.snapshot().version, "changes replayed from the database");
@@ -266,6 +271,8 @@ pub fn prepare(options: &ServeOptions) -> Result<AppState> {
         RobotChoice::Twin => Arc::new(TwinLink::new(live.snapshot().scene.twin.as_ref(), updates)),
         RobotChoice::Rosbridge(config) => Arc::new(RosbridgeLink::start(config.clone(), updates)),
     };
+    live.attach_robot(Arc::clone(&robot));
+    tracing::info!(version = live.snapshot().version, robot = %robot.status().kind, "the live model is ready");
     tokio::spawn(follow_robot(Arc::clone(&live), queue));
     let web_dir = match &options.web_dir {
         Some(dir) => Some(dir.clone()).filter(|dir| dir.join("index.html").is_file()),

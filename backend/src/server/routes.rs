@@ -4,6 +4,7 @@
 use super::AppState;
 use super::auth::{Caller, Role};
 use super::error::{AppError, AppResult};
+use super::live::Announcement;
 use super::robot::LinkError;
 use axum::Json;
 use axum::extract::rejection::JsonRejection;
@@ -14,9 +15,10 @@ use axum::response::sse::{Event, KeepAlive, Sse};
 use axum::response::{IntoResponse, Response};
 use futures_util::Stream;
 use reconcile_core::explain::{check_answers, check_query};
+use reconcile_core::graph::GraphPage;
 use reconcile_core::scene::{TwinFile, WorldModelFile};
 use reconcile_core::wire::{
-    ActionsReport, ExplainRequest, Explanation, HealthReport, HistoryReport, MoveRequest, RecoverReport,
+    ActionsPage, ActionsReport, ExplainRequest, Explanation, HealthReport, HistoryPage, MoveRequest, RecoverReport,
     RecoverRequest, RobotReport, SceneReport, ServerEvent, UndoReport, WorldReport,
 };
 use serde::de::DeserializeOwned;
@@ -159,10 +161,56 @@ pub async fn world(State(state): State<AppState>, _caller: Caller) -> Json<World
     Json(state.live.snapshot().world.clone())
 }
 
-pub async fn actions(State(state): State<AppState>, _caller: Caller) -> AppResult<Json<ActionsReport>> {
+/// The query of `GET /api/actions`: the page of blocked actions, `?offset=K` (default 0) and
+/// `?limit=N` (default and at most [`GraphPage::DEFAULT_LIMIT`]).
+#[derive(Debug, Default, serde::Deserialize)]
+pub struct ActionsQuery {
+    #[serde(default)]
+    offset: Option<usize>,
+    #[serde(default)]
+    limit: Option<usize>,
+}
+
+pub async fn actions(
+    State(state): State<AppState>,
+    _caller: Caller,
+    query: Result<axum::extract::Query<ActionsQuery>, axum::extract::rejection::QueryRejection>,
+) -> AppResult<Json<ActionsPage>> {
+    let axum::extract::Query(query) = query.map_err(|rejection| {
+        AppError::bad_request(format!(
+            "actions: {} (give ?limit=N and ?offset=K as whole numbers)",
+            rejection.body_text()
+        ))
+    })?;
+    let limit = query.limit.unwrap_or(GraphPage::DEFAULT_LIMIT);
+    if limit > GraphPage::DEFAULT_LIMIT {
+        return Err(AppError::bad_request(format!("actions: limit must be at most {}", GraphPage::DEFAULT_LIMIT)));
+    }
+    let page = GraphPage { offset: query.offset.unwrap_or(0), limit };
     let snapshot = state.live.snapshot();
-    // The whole graph of a large world takes milliseconds: off the async threads.
-    let report = tokio::task::spawn_blocking(move || snapshot.actions().clone()).await.map_err(AppError::internal)?;
+    // The graph of a large world takes milliseconds: off the async threads. The default page is
+    // computed once per version of the model; other pages on demand.
+    let report = tokio::task::spawn_blocking(move || {
+        let (grounder, scene_state) = (&snapshot.scene.grounder, &snapshot.scene.state);
+        if page == GraphPage::default() {
+            let report = snapshot.actions().clone();
+            let listed = report.available.len() + report.blocked.as_ref().map_or(0, |b| b.len());
+            let omitted = grounder.grounding_count().saturating_sub(listed as u64);
+            ActionsPage { report, omitted: (omitted > 0).then_some(omitted) }
+        } else {
+            let graph = grounder.graph(scene_state, page);
+            let omitted = (graph.omitted > 0).then_some(graph.omitted);
+            ActionsPage {
+                report: ActionsReport {
+                    available: graph.available,
+                    blocked: Some(graph.blocked.into_iter().collect()),
+                },
+                omitted,
+            }
+        }
+    })
+    .await
+    .map_err(AppError::internal)?;
     Ok(Json(report))
 }
 
@@ -171,10 +219,40 @@ pub async fn undo(State(state): State<AppState>, Operator(caller): Operator) -> 
     Ok(Json(UndoReport { undo, world: state.live.snapshot().world.clone() }))
 }
 
-pub async fn history(State(state): State<AppState>, _caller: Caller) -> AppResult<Json<HistoryReport>> {
-    let changes = state.live.history();
-    let (_, turns) = state.live.store().history(HISTORY_TURNS).await.map_err(AppError::internal)?;
-    Ok(Json(HistoryReport { changes, turns }))
+/// The query of `GET /api/history`: `?limit=N` changes (default [`HISTORY_CHANGES`], at most
+/// [`MAX_HISTORY_CHANGES`]) older than `?before=ID` (the newest when absent).
+#[derive(Debug, Default, serde::Deserialize)]
+pub struct HistoryQuery {
+    #[serde(default)]
+    before: Option<i64>,
+    #[serde(default)]
+    limit: Option<usize>,
+}
+
+/// How many changes a history page holds unless `limit` says otherwise, and at most.
+const HISTORY_CHANGES: usize = 200;
+const MAX_HISTORY_CHANGES: usize = 1000;
+
+/// A page of the history: the newest changes (older ones with `before`), oldest first within
+/// the page, `next_cursor` (the `before` of the next older page), and the latest conversation turns.
+pub async fn history(
+    State(state): State<AppState>,
+    _caller: Caller,
+    query: Result<axum::extract::Query<HistoryQuery>, axum::extract::rejection::QueryRejection>,
+) -> AppResult<Json<HistoryPage>> {
+    let axum::extract::Query(query) = query.map_err(|rejection| {
+        AppError::bad_request(format!(
+            "history: {} (give ?limit=N and ?before=ID as whole numbers)",
+            rejection.body_text()
+        ))
+    })?;
+    let limit = query.limit.unwrap_or(HISTORY_CHANGES);
+    if !(1..=MAX_HISTORY_CHANGES).contains(&limit) {
+        return Err(AppError::bad_request(format!("history: limit must be from 1 to {MAX_HISTORY_CHANGES}")));
+    }
+    let (page, _) =
+        state.live.history_page(query.before, None, limit, HISTORY_TURNS).await.map_err(AppError::internal)?;
+    Ok(Json(page))
 }
 
 fn event_name(event: &ServerEvent) -> &'static str {
@@ -186,36 +264,93 @@ fn event_name(event: &ServerEvent) -> &'static str {
     }
 }
 
+/// An event; a `change` carries the model version as its SSE `id`, so a browser's
+/// `EventSource` sends it back as `Last-Event-ID` when it reconnects.
 fn sse_event(event: &ServerEvent) -> Event {
     let data = serde_json::to_string(event).unwrap_or_else(|_| "{}".into());
-    Event::default().event(event_name(event)).data(data)
+    let sse = Event::default().event(event_name(event)).data(data);
+    match event {
+        ServerEvent::Change { model_version, .. } => sse.id(model_version.to_string()),
+        _ => sse,
+    }
 }
 
-/// Server-sent events: first the robot link's status, then every change, turn and robot event
-/// as it happens. A browser that falls behind is told how many events it missed (`lagged`) and
-/// should fetch `/api/world` again.
+/// The query of `GET /api/events`: `?after=N` resumes after model version N (as the
+/// `Last-Event-ID` header does).
+#[derive(Debug, Default, serde::Deserialize)]
+pub struct EventsQuery {
+    #[serde(default)]
+    after: Option<u64>,
+}
+
+/// The most missed changes a resumed stream sends; beyond that it sends `lagged` (reload).
+const RESUME_CHANGES: usize = 256;
+
+/// Where a browser resumes: `?after=N`, else the `Last-Event-ID` header.
+fn resume_after(headers: &axum::http::HeaderMap, query: &EventsQuery) -> Option<u64> {
+    query.after.or_else(|| headers.get("last-event-id")?.to_str().ok()?.trim().parse().ok())
+}
+
+/// Server-sent events: first the robot link's status (with the model version as its `id`), then,
+/// when resuming (`Last-Event-ID` or `?after=N`), every change after N that the browser missed,
+/// then every change, turn, robot and conflict event as it happens. A browser that falls behind,
+/// or resumes from too far back, is told so (`lagged`) and should fetch `/api/world` again.
 pub async fn events(
     State(state): State<AppState>,
     caller: Caller,
+    headers: axum::http::HeaderMap,
+    query: Result<axum::extract::Query<EventsQuery>, axum::extract::rejection::QueryRejection>,
 ) -> Sse<impl Stream<Item = Result<Event, Infallible>>> {
+    // A query that does not read (`?after=soon`) resumes nothing: the stream starts afresh.
+    let query = query.map(|q| q.0).unwrap_or_default();
     let receiver = state.live.subscribe();
-    let first = sse_event(&ServerEvent::RobotLink { status: state.robot.status() });
-    let context = (state, caller);
-    let stream =
-        futures_util::stream::unfold((Some(first), receiver, context), |(first, mut receiver, context)| async move {
-            if let Some(first) = first {
-                return Some((Ok(first), (None, receiver, context)));
+    let version = state.live.snapshot().version;
+    let mut first = std::collections::VecDeque::new();
+    first.push_back(sse_event(&ServerEvent::RobotLink { status: state.robot.status() }).id(version.to_string()));
+    // Changes up to `version` are sent from the database; the same ones arriving live are skipped.
+    let mut sent_up_to = 0;
+    if let Some(after) = resume_after(&headers, &query).filter(|after| *after < version) {
+        let after = i64::try_from(after).unwrap_or(i64::MAX);
+        match state.live.history_page(None, Some(after), RESUME_CHANGES, 0).await {
+            Ok((page, worlds)) if page.next_cursor.is_none() => {
+                for (change, world) in page.changes.into_iter().zip(worlds) {
+                    let model_version = change.id as u64;
+                    first.push_back(sse_event(&ServerEvent::Change { model_version, change: Box::new(change), world }));
+                }
             }
-            match receiver.recv().await {
-                Ok(ServerEvent::Robot { robot }) => {
-                    let robot = robot_as_seen_by(&context.0, &context.1, robot);
-                    Some((Ok(sse_event(&ServerEvent::Robot { robot })), (None, receiver, context)))
-                }
-                Ok(event) => Some((Ok(sse_event(&event)), (None, receiver, context))),
-                Err(RecvError::Lagged(missed)) => {
-                    Some((Ok(Event::default().event("lagged").data(missed.to_string())), (None, receiver, context)))
-                }
-                Err(RecvError::Closed) => None,
+            Ok(_) => first.push_back(Event::default().event("lagged").data((version - after as u64).to_string())),
+            Err(e) => {
+                tracing::warn!(error = %e, "the missed changes could not be read; the browser is told to reload");
+                first.push_back(Event::default().event("lagged").data((version - after as u64).to_string()));
+            }
+        }
+        sent_up_to = version;
+    }
+    let context = (state, caller, sent_up_to);
+    let stream =
+        futures_util::stream::unfold((first, receiver, context), |(mut first, mut receiver, context)| async move {
+            if let Some(event) = first.pop_front() {
+                return Some((Ok(event), (first, receiver, context)));
+            }
+            loop {
+                let event = match receiver.recv().await {
+                    Ok(Announcement::Event(ServerEvent::Change { model_version, .. }))
+                        if model_version <= context.2 =>
+                    {
+                        continue;
+                    }
+                    Ok(Announcement::Event(ServerEvent::Robot { robot })) => {
+                        let robot = robot_as_seen_by(&context.0, &context.1, robot);
+                        sse_event(&ServerEvent::Robot { robot })
+                    }
+                    Ok(Announcement::Event(event)) => sse_event(&event),
+                    Ok(Announcement::Conflict(conflict)) => Event::default()
+                        .event("conflict")
+                        .data(serde_json::to_string(&conflict).unwrap_or_else(|_| "{}".into())),
+                    Err(RecvError::Lagged(missed)) => Event::default().event("lagged").data(missed.to_string()),
+                    Err(RecvError::Closed) => return None,
+                };
+                return Some((Ok(event), (first, receiver, context)));
             }
         });
     Sse::new(stream).keep_alive(KeepAlive::default())

@@ -5,26 +5,31 @@
 //! committed (group commit), so an answer of 200 always follows a durable write, and many
 //! concurrent explains share one fsync instead of each paying for its own.
 //!
-//! Schema (version 1):
+//! Schema (version 3):
 //! - `changes(id, kind, who, at, scene, query, rebuttal, recovery_case, delta, state_before,
-//!   state_after, undoes)`: one row per accepted change, applied in `id` order. `delta` is the
-//!   JSON of [`WorldDelta`] (the literals that really changed, the instances added and removed);
-//!   `state_before`/`state_after` are JSON arrays of the whole state, for the record; `undoes` is
-//!   the change an undo reverts.
+//!   state_after, undoes, conflicts)`: one row per accepted change, applied in `id` order. `delta`
+//!   is the JSON of [`WorldDelta`] (the literals that really changed, the instances added and
+//!   removed), and it is all a change keeps: since version 3 `state_before`/`state_after` are
+//!   written as `[]` (versions 1 and 2 wrote the whole state there), and the whole states a
+//!   history page shows are worked out from the live model backwards through the deltas, so a
+//!   change costs the same to write at change 100,000 as at change 10. `undoes` is the change an
+//!   undo reverts (indexed); `conflicts` the JSON of the corrections a robot change overrode.
 //! - `turns(id, kind, who, at, query, rebuttal, explanation, recovery, change_id, answers)`: the
 //!   conversation log, the answers as JSON.
 
 use reconcile_core::recover::WorldDelta;
 use reconcile_core::wire::{
-    ChangeKind, ConversationTurn, Explanation, HistoryEntry, Recovery, RecoveryCase, TurnKind, WorldInstance,
+    ChangeKind, ChangeOp, ConversationTurn, CorrectionConflict, Explanation, HistoryEntry, Recovery, RecoveryCase,
+    TurnKind, WorldInstance, WorldReport,
 };
-use rusqlite::{Connection, OptionalExtension, Transaction, params};
+use rusqlite::{Connection, OpenFlags, OptionalExtension, Transaction, params};
+use std::ops::ControlFlow;
 use std::path::Path;
 use std::sync::mpsc;
 use std::time::{SystemTime, UNIX_EPOCH};
 use tokio::sync::oneshot;
 
-const SCHEMA_VERSION: i64 = 2;
+const SCHEMA_VERSION: i64 = 3;
 /// The most requests committed in one transaction.
 const MAX_BATCH: usize = 512;
 
@@ -42,6 +47,8 @@ pub struct StoredChange {
     pub state_before: Vec<String>,
     pub state_after: Vec<String>,
     pub undoes: Option<i64>,
+    /// For a robot change: the corrections its fresh observations overrode.
+    pub conflicts: Vec<CorrectionConflict>,
 }
 
 impl StoredChange {
@@ -65,6 +72,7 @@ impl StoredChange {
             state_after: self.state_after.clone(),
             undoes: self.undoes,
             undone_by,
+            conflicts: self.conflicts.clone(),
         }
     }
 }
@@ -82,6 +90,7 @@ pub struct NewChange {
     pub state_before: Vec<String>,
     pub state_after: Vec<String>,
     pub undoes: Option<i64>,
+    pub conflicts: Vec<CorrectionConflict>,
 }
 
 /// A conversation turn to record.
@@ -116,7 +125,10 @@ enum Job {
     Turn(Box<NewTurn>, Reply<ConversationTurn>),
     /// A change and, optionally, the turn that led to it, in the same transaction.
     Change(Box<(NewChange, Option<NewTurn>)>, Reply<(StoredChange, Option<ConversationTurn>)>),
-    History(usize, Reply<(Vec<StoredChange>, Vec<ConversationTurn>)>),
+    /// A page of changes (and the latest turns).
+    History(Box<PageQuery>, Reply<(Page, Vec<ConversationTurn>)>),
+    /// The latest change that is neither an undo nor undone, up to a version.
+    UndoTarget(i64, Reply<Option<StoredChange>>),
     /// The server is stopping: write what is queued, move the write-ahead log into the database
     /// file, close it.
     Close(Reply<()>),
@@ -134,15 +146,42 @@ impl std::fmt::Debug for Job {
             Job::Turn(..) => "Job::Turn",
             Job::Change(..) => "Job::Change",
             Job::History(..) => "Job::History",
+            Job::UndoTarget(..) => "Job::UndoTarget",
             Job::Close(..) => "Job::Close",
         })
     }
 }
 
-/// Opens (creating if needed) the database and reads every stored change, in order. A file that
-/// exists but is empty is refused unless `start_over` (it is more often a failed copy than a new
-/// start), and so is an SQLite database of something else.
-pub fn open(path: &Path, start_over: bool) -> Result<(Store, Vec<StoredChange>), StoreError> {
+/// Which changes a history page holds: up to `limit` changes older than `before` (all when
+/// `None`) and newer than `after`, of the model at `version`, whose world model is `world`.
+#[derive(Debug, Clone)]
+pub struct PageQuery {
+    pub version: u64,
+    pub world: WorldReport,
+    pub before: Option<i64>,
+    pub after: Option<i64>,
+    pub limit: usize,
+    /// How many of the latest conversation turns to add.
+    pub turns: usize,
+}
+
+/// A page of the history, newest first.
+#[derive(Debug, Clone, Default)]
+pub struct Page {
+    /// Each change with the undo that reverted it, if any, and the world model after it.
+    pub changes: Vec<(HistoryEntry, WorldReport)>,
+    /// Older changes remain: this is the `before` of the next page.
+    pub next_before: Option<i64>,
+}
+
+/// Opens (creating if needed) the database and hands every stored change, in order, to `each`,
+/// which may stop early. A file that exists but is empty is refused unless `start_over` (it is more
+/// often a failed copy than a new start), and so is an SQLite database of something else.
+pub fn open(
+    path: &Path,
+    start_over: bool,
+    each: &mut dyn FnMut(StoredChange) -> ControlFlow<()>,
+) -> Result<Store, StoreError> {
     let existed = match std::fs::metadata(path) {
         Ok(metadata) if metadata.len() == 0 && !start_over => {
             return Err(StoreError::Schema(format!(
@@ -173,13 +212,35 @@ pub fn open(path: &Path, start_over: bool) -> Result<(Store, Vec<StoredChange>),
     connection.pragma_update(None, "journal_mode", "WAL")?;
     connection.pragma_update(None, "synchronous", "FULL")?;
     migrate(&mut connection)?;
-    let changes = read_changes(&connection)?;
+    for_each_change(&connection, each)?;
     let (jobs, queue) = mpsc::channel();
     std::thread::Builder::new()
         .name("reconcile-db".into())
         .spawn(move || writer(connection, queue))
         .map_err(|e| StoreError::Schema(format!("cannot start the database thread: {e}")))?;
-    Ok((Store { jobs }, changes))
+    Ok(Store { jobs })
+}
+
+/// Opens a database to read it only (`reconcile history`, `reconcile replay`): nothing is
+/// created, migrated or written, and a running server may go on using it.
+pub fn open_read_only(path: &Path) -> Result<Connection, StoreError> {
+    if !path.is_file() {
+        return Err(StoreError::Schema(format!("`{}` is not a file", path.display())));
+    }
+    let connection = Connection::open_with_flags(path, OpenFlags::SQLITE_OPEN_READ_ONLY)?;
+    connection.busy_timeout(std::time::Duration::from_secs(5))?;
+    let ours: bool = connection
+        .query_row("SELECT COUNT(*) > 0 FROM sqlite_master WHERE type = 'table' AND name = 'changes'", [], |row| {
+            row.get(0)
+        })
+        .map_err(|_| StoreError::Schema(format!("`{}` is not an SQLite database", path.display())))?;
+    if !ours {
+        return Err(StoreError::Schema(format!(
+            "`{}` is not a reconcile database (it has no changes)",
+            path.display()
+        )));
+    }
+    Ok(connection)
 }
 
 fn migrate(connection: &mut Connection) -> Result<(), StoreError> {
@@ -214,17 +275,10 @@ fn migrate(connection: &mut Connection) -> Result<(), StoreError> {
     )?;
     let version: Option<String> =
         tx.query_row("SELECT value FROM meta WHERE key = 'schema_version'", [], |row| row.get(0)).optional()?;
-    match version.as_deref().map(str::parse::<i64>) {
-        // A new database, or one of version 1: the turns gain the answers to clarifying questions.
-        None | Some(Ok(1)) => {
-            tx.execute_batch("ALTER TABLE turns ADD COLUMN answers TEXT;")?;
-            tx.execute(
-                "INSERT INTO meta (key, value) VALUES ('schema_version', ?1)
-                 ON CONFLICT (key) DO UPDATE SET value = excluded.value",
-                [SCHEMA_VERSION.to_string()],
-            )?;
-        }
-        Some(Ok(SCHEMA_VERSION)) => {}
+    // A new database has just been created with the tables of version 1.
+    let version = match version.as_deref().map(str::parse::<i64>) {
+        None => 1,
+        Some(Ok(version)) if (1..=SCHEMA_VERSION).contains(&version) => version,
         Some(Ok(other)) => {
             return Err(StoreError::Schema(format!(
                 "the database has schema version {other}; this version of reconcile reads versions 1 to {SCHEMA_VERSION}"
@@ -236,6 +290,22 @@ fn migrate(connection: &mut Connection) -> Result<(), StoreError> {
                 version.unwrap_or_default()
             )));
         }
+    };
+    if version < 2 {
+        // The turns gain the answers to clarifying questions.
+        tx.execute_batch("ALTER TABLE turns ADD COLUMN answers TEXT;")?;
+    }
+    if version < 3 {
+        // Changes gain the conflicts a robot change records; undos are found by index.
+        tx.execute_batch("ALTER TABLE changes ADD COLUMN conflicts TEXT;")?;
+    }
+    tx.execute_batch("CREATE INDEX IF NOT EXISTS changes_undoes ON changes (undoes);")?;
+    if version < SCHEMA_VERSION {
+        tx.execute(
+            "INSERT INTO meta (key, value) VALUES ('schema_version', ?1)
+             ON CONFLICT (key) DO UPDATE SET value = excluded.value",
+            [SCHEMA_VERSION.to_string()],
+        )?;
     }
     tx.commit()?;
     Ok(())
@@ -254,44 +324,131 @@ fn kind_from(text: &str) -> Result<ChangeKind, StoreError> {
     json(&format!("\"{text}\""))
 }
 
-fn read_changes(connection: &Connection) -> Result<Vec<StoredChange>, StoreError> {
-    let mut statement = connection.prepare(
-        "SELECT id, kind, who, at, query, rebuttal, recovery_case, delta, state_before, state_after, undoes
-         FROM changes ORDER BY id",
-    )?;
-    let rows = statement.query_map([], |row| {
-        Ok((
-            row.get::<_, i64>(0)?,
-            row.get::<_, String>(1)?,
-            row.get::<_, String>(2)?,
-            row.get::<_, String>(3)?,
-            row.get::<_, Option<String>>(4)?,
-            row.get::<_, Option<String>>(5)?,
-            row.get::<_, Option<String>>(6)?,
-            row.get::<_, String>(7)?,
-            row.get::<_, String>(8)?,
-            row.get::<_, String>(9)?,
-            row.get::<_, Option<i64>>(10)?,
-        ))
-    })?;
-    let mut changes = Vec::new();
-    for row in rows {
-        let (id, kind, who, at, query, rebuttal, case, delta, before, after, undoes) = row?;
-        changes.push(StoredChange {
-            id,
-            kind: kind_from(&kind)?,
-            who,
-            at,
-            query,
-            rebuttal,
-            case: case.map(|c| json(&format!("\"{c}\""))).transpose()?,
-            delta: json(&delta)?,
-            state_before: json(&before)?,
-            state_after: json(&after)?,
-            undoes,
-        });
+/// The columns of a change, in the order [`change_from_row`] reads them.
+const CHANGE_COLUMNS: &str = "c.id, c.kind, c.who, c.at, c.query, c.rebuttal, c.recovery_case, c.delta, c.undoes, \
+     c.conflicts, (SELECT u.id FROM changes u WHERE u.undoes = c.id AND u.id <= ?1 LIMIT 1)";
+
+/// A change as stored, and the undo that reverted it (column 10, if selected). The whole states
+/// are not read: they are worked out where they are shown.
+fn change_from_row(row: &rusqlite::Row<'_>) -> Result<(StoredChange, Option<i64>), StoreError> {
+    let kind: String = row.get(1)?;
+    let case: Option<String> = row.get(6)?;
+    let delta: String = row.get(7)?;
+    let conflicts: Option<String> = row.get(9)?;
+    let change = StoredChange {
+        id: row.get(0)?,
+        kind: kind_from(&kind)?,
+        who: row.get(2)?,
+        at: row.get(3)?,
+        query: row.get(4)?,
+        rebuttal: row.get(5)?,
+        case: case.map(|c| json(&format!("\"{c}\""))).transpose()?,
+        delta: json(&delta)?,
+        state_before: Vec::new(),
+        state_after: Vec::new(),
+        undoes: row.get(8)?,
+        conflicts: conflicts.map(|c| json(&c)).transpose()?.unwrap_or_default(),
+    };
+    Ok((change, row.get(10)?))
+}
+
+/// Hands every stored change to `each`, in order, one row at a time (so a long history is never
+/// held in memory at once), until it answers `Break`.
+pub fn for_each_change(
+    connection: &Connection,
+    each: &mut dyn FnMut(StoredChange) -> ControlFlow<()>,
+) -> Result<(), StoreError> {
+    let mut statement =
+        connection.prepare(&format!("SELECT {CHANGE_COLUMNS} FROM changes c WHERE c.id <= ?1 ORDER BY c.id"))?;
+    let mut rows = statement.query([i64::MAX])?;
+    while let Some(row) = rows.next()? {
+        let (change, _) = change_from_row(row)?;
+        if each(change).is_break() {
+            break;
+        }
     }
-    Ok(changes)
+    Ok(())
+}
+
+/// Every change with the undo that reverted it, in order (`reconcile history`), until `each`
+/// answers `Break`.
+pub fn for_each_undone(
+    connection: &Connection,
+    each: &mut dyn FnMut(StoredChange, Option<i64>) -> ControlFlow<()>,
+) -> Result<(), StoreError> {
+    let mut statement =
+        connection.prepare(&format!("SELECT {CHANGE_COLUMNS} FROM changes c WHERE c.id <= ?1 ORDER BY c.id"))?;
+    let mut rows = statement.query([i64::MAX])?;
+    while let Some(row) = rows.next()? {
+        let (change, undone_by) = change_from_row(row)?;
+        if each(change, undone_by).is_break() {
+            break;
+        }
+    }
+    Ok(())
+}
+
+fn same_literal(a: &str, b: &str) -> bool {
+    a == b || super::robot::merge::canonical(a) == super::robot::merge::canonical(b)
+}
+
+/// The world model before `delta` was applied, given the one after it.
+fn before_delta(after: &WorldReport, delta: &WorldDelta) -> WorldReport {
+    let mut world = after.clone();
+    for change in &delta.state_changes {
+        match change.op {
+            ChangeOp::Add => world.state.retain(|l| !same_literal(l, &change.literal)),
+            ChangeOp::Del => world.state.push(change.literal.clone()),
+        }
+    }
+    let added: Vec<String> = delta.added_instances.iter().map(|i| i.id.to_lowercase()).collect();
+    world.instances.retain(|i| !added.contains(&i.id.to_lowercase()));
+    world
+        .instances
+        .extend(delta.removed_instances.iter().map(|i| WorldInstance { id: i.id.clone(), class: i.class.clone() }));
+    world
+}
+
+/// A page of changes, newest first, with the whole states worked out backwards from the model
+/// at `query.version` through the deltas of the changes after each one.
+pub fn read_page(connection: &Connection, query: &PageQuery) -> Result<Page, StoreError> {
+    let version = i64::try_from(query.version).unwrap_or(i64::MAX);
+    let mut statement = connection.prepare(&format!(
+        "SELECT {CHANGE_COLUMNS} FROM changes c WHERE c.id <= ?1 AND c.id > ?2 ORDER BY c.id DESC"
+    ))?;
+    let mut rows = statement.query(params![version, query.after.unwrap_or(0)])?;
+    let before = query.before.unwrap_or(i64::MAX);
+    let mut world = query.world.clone();
+    let mut page = Page::default();
+    while let Some(row) = rows.next()? {
+        let (mut change, undone_by) = change_from_row(row)?;
+        if page.changes.len() >= query.limit.max(1) && change.id < before {
+            page.next_before = page.changes.last().map(|(entry, _)| entry.id);
+            break;
+        }
+        let earlier = before_delta(&world, &change.delta);
+        if change.id < before {
+            change.state_after = world.state.clone();
+            change.state_before = earlier.state.clone();
+            page.changes.push((change.entry(undone_by), world));
+        }
+        world = earlier;
+    }
+    Ok(page)
+}
+
+/// The latest change at or before `version` that is neither an undo nor undone.
+fn read_undo_target(connection: &Connection, version: i64) -> Result<Option<StoredChange>, StoreError> {
+    let mut statement = connection.prepare(&format!(
+        "SELECT {CHANGE_COLUMNS} FROM changes c WHERE c.id <= ?1 AND c.kind != 'undo'
+         AND NOT EXISTS (SELECT 1 FROM changes u WHERE u.undoes = c.id AND u.id <= ?1)
+         ORDER BY c.id DESC LIMIT 1"
+    ))?;
+    let mut rows = statement.query([version])?;
+    match rows.next()? {
+        Some(row) => Ok(Some(change_from_row(row)?.0)),
+        None => Ok(None),
+    }
 }
 
 fn read_turns(connection: &Connection, limit: usize) -> Result<Vec<ConversationTurn>, StoreError> {
@@ -346,8 +503,9 @@ fn read_turns(connection: &Connection, limit: usize) -> Result<Vec<ConversationT
 fn insert_change(tx: &Transaction<'_>, change: NewChange, at: &str) -> Result<StoredChange, StoreError> {
     let case = change.case.map(|c| to_json(&c).trim_matches('"').to_owned());
     tx.execute(
-        "INSERT INTO changes (kind, who, at, scene, query, rebuttal, recovery_case, delta, state_before, state_after, undoes)
-         VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11)",
+        "INSERT INTO changes (kind, who, at, scene, query, rebuttal, recovery_case, delta, state_before, state_after,
+             undoes, conflicts)
+         VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, '[]', '[]', ?9, ?10)",
         params![
             change.kind.code(),
             change.who,
@@ -357,9 +515,8 @@ fn insert_change(tx: &Transaction<'_>, change: NewChange, at: &str) -> Result<St
             change.rebuttal,
             case,
             to_json(&change.delta),
-            to_json(&change.state_before),
-            to_json(&change.state_after),
             change.undoes,
+            Some(&change.conflicts).filter(|c| !c.is_empty()).map(to_json),
         ],
     )?;
     Ok(StoredChange {
@@ -374,6 +531,7 @@ fn insert_change(tx: &Transaction<'_>, change: NewChange, at: &str) -> Result<St
         state_before: change.state_before,
         state_after: change.state_after,
         undoes: change.undoes,
+        conflicts: change.conflicts,
     })
 }
 
@@ -454,8 +612,14 @@ fn writer(mut connection: Connection, queue: mpsc::Receiver<Job>) {
                             let _ = reply.send(r.map(|()| (stored, turn)));
                         }));
                     }
-                    Job::History(limit, reply) => {
-                        let read = read_changes(&tx).and_then(|c| Ok((c, read_turns(&tx, limit)?)));
+                    Job::History(query, reply) => {
+                        let read = read_page(&tx, &query).and_then(|page| Ok((page, read_turns(&tx, query.turns)?)));
+                        answers.push(Box::new(move |r| {
+                            let _ = reply.send(r.and_then(|()| read.map_err(|e| e.to_string())));
+                        }));
+                    }
+                    Job::UndoTarget(version, reply) => {
+                        let read = read_undo_target(&tx, version);
                         answers.push(Box::new(move |r| {
                             let _ = reply.send(r.and_then(|()| read.map_err(|e| e.to_string())));
                         }));
@@ -514,9 +678,15 @@ impl Store {
         self.ask(Job::Close).await
     }
 
-    /// Every change, and the latest `turns` conversation turns.
-    pub async fn history(&self, turns: usize) -> Result<(Vec<StoredChange>, Vec<ConversationTurn>), StoreError> {
-        self.ask(|reply| Job::History(turns, reply)).await
+    /// A page of changes, newest first, and the latest `query.turns` conversation turns.
+    pub async fn history(&self, query: PageQuery) -> Result<(Page, Vec<ConversationTurn>), StoreError> {
+        self.ask(|reply| Job::History(Box::new(query), reply)).await
+    }
+
+    /// The change an undo at `version` reverts: the latest that is neither an undo nor undone.
+    pub async fn undo_target(&self, version: u64) -> Result<Option<StoredChange>, StoreError> {
+        let version = i64::try_from(version).unwrap_or(i64::MAX);
+        self.ask(|reply| Job::UndoTarget(version, reply)).await
     }
 }
 

@@ -3,9 +3,9 @@
 //!
 //! The recovery tests use the contract's kitchen example and pass once the core's recovery
 //! (issue 3) lands; until then `recover` answers an error.
-#![allow(clippy::unwrap_used, clippy::expect_used, reason = "tests fail loudly")]
 
 use super::auth::Tokens;
+use super::live::Announcement;
 use super::{AppState, RobotChoice, ServeOptions, app, prepare};
 use axum::Router;
 use axum::body::Body;
@@ -105,7 +105,13 @@ fn robot_world(state: &AppState, delete: &[&str], add: &[&str]) -> RobotWorldMes
     let world = state.live.snapshot().world.clone();
     let mut literals: Vec<String> = world.state.into_iter().filter(|l| !delete.contains(&l.as_str())).collect();
     literals.extend(add.iter().map(|l| (*l).to_owned()));
-    RobotWorldMessage { format: ROBOT_WORLD_FORMAT.into(), instances: world.instances, state: literals, base: None }
+    RobotWorldMessage {
+        format: ROBOT_WORLD_FORMAT.into(),
+        instances: world.instances,
+        state: literals,
+        base: None,
+        acknowledged_change: None,
+    }
 }
 
 #[tokio::test]
@@ -400,7 +406,7 @@ async fn recover_updates_the_live_model_and_undo_reverts_it() {
     // Every browser hears of the change.
     let event = loop {
         match events.recv().await.unwrap() {
-            reconcile_core::wire::ServerEvent::Change { change, .. } => break change,
+            Announcement::Event(reconcile_core::wire::ServerEvent::Change { change, .. }) => break change,
             _ => continue,
         }
     };
@@ -447,7 +453,7 @@ async fn a_restart_keeps_every_accepted_change_and_undo() {
     assert_eq!(after.version, 3);
     let world_state: BTreeSet<&str> = after.world.state.iter().map(String::as_str).collect();
     assert!(world_state.contains("(open microwave$5)") && world_state.contains("(open drawer$4)"));
-    let history = second.live.history();
+    let history = second.live.history().await.unwrap();
     assert_eq!(history.iter().map(|c| c.undone_by).collect::<Vec<_>>(), [None, Some(3), None]);
     // The next undo after the restart reverts the first change, the last one not undone.
     assert_eq!(second.live.undo("operator").await.unwrap().undoes, Some(1));
@@ -750,7 +756,7 @@ async fn a_database_of_schema_version_1_is_migrated() {
     let connection = rusqlite::Connection::open(&db).unwrap();
     let version: String =
         connection.query_row("SELECT value FROM meta WHERE key = 'schema_version'", [], |r| r.get(0)).unwrap();
-    assert_eq!(version, "2");
+    assert_eq!(version, "3");
 }
 
 /// Without tokens only this machine's pages may talk to the server: a foreign `Host` (DNS
@@ -824,4 +830,192 @@ async fn a_corrupted_conversation_row_is_left_out_of_the_history() {
     let turns = history["turns"].as_array().unwrap();
     assert_eq!(turns.len(), 1, "{history}");
     assert_eq!(turns[0]["query"], "Why can't you grasp the pineapple?");
+}
+
+/// The kitchen as the robot sees it: `state` is the whole of its literals.
+fn robot_sees(state: &AppState, open: bool, acknowledged: Option<u64>) -> RobotWorldMessage {
+    let (from, to) = if open {
+        ("(closed microwave$5)", "(open microwave$5)")
+    } else {
+        ("(open microwave$5)", "(closed microwave$5)")
+    };
+    let mut message = robot_world(state, &[from, to], &[to]);
+    message.acknowledged_change = acknowledged;
+    message
+}
+
+async fn rebut_microwave(router: &Router) -> i64 {
+    let body = json!({"query": MICROWAVE_QUERY, "rebuttal": MICROWAVE_REBUTTAL});
+    let (status, answer) = call(router, "POST", "/api/recover", None, Some(body)).await;
+    assert_eq!(status, StatusCode::OK, "{answer}");
+    assert_eq!(answer["recovery"]["accepted"], true, "{answer}");
+    let (_, history) = call(router, "GET", "/api/history?limit=1", None, None).await;
+    history["changes"][0]["id"].as_i64().unwrap()
+}
+
+fn microwave_open(state: &AppState) -> bool {
+    let world = state.live.snapshot().world.clone();
+    let open = world.state.contains(&"(open microwave$5)".to_owned());
+    assert_ne!(open, world.state.contains(&"(closed microwave$5)".to_owned()), "{world:?}");
+    open
+}
+
+/// The sequences of "corrections stay": a stale report leaves the person's correction standing,
+/// a fresh contrary observation (the robot's value changed, or it acknowledged the change) is
+/// adopted with the conflict recorded and announced, and an undo withdraws the correction.
+#[tokio::test]
+async fn corrections_stand_against_stale_reports_and_yield_to_fresh_ones_with_a_conflict() {
+    let (state, _dir) = kitchen(Tokens::default());
+    let router = app(state.clone());
+    let mut events = state.live.subscribe();
+    // The robot sees the microwave closed, as the scene has it: nothing changes.
+    assert_eq!(state.live.adopt_robot_world(robot_sees(&state, false, None)).await.unwrap(), None);
+
+    // The person corrects it; the robot's next report repeats what it saw before: stale.
+    let correction = rebut_microwave(&router).await;
+    assert!(microwave_open(&state));
+    assert_eq!(state.live.corrections_in_force().await, 2);
+    assert_eq!(state.live.adopt_robot_world(robot_sees(&state, false, None)).await.unwrap(), None);
+    assert!(microwave_open(&state), "a stale report undid the correction");
+    assert_eq!(state.live.snapshot().version, correction as u64);
+
+    // The robot comes to see it open (it agrees), then sees it closed: a fresh observation.
+    assert_eq!(state.live.adopt_robot_world(robot_sees(&state, true, None)).await.unwrap(), None);
+    assert_eq!(state.live.corrections_in_force().await, 2, "agreeing is not acknowledging");
+    let change = state.live.adopt_robot_world(robot_sees(&state, false, None)).await.unwrap().unwrap();
+    assert!(!microwave_open(&state));
+    assert_eq!(change.kind, reconcile_core::wire::ChangeKind::Robot);
+    let conflicts: Vec<(&str, i64, bool, bool, &str)> = change
+        .conflicts
+        .iter()
+        .map(|c| (c.subject.as_str(), c.correction, c.corrected, c.observed, c.evidence.as_str()))
+        .collect();
+    assert_eq!(
+        conflicts,
+        [
+            ("(closed microwave$5)", correction, false, true, "changed"),
+            ("(open microwave$5)", correction, true, false, "changed")
+        ]
+    );
+    assert_eq!(state.live.corrections_in_force().await, 0);
+    let announced = loop {
+        if let Announcement::Conflict(conflict) = events.recv().await.unwrap() {
+            break conflict;
+        }
+    };
+    assert_eq!((announced.change, announced.conflicts.len()), (change.id, 2));
+    // The history keeps it, and says so after a restart too (below, through the page).
+    let (_, history) = call(&router, "GET", "/api/history", None, None).await;
+    let last = history["changes"].as_array().unwrap().last().unwrap().clone();
+    assert_eq!(last["kind"], "robot");
+    assert_eq!(last["conflicts"][0]["evidence"], "changed", "{last}");
+
+    // Corrected again; the robot acknowledges that change and still sees it closed: fresh.
+    let again = rebut_microwave(&router).await;
+    assert!(microwave_open(&state));
+    let change = state.live.adopt_robot_world(robot_sees(&state, false, Some(again as u64))).await.unwrap().unwrap();
+    assert!(!microwave_open(&state));
+    assert!(change.conflicts.iter().all(|c| c.evidence == "acknowledged" && c.correction == again), "{change:?}");
+
+    // Corrected once more, then undone: the correction is withdrawn, and the robot's view, the
+    // same stale report as before, is the model's again.
+    rebut_microwave(&router).await;
+    let (status, _) = call(&router, "POST", "/api/undo", None, None).await;
+    assert_eq!(status, StatusCode::OK);
+    assert!(!microwave_open(&state));
+    assert_eq!(state.live.corrections_in_force().await, 0);
+    let third = rebut_microwave(&router).await;
+    assert_eq!(state.live.corrections_in_force().await, 2);
+    let (status, undone) = call(&router, "POST", "/api/undo", None, None).await;
+    assert_eq!((status, undone["undo"]["undoes"].as_i64()), (StatusCode::OK, Some(third)));
+    assert_eq!(state.live.adopt_robot_world(robot_sees(&state, false, None)).await.unwrap(), None);
+    let change = state.live.adopt_robot_world(robot_sees(&state, true, None)).await.unwrap().unwrap();
+    assert!(change.conflicts.is_empty(), "{change:?}");
+    assert!(microwave_open(&state));
+}
+
+/// The corrections in force are worked out again from the database after a restart: a stale
+/// report after the restart leaves them standing.
+#[tokio::test]
+async fn corrections_stand_across_a_restart() {
+    let dir = tempfile::tempdir().unwrap();
+    let db = dir.path().join("reconcile.db");
+    let first = prepare(&options(&db, "kitchen.json", Tokens::default())).unwrap();
+    rebut_microwave(&app(first.clone())).await;
+    drop(first);
+    let second = prepare(&options(&db, "kitchen.json", Tokens::default())).unwrap();
+    assert_eq!(second.live.corrections_in_force().await, 2);
+    assert_eq!(second.live.adopt_robot_world(robot_sees(&second, false, None)).await.unwrap(), None);
+    assert!(microwave_open(&second));
+}
+
+/// `GET /api/history` in pages: the newest first, `next_cursor` to the older ones, each page
+/// oldest first within; the whole states worked out from the deltas.
+#[tokio::test]
+async fn the_history_is_paged_from_the_newest_back() {
+    let (state, _dir) = kitchen(Tokens::default());
+    let router = app(state.clone());
+    let initial = state.live.snapshot().world.state.clone();
+    for round in 0..5 {
+        state.live.adopt_robot_world(robot_sees(&state, round % 2 == 0, None)).await.unwrap().unwrap();
+    }
+    let (status, page) = call(&router, "GET", "/api/history?limit=2", None, None).await;
+    assert_eq!(status, StatusCode::OK, "{page}");
+    let ids = |page: &Value| {
+        page["changes"].as_array().unwrap().iter().map(|c| c["id"].as_i64().unwrap()).collect::<Vec<_>>()
+    };
+    assert_eq!(ids(&page), [4, 5]);
+    assert_eq!(page["model_version"], 5);
+    assert_eq!(page["next_cursor"], 4);
+    let (_, older) = call(&router, "GET", "/api/history?limit=2&before=4", None, None).await;
+    assert_eq!(ids(&older), [2, 3]);
+    let (_, oldest) = call(&router, "GET", "/api/history?limit=2&before=2", None, None).await;
+    assert_eq!(ids(&oldest), [1]);
+    assert_eq!(oldest["next_cursor"], Value::Null);
+    // The first change began from the scene's state, and each ends where the next begins.
+    let (_, all) = call(&router, "GET", "/api/history", None, None).await;
+    let changes = all["changes"].as_array().unwrap();
+    assert_eq!(changes.len(), 5);
+    let set = |v: &Value| v.as_array().unwrap().iter().map(|l| l.as_str().unwrap().to_owned()).collect::<BTreeSet<_>>();
+    assert_eq!(set(&changes[0]["state_before"]), initial.iter().cloned().collect());
+    for pair in changes.windows(2) {
+        assert_eq!(set(&pair[0]["state_after"]), set(&pair[1]["state_before"]));
+    }
+    assert_eq!(set(&changes[4]["state_after"]), state.live.snapshot().world.state.iter().cloned().collect());
+    refused(call(&router, "GET", "/api/history?limit=0", None, None).await, StatusCode::BAD_REQUEST, "limit");
+    refused(call(&router, "GET", "/api/history?before=soon", None, None).await, StatusCode::BAD_REQUEST, "history");
+}
+
+/// A browser that reconnects with `Last-Event-ID` (or `?after=N`) gets the changes it missed,
+/// each with its model version as the event's id, before the live ones.
+#[tokio::test]
+async fn the_event_stream_resumes_where_the_browser_left_off() {
+    let (state, _dir) = kitchen(Tokens::default());
+    let router = app(state.clone());
+    for round in 0..3 {
+        state.live.adopt_robot_world(robot_sees(&state, round % 2 == 0, None)).await.unwrap().unwrap();
+    }
+    let request = Request::builder().uri("/api/events").header("last-event-id", "1").body(Body::empty()).unwrap();
+    let response = router.clone().oneshot(request).await.unwrap();
+    assert_eq!(response.status(), StatusCode::OK);
+    let mut body = response.into_body();
+    let mut text = String::new();
+    while text.matches("event: change").count() < 2 {
+        let frame = body.frame().await.unwrap().unwrap();
+        if let Ok(data) = frame.into_data() {
+            text.push_str(&String::from_utf8_lossy(&data));
+        }
+    }
+    let ids: Vec<&str> = text.lines().filter_map(|l| l.strip_prefix("id: ")).collect();
+    assert_eq!(ids, ["3", "2", "3"], "{text}");
+    assert!(text.starts_with("event: robot_link"), "{text}");
+    let worlds: Vec<Value> = text
+        .lines()
+        .filter_map(|l| l.strip_prefix("data: "))
+        .map(|d| serde_json::from_str::<Value>(d).unwrap())
+        .filter(|v| v["type"] == "change")
+        .collect();
+    assert_eq!(worlds[0]["change"]["id"], 2);
+    assert!(state_set(&worlds[0]["world"]).contains("(closed microwave$5)"), "{}", worlds[0]);
+    assert!(state_set(&worlds[1]["world"]).contains("(open microwave$5)"));
 }

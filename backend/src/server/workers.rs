@@ -6,7 +6,7 @@
 use reconcile_backend::oracles::{OracleFor, OracleKind, StrategyKind, choose_oracle};
 use reconcile_core::explain::{ExplainOptions, QueryError, explain_answered};
 use reconcile_core::lexical::LexicalOracle;
-use reconcile_core::oracle::Oracle;
+use reconcile_core::oracle::{CameraFrame, Oracle};
 use reconcile_core::recover::{RecoverOptions, Recovered, recover_answered};
 use reconcile_core::scene::Scene;
 use reconcile_core::wire::Explanation;
@@ -39,6 +39,8 @@ enum Job {
         query: String,
         answers: Vec<String>,
         rebuttal: String,
+        /// The robot's latest camera picture, for the camera question of recovery.
+        camera: Option<CameraFrame>,
         reply: oneshot::Sender<Result<Recovered, QueryError>>,
     },
 }
@@ -98,9 +100,9 @@ impl Workers {
                             let _ = reply.send(explain_answered(&scene, &query, &answers, oracle.as_mut(), options));
                             current = Some((scene, oracle));
                         }
-                        Ok(Job::Recover { scene, query, answers, rebuttal, reply }) => {
+                        Ok(Job::Recover { scene, query, answers, rebuttal, camera, reply }) => {
                             let mut oracle = oracle_for(&mut current, &scene);
-                            let options = RecoverOptions::default();
+                            let options = RecoverOptions { camera, ..RecoverOptions::default() };
                             let recovered =
                                 recover_answered(&scene, &query, &answers, &rebuttal, oracle.as_mut(), &options);
                             let _ = reply.send(recovered);
@@ -133,16 +135,18 @@ impl Workers {
         Ok(answer.await.map_err(|_| WorkError::Stopped)??)
     }
 
-    /// Explains `query` on `scene` (with the turn's answers), then recovers from `rebuttal`.
+    /// Explains `query` on `scene` (with the turn's answers), then recovers from `rebuttal`,
+    /// with the robot's latest camera picture when there is one.
     pub async fn recover(
         &self,
         scene: Arc<Scene>,
         query: String,
         answers: Vec<String>,
         rebuttal: String,
+        camera: Option<CameraFrame>,
     ) -> Result<Recovered, WorkError> {
         let (reply, answer) = oneshot::channel();
-        self.submit(Job::Recover { scene, query, answers, rebuttal, reply })?;
+        self.submit(Job::Recover { scene, query, answers, rebuttal, camera, reply })?;
         Ok(answer.await.map_err(|_| WorkError::Stopped)??)
     }
 }

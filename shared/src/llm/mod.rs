@@ -31,7 +31,7 @@ mod tests;
 use std::fmt;
 
 use crate::lexical::LexicalOracle;
-use crate::oracle::{Candidate, Choice, MatchKind, Oracle, OracleError, QueryParts, RebuttalParts};
+use crate::oracle::{CameraFrame, Candidate, Choice, MatchKind, Oracle, OracleError, QueryParts, RebuttalParts};
 use crate::scene::Scene;
 
 pub use answers::{Distance, FusedReading, Horizontal, ImageLocation};
@@ -379,5 +379,15 @@ impl<T: ChatTransport> Oracle for LlmOracle<T> {
         let request = questions::rebuttal_question(&self.config, rebuttal);
         let text = PersonText::new(rebuttal);
         self.ask(&request, |a: &RebuttalAnswer| answers::rebuttal_parts(a, &text))
+    }
+
+    /// The chat-completions request carries the image as `image_url` content (a `data:` URL),
+    /// which vision models (Mistral-Small-3.2 among them) read.
+    fn sees_images(&self) -> bool {
+        true
+    }
+
+    fn locate_in(&mut self, phrase: &str, frame: &CameraFrame) -> Result<Option<ImageLocation>, OracleError> {
+        self.locate(phrase, &frame.data)
     }
 }

@@ -1,6 +1,5 @@
 //! Unit tests of the language-model oracle: templates, schemas, answer validation, and the
 //! oracle's calls, retries and strategies over a scripted in-memory transport.
-#![allow(clippy::unwrap_used, clippy::expect_used, reason = "tests fail loudly")]
 
 use std::collections::VecDeque;
 
@@ -274,6 +273,28 @@ fn locate_sends_the_image_and_validates() {
         Err(OracleError::Unavailable("the camera frame is not a JPEG image".into()))
     );
     assert_eq!(oracle.stats().calls, 1, "a frame that is not a JPEG is not sent");
+}
+
+#[test]
+fn the_camera_question_of_recovery_sends_the_frame_and_rejects_what_was_not_asked() {
+    use crate::oracle::CameraFrame;
+    let frame = CameraFrame { media_type: "image/jpeg".into(), data: vec![0xFF, 0xD8, 0xFF, 0xE0], base: None };
+    let seen = json!({"reasoning": "r", "visible": true, "horizontal": "left", "distance": "near", "bbox": null});
+    // An id the question did not ask for ("instance") is no answer of its schema.
+    let mut with_id = seen.clone();
+    with_id["instance"] = json!("unicorn$9");
+    let transport = Scripted::new(vec![answer(seen), answer(with_id.clone()), answer(with_id)]);
+    let mut oracle = LlmOracle::stepwise(transport, LlmConfig::default());
+    assert!(Oracle::sees_images(&oracle));
+    let found = Oracle::locate_in(&mut oracle, "lilac mug", &frame).unwrap();
+    assert_eq!(found, Some(ImageLocation { horizontal: Horizontal::Left, distance: Distance::Near, bbox: None }));
+    let body = serde_json::to_value(&oracle.transport().sent[0]).unwrap();
+    assert_eq!(body["messages"][1]["content"][1]["image_url"]["url"], "data:image/jpeg;base64,/9j/4A==");
+    let rejected = Oracle::locate_in(&mut oracle, "lilac mug", &frame);
+    assert!(matches!(rejected, Err(OracleError::InvalidAnswer(_))), "{rejected:?}");
+    assert_eq!(oracle.stats().calls, 3, "the rejected answer was asked again once");
+    // The embedded matcher sees no images: it is never asked.
+    assert!(!Oracle::sees_images(&crate::lexical::LexicalOracle::new()));
 }
 
 fn match_reply(symbols: &[&str]) -> Result<String, TransportError> {

@@ -4,11 +4,18 @@
 //! by re-perceiving from that pose, so only a verified suggestion is offered and the object is
 //! added by perception. If no movement helps, or there is no twin, the object is added
 //! directly with a fresh id and the best pose known.
+//!
+//! With a camera picture and an oracle that sees images, the oracle is first asked where the
+//! object is in it. Its answer becomes a position through the camera's model and is checked; with
+//! a twin it only orders the search (the twin still verifies), without one the object is added
+//! there, marked `"source": "camera"`. An answer that does not check out is an oracle error, so
+//! the embedded oracle answers the whole recovery as it would without the picture.
 
 use super::{Outcome, RecoverOptions};
 use crate::explain::{class_candidates, with_indefinite_article};
+use crate::llm::{Distance, Horizontal, ImageLocation};
 use crate::naming::Namer;
-use crate::oracle::{MatchKind, Oracle, OracleError, choose_checked};
+use crate::oracle::{CameraFrame, MatchKind, Oracle, OracleError, choose_checked};
 use crate::scene::{InstanceEntry, Scene};
 use crate::sexpr::parse_atom;
 use crate::twin::{Pose, Twin, ViewpointSearch};
@@ -102,6 +109,25 @@ pub(crate) fn localize(
         ));
     }
     let wanted = explanation.action.clone();
+    let camera = camera_model(twin.as_ref(), options.camera.as_ref());
+    // The camera question: where the picture shows the object. A bad answer is an error, so the
+    // embedded oracle, which sees no images, answers the whole recovery as it did before.
+    let sighting = match &options.camera {
+        Some(frame) if frame.is_jpeg() && oracle.sees_images() => match oracle.locate_in(&name, frame)? {
+            Some(location) => Some(sighted(&location, &camera)?),
+            None => None,
+        },
+        _ => None,
+    };
+    // With a twin the answer is only a hint: the instances nearest to it are tried first, and
+    // the twin still verifies every movement.
+    let mut unseen = unseen;
+    if let (Some(seen), Some(twin)) = (&sighting, &twin) {
+        let away = |id: &String| {
+            twin.object(id).map_or(f64::INFINITY, |o| (o.centre.x - seen.world[0]).hypot(o.centre.y - seen.world[1]))
+        };
+        unseen.sort_by(|a, b| away(a).total_cmp(&away(b)));
+    }
 
     let mut why_not: Option<String> = None;
     if let Some(twin) = &twin {
@@ -138,6 +164,10 @@ pub(crate) fn localize(
             } else {
                 format!("I looked again from here and now I see the {name}: I have added it to my model.")
             };
+            let explanation = match &sighting {
+                Some(seen) => format!("{explanation} My camera picture shows it too, {}.", seen.place),
+                None => explanation,
+            };
             let wanted = wanted.as_deref().and_then(|a| unary_action(scene, a, &added[0].id));
             return Ok(Outcome {
                 case,
@@ -150,6 +180,33 @@ pub(crate) fn localize(
             });
         }
     }
+
+    // No twin to judge, and the camera picture shows it: add it where the picture has it.
+    if let (None, Some(seen)) = (&twin, &sighting) {
+        let id = fresh_id(scene, &class);
+        let mut extra = BTreeMap::new();
+        extra.insert("position".to_owned(), Value::from(seen.world.iter().map(|v| rounded(*v)).collect::<Vec<_>>()));
+        extra.insert("source".to_owned(), Value::from("camera"));
+        let wanted = wanted.as_deref().and_then(|a| unary_action(scene, a, &id));
+        return Ok(Outcome {
+            case,
+            state_changes: Vec::new(),
+            added_instances: vec![InstanceEntry { id, class, extra }],
+            movement_suggestion: None,
+            explanation: format!(
+                "I looked at my camera picture and found the {name} {}, so I have added it to my model there; I have no digital twin to check it, so please tell me if it is not right.",
+                seen.place
+            ),
+            refusal: None,
+            wanted,
+        });
+    }
+    let looked = match (&options.camera, &sighting) {
+        (Some(frame), None) if frame.is_jpeg() && oracle.sees_images() => {
+            format!("I looked at my camera picture but could not find the {name} in it. ")
+        }
+        _ => String::new(),
+    };
 
     // Nothing helps: add it directly, where the twin knows it is, or where the gripper is.
     let id = unseen
@@ -168,10 +225,7 @@ pub(crate) fn localize(
     let position = known_position.or(gripper);
     let mut extra = BTreeMap::new();
     if let Some(p) = position {
-        extra.insert(
-            "position".to_owned(),
-            Value::from(p.iter().map(|v| (v * 1000.0).round() / 1000.0).collect::<Vec<_>>()),
-        );
+        extra.insert("position".to_owned(), Value::from(p.iter().map(|v| rounded(*v)).collect::<Vec<_>>()));
     }
     let reason = match (&twin, &why_not) {
         (None, _) => "I have no digital twin to check where to look from".to_owned(),
@@ -189,10 +243,131 @@ pub(crate) fn localize(
         state_changes: Vec::new(),
         added_instances: vec![InstanceEntry { id, class, extra }],
         movement_suggestion: None,
-        explanation: format!("{reason}, so I have added the {name} to my model directly, {place}."),
+        explanation: format!(
+            "{looked}{}, so I have added the {name} to my model directly, {place}.",
+            capitalise_first(&reason, !looked.is_empty())
+        ),
         refusal: None,
         wanted,
     })
+}
+
+/// The camera the picture was taken with: the twin's, else a typical wheelchair-arm camera.
+/// The base is where the robot stood: as the frame says, else the twin's, else the origin of
+/// the robot's own frame.
+struct CameraModel {
+    base: Pose,
+    height: f64,
+    hfov_deg: f64,
+    range: f64,
+}
+
+/// A camera's horizontal field of view when the scene has none (degrees, a common RGB-D camera).
+const DEFAULT_HFOV_DEG: f64 = 69.0;
+/// Its height above the floor (metres), on a wheelchair's arm mount.
+const DEFAULT_CAMERA_HEIGHT: f64 = 1.2;
+/// How far it sees objects (metres).
+const DEFAULT_CAMERA_RANGE: f64 = 4.0;
+/// How far away `near`, `middle` and `far` are (metres), at most the camera's range.
+const NEAR_METRES: f64 = 0.8;
+const MIDDLE_METRES: f64 = 1.8;
+const FAR_METRES: f64 = 3.0;
+
+fn camera_model(twin: Option<&Twin>, frame: Option<&CameraFrame>) -> CameraModel {
+    let framed = frame.and_then(|f| f.base).filter(|b| b.iter().all(|v| v.is_finite())).map(Pose::from_array);
+    match twin {
+        Some(t) => CameraModel {
+            base: framed.unwrap_or_else(|| t.base()),
+            height: t.camera().height,
+            hfov_deg: t.camera().hfov_deg,
+            range: t.camera().range,
+        },
+        None => CameraModel {
+            base: framed.unwrap_or_else(|| Pose::from_array([0.0, 0.0, 0.0])),
+            height: DEFAULT_CAMERA_HEIGHT,
+            hfov_deg: DEFAULT_HFOV_DEG,
+            range: DEFAULT_CAMERA_RANGE,
+        },
+    }
+}
+
+/// Where the camera answer puts the object: in the world (`[x, y, z]`, metres) and in words.
+#[derive(Debug, Clone)]
+struct Sighting {
+    world: [f64; 3],
+    place: String,
+}
+
+/// The pose a camera answer gives: the bearing from the box's centre across the field of view
+/// (or from left, centre, right), the distance from near, middle or far, at about the height
+/// of a table top. Checked: every number finite, the object within the camera's field of view
+/// and range; a pose that is not is an invalid answer.
+fn sighted(location: &ImageLocation, camera: &CameraModel) -> Result<Sighting, OracleError> {
+    // A box on one side of the picture and a word for the other is no answer to trust.
+    let contradicts = location.bbox.map(|b| (b[0] + b[2]) / 2.0).is_some_and(|centre| match location.horizontal {
+        Horizontal::Left => centre > 2.0 / 3.0,
+        Horizontal::Right => centre < 1.0 / 3.0,
+        Horizontal::Centre => false,
+    });
+    if contradicts {
+        return Err(OracleError::InvalidAnswer(
+            "the camera answer's box and the side of the picture it names disagree".into(),
+        ));
+    }
+    let across = match (location.bbox, location.horizontal) {
+        (Some(b), _) => (b[0] + b[2]) / 2.0,
+        (None, Horizontal::Left) => 1.0 / 6.0,
+        (None, Horizontal::Centre) => 0.5,
+        (None, Horizontal::Right) => 5.0 / 6.0,
+    };
+    let (metres, far) = match location.distance {
+        Distance::Near => (NEAR_METRES, "within my reach"),
+        Distance::Middle => (MIDDLE_METRES, "a little way off"),
+        Distance::Far => (FAR_METRES, "far off"),
+    };
+    let range = metres.min(camera.range);
+    let bearing = (0.5 - across) * camera.hfov_deg;
+    let yaw = (camera.base.yaw_deg + bearing).to_radians();
+    let world = [camera.base.x + range * yaw.cos(), camera.base.y + range * yaw.sin(), camera.height * 0.7];
+    let inside = (0.0..=1.0).contains(&across) && bearing.abs() <= camera.hfov_deg / 2.0 && range > 0.0;
+    if !inside {
+        return Err(OracleError::InvalidAnswer("the camera answer's position is not within my camera's view".into()));
+    }
+    if !world.iter().all(|v| v.is_finite() && v.abs() <= MAX_COORDINATE) {
+        return Err(OracleError::InvalidAnswer(format!(
+            "the camera answer gives no usable position: the robot's base pose is more than {MAX_COORDINATE} m out"
+        )));
+    }
+    let side = match across {
+        a if a < 1.0 / 3.0 => "on the left of the picture",
+        a if a > 2.0 / 3.0 => "on the right of the picture",
+        _ => "in the middle of the picture",
+    };
+    let ahead = range * bearing.to_radians().cos();
+    let left = range * bearing.to_radians().sin();
+    let beside = if left.abs() < 0.05 {
+        String::new()
+    } else {
+        format!(" and {} to my {}", metres_words(left.abs()), if left > 0.0 { "left" } else { "right" })
+    };
+    Ok(Sighting { world, place: format!("{side}, {far} (about {} ahead{beside})", metres_words(ahead)) })
+}
+
+/// The largest coordinate a pose may have (metres): a building, not a country.
+const MAX_COORDINATE: f64 = 1000.0;
+
+/// "60 cm", "1.8 m".
+fn metres_words(metres: f64) -> String {
+    if metres < 1.0 { format!("{} cm", (metres * 100.0 / 10.0).round() * 10.0) } else { format!("{:.1} m", metres) }
+}
+
+fn rounded(value: f64) -> f64 {
+    (value * 1000.0).round() / 1000.0
+}
+
+/// The reason as a sentence's start, or as it is after another sentence.
+fn capitalise_first(reason: &str, after_sentence: bool) -> String {
+    if after_sentence { crate::naming::capitalise(reason) } else { reason.to_owned() }
 }
 
 /// What perception adds from a pose: the target and every other object of a known class the

@@ -14,7 +14,7 @@ mod overwrite;
 use crate::explain::{ExplainOptions, QueryError, check_query, explain_answered, with_indefinite_article};
 use crate::lexical::LexicalOracle;
 use crate::naming::{Namer, capitalise, join_and};
-use crate::oracle::{Oracle, OracleError};
+use crate::oracle::{CameraFrame, Oracle, OracleError};
 use crate::scene::{InstanceEntry, Scene, SceneFile};
 use crate::sexpr::parse_atom;
 use crate::twin::ViewpointOptions;
@@ -28,6 +28,9 @@ pub use exclusion::Exclusions;
 pub struct RecoverOptions {
     pub explain: ExplainOptions,
     pub viewpoint: ViewpointOptions,
+    /// The robot's latest camera picture, when there is one: an oracle that sees images is asked
+    /// where the missed object is in it (recovery case 1).
+    pub camera: Option<CameraFrame>,
 }
 
 /// An accepted change of the robot's model: what the person said and what changed. The shell

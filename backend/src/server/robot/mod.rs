@@ -5,10 +5,11 @@
 //! dropped connection) it sends as [`LinkUpdate`]s on a channel, which the server turns into
 //! changes of the live model and events for the browsers.
 
+pub mod merge;
 pub mod rosbridge;
 pub mod twin;
 
-use reconcile_core::wire::{RobotLinkStatus, RobotReport, RobotWorldMessage};
+use reconcile_core::wire::{RobotChangeMessage, RobotLinkStatus, RobotReport, RobotWorldMessage};
 
 /// Something the robot link learned.
 #[derive(Debug, Clone)]
@@ -83,4 +84,11 @@ pub trait RobotLink: Send + Sync + std::fmt::Debug {
     fn move_base(&self, base_delta: [f64; 3]) -> Result<RobotReport, LinkError>;
 
     fn camera_frame(&self) -> Option<CameraFrame>;
+
+    /// Tells the robot of a change of the live model (every accepted change and undo, and on
+    /// attaching the model as it is). The twin is the model already and ignores it; a ROS robot
+    /// is sent it now, or when the link is up again.
+    fn publish_change(&self, message: &RobotChangeMessage) {
+        let _ = message;
+    }
 }

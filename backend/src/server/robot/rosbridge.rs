@@ -9,7 +9,13 @@
 //!   sends `uint8[]`); the latest frame is kept;
 //! - movement, advertised and published: `geometry_msgs/Pose2D` holding the suggested base
 //!   movement in the robot's frame, `x` forward and `y` left in metres, `theta` counter-clockwise
-//!   in radians.
+//!   in radians;
+//! - changes, advertised and published: `std_msgs/String` whose `data` is the JSON of
+//!   [`RobotChangeMessage`] (`reconcile-change/1`: the change and the whole world model after
+//!   it), after every accepted change and undo. The topic is advertised on a connection just
+//!   before its first change message; on every (re)connection the latest message is sent again
+//!   (at start, the model as the database left it, when it holds changes), so a robot that was
+//!   offline catches up with the model.
 //!
 //! A dropped link is retried with exponential backoff (doubling, capped); meanwhile the server
 //! answers from the last model it received and says so in the link's status.
@@ -17,7 +23,7 @@
 use super::{CameraFrame, LinkError, LinkUpdate, RobotLink};
 use base64::Engine;
 use futures_util::{SinkExt, StreamExt};
-use reconcile_core::wire::{ROBOT_WORLD_FORMAT, RobotLinkStatus, RobotReport, RobotWorldMessage};
+use reconcile_core::wire::{ROBOT_WORLD_FORMAT, RobotChangeMessage, RobotLinkStatus, RobotReport, RobotWorldMessage};
 use serde_json::{Value, json};
 use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
 use std::sync::{Arc, Mutex};
@@ -33,6 +39,7 @@ pub struct RosbridgeConfig {
     pub world_topic: String,
     pub camera_topic: String,
     pub move_topic: String,
+    pub change_topic: String,
     /// The first wait before reconnecting; it doubles after each failed try.
     pub initial_backoff: Duration,
     pub max_backoff: Duration,
@@ -45,6 +52,7 @@ impl RosbridgeConfig {
             world_topic: "/reconcile/world_model".into(),
             camera_topic: "/camera/image/compressed".into(),
             move_topic: "/reconcile/base_move".into(),
+            change_topic: "/reconcile/change".into(),
             initial_backoff: Duration::from_millis(250),
             max_backoff: Duration::from_secs(10),
         }
@@ -63,6 +71,8 @@ struct Shared {
     frame_announced: Mutex<Option<Instant>>,
     /// An announcement of the newest frame is scheduled.
     frame_pending: AtomicBool,
+    /// The latest change message (rosbridge `publish` JSON), sent again on every connection.
+    latest_change: Mutex<Option<String>>,
 }
 
 /// A camera frame is announced (a `robot` event, on which pages fetch the picture) at most this
@@ -113,12 +123,22 @@ fn lock<T>(mutex: &Mutex<T>) -> std::sync::MutexGuard<'_, T> {
     }
 }
 
+/// A message for the robot, queued for the connection.
+#[derive(Debug)]
+enum Outgoing {
+    /// A movement (`publish` on the movement topic).
+    Move(String),
+    /// A change message (`publish` on the change topic, advertised first on each connection).
+    Change(String),
+}
+
 /// The link; its task runs until the server stops.
 #[derive(Debug)]
 pub struct RosbridgeLink {
     shared: Arc<Shared>,
-    outgoing: UnboundedSender<String>,
+    outgoing: UnboundedSender<Outgoing>,
     move_topic: String,
+    change_topic: String,
 }
 
 impl RosbridgeLink {
@@ -137,11 +157,12 @@ impl RosbridgeLink {
             frames: AtomicU64::new(0),
             frame_announced: Mutex::new(None),
             frame_pending: AtomicBool::new(false),
+            latest_change: Mutex::new(None),
         });
         let (outgoing, outgoing_queue) = mpsc::unbounded_channel();
-        let move_topic = config.move_topic.clone();
+        let (move_topic, change_topic) = (config.move_topic.clone(), config.change_topic.clone());
         tokio::spawn(run(config, Arc::clone(&shared), updates, outgoing_queue));
-        RosbridgeLink { shared, outgoing, move_topic }
+        RosbridgeLink { shared, outgoing, move_topic, change_topic }
     }
 }
 
@@ -164,12 +185,22 @@ impl RobotLink for RosbridgeLink {
             "topic": self.move_topic,
             "msg": {"x": dx, "y": dy, "theta": dyaw_deg.to_radians()},
         });
-        self.outgoing.send(message.to_string()).map_err(|_| LinkError::Disconnected)?;
+        self.outgoing.send(Outgoing::Move(message.to_string())).map_err(|_| LinkError::Disconnected)?;
         Ok(self.report())
     }
 
     fn camera_frame(&self) -> Option<CameraFrame> {
         lock(&self.shared.camera).clone()
+    }
+
+    fn publish_change(&self, message: &RobotChangeMessage) {
+        let data = serde_json::to_string(message).unwrap_or_default();
+        let publish = json!({"op": "publish", "topic": self.change_topic, "msg": {"data": data}}).to_string();
+        *lock(&self.shared.latest_change) = Some(publish.clone());
+        // While the link is down the message waits in `latest_change` for the next connection.
+        if self.shared.connected.load(Ordering::Acquire) {
+            let _ = self.outgoing.send(Outgoing::Change(publish));
+        }
     }
 }
 
@@ -190,7 +221,7 @@ async fn run(
     config: RosbridgeConfig,
     shared: Arc<Shared>,
     updates: UnboundedSender<LinkUpdate>,
-    mut outgoing: UnboundedReceiver<String>,
+    mut outgoing: UnboundedReceiver<Outgoing>,
 ) {
     let mut backoff = config.initial_backoff;
     loop {
@@ -225,7 +256,7 @@ async fn session(
     config: &RosbridgeConfig,
     shared: &Arc<Shared>,
     updates: &UnboundedSender<LinkUpdate>,
-    outgoing: &mut UnboundedReceiver<String>,
+    outgoing: &mut UnboundedReceiver<Outgoing>,
     socket: Socket,
 ) -> String {
     let (mut sink, mut stream) = socket.split();
@@ -235,8 +266,18 @@ async fn session(
                "type": "sensor_msgs/CompressedImage", "throttle_rate": 200, "queue_length": 1}),
         json!({"op": "advertise", "id": "reconcile-move", "topic": config.move_topic, "type": "geometry_msgs/Pose2D"}),
     ];
-    for message in hello {
-        if let Err(e) = sink.send(Message::text(message.to_string())).await {
+    let mut opening: Vec<String> = hello.iter().map(Value::to_string).collect();
+    let advertise_change =
+        json!({"op": "advertise", "id": "reconcile-change", "topic": config.change_topic, "type": "std_msgs/String"})
+            .to_string();
+    let mut change_advertised = false;
+    // The robot learns the model as it is now, whatever it missed while the link was down.
+    if let Some(latest) = lock(&shared.latest_change).clone() {
+        opening.extend([advertise_change.clone(), latest]);
+        change_advertised = true;
+    }
+    for message in opening {
+        if let Err(e) = sink.send(Message::text(message)).await {
             return format!("the connection failed: {e}");
         }
     }
@@ -249,8 +290,20 @@ async fn session(
                 Some(Err(e)) => return format!("the connection failed: {e}"),
             },
             Some(message) = outgoing.recv() => {
-                if let Err(e) = sink.send(Message::text(message)).await {
-                    return format!("the connection failed: {e}");
+                let mut messages = Vec::with_capacity(2);
+                match message {
+                    Outgoing::Move(text) => messages.push(text),
+                    Outgoing::Change(text) => {
+                        if !std::mem::replace(&mut change_advertised, true) {
+                            messages.push(advertise_change.clone());
+                        }
+                        messages.push(text);
+                    }
+                }
+                for text in messages {
+                    if let Err(e) = sink.send(Message::text(text)).await {
+                        return format!("the connection failed: {e}");
+                    }
                 }
             }
         }
