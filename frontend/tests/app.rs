@@ -445,6 +445,40 @@ async fn a_change_event_updates_the_world_and_reloads_the_model() {
     assert!(texts(&root, ".world li").join(" ").contains("The microwave: is open"));
 }
 
+/// A robot change that overrode a person's correction says so in the history, in words.
+#[wasm_bindgen_test]
+async fn a_conflict_between_a_correction_and_the_robot_is_shown() {
+    let fakes = Fakes::new(kitchen_report("local", true));
+    let (root, ctx) = mount_with(fakes.services(), || view! { <Shell /> });
+    commands::start(ctx);
+    settle().await;
+    fakes.events.send(StreamSignal::Open);
+    let world = commands::world_of(&kitchen_report("local", true));
+    fakes.server.report.borrow_mut().model_version = 2;
+    let event = serde_json::json!({
+        "type": "change",
+        "model_version": 2,
+        "change": {
+            "id": 2, "kind": "robot", "who": "robot", "at": "2026-01-01T00:00:00Z",
+            "state_changes": [
+                {"op": "del", "literal": "(open microwave$5)", "reason": "observed"},
+                {"op": "add", "literal": "(closed microwave$5)", "reason": "observed"}
+            ],
+            "added_instances": [], "state_before": [], "state_after": [],
+            "conflicts": [{
+                "subject": "(open microwave$5)", "kind": "literal", "correction": 1,
+                "corrected": true, "observed": false, "evidence": "changed"
+            }]
+        },
+        "world": world,
+    });
+    fakes.events.send(StreamSignal::Event { name: "change".into(), data: event.to_string() });
+    settle().await;
+    let notes = texts(&root, ".history .conflict").join(" ");
+    assert!(notes.contains("overrides the correction of change 1"), "{notes}");
+    assert!(notes.contains("the microwave is open"), "what the correction held: {notes}");
+}
+
 #[wasm_bindgen_test]
 async fn a_token_is_asked_for_when_the_server_answers_401() {
     let fakes = Fakes::new(kitchen_report("operator", true));

@@ -7,14 +7,14 @@ use crate::ctx::Ctx;
 use crate::store::{PageStoreFields, undo_target};
 use crate::ui::views::{SceneCanvas, TapBox, TapSlot, ViewKind};
 use crate::words::{
-    ObjectNames, action_words, atom_of, changes_words, class_words, object_words, time_words, unmet_words, who_words,
-    why_words,
+    ObjectNames, action_words, atom_of, changes_words, class_words, literal_words, object_words, time_words,
+    unmet_words, who_words, why_words,
 };
 use leptos::prelude::*;
 use leptos::task::spawn_local;
 use reconcile_core::naming::{Namer, capitalise, join_and};
 use reconcile_core::scene::Scene;
-use reconcile_core::wire::{ChangeKind, HistoryEntry, WorldReport};
+use reconcile_core::wire::{ChangeKind, CorrectionConflict, HistoryEntry, WorldReport};
 
 /// The instance the current explanation is about, if any.
 fn focus(ctx: Ctx) -> Option<String> {
@@ -413,6 +413,23 @@ fn summary(scene: &Scene, entry: &HistoryEntry) -> String {
     if parts.is_empty() { "nothing changed".to_owned() } else { join_and(&parts) }
 }
 
+/// A correction the robot's fresh observation overrode, said so that nobody's word is dropped
+/// silently: "The robot now sees that the microwave is closed, against the correction of change
+/// 3 (the microwave is open)."
+fn conflict_words(scene: &Scene, conflict: &CorrectionConflict) -> String {
+    let state = |holds: bool| match conflict.kind.as_str() {
+        "instance" => format!("{} is {}there", object_words(scene, &conflict.subject), if holds { "" } else { "not " }),
+        _ => literal_words(scene, &conflict.subject, holds),
+    };
+    let how = if conflict.evidence == "acknowledged" { "after it had acknowledged" } else { "and so overrides" };
+    format!(
+        "The robot now sees that {}, {how} the correction of change {} ({}).",
+        state(conflict.observed),
+        conflict.correction,
+        state(conflict.corrected)
+    )
+}
+
 fn entry_view(scene: &Scene, entry: &HistoryEntry) -> AnyView {
     let kind = match entry.kind {
         ChangeKind::Recovery => "Corrected",
@@ -427,6 +444,7 @@ fn entry_view(scene: &Scene, entry: &HistoryEntry) -> AnyView {
                 {undone}
             </p>
             <p class="summary">{capitalise(&summary(scene, entry))}"."</p>
+            {entry.conflicts.iter().map(|c| view! { <p class="conflict" role="note">{conflict_words(scene, c)}</p> }).collect_view()}
             <p class="muted">
                 {format!("By {}, {}. Why: {}.", who_words(&entry.who), time_words(&entry.at), why_words(entry))}
             </p>
