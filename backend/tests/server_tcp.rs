@@ -269,6 +269,52 @@ async fn slow_heads_and_idle_kept_alive_connections_are_closed() {
     assert_eq!(status, 200);
 }
 
+#[tokio::test]
+async fn a_body_trickled_after_its_head_is_answered_408() {
+    use std::time::Duration;
+    use tokio::io::{AsyncReadExt, AsyncWriteExt};
+    let dir = tempfile::tempdir().unwrap();
+    let db = dir.path().join("r.db");
+    let scene = scene("kitchen.json");
+    let server = Server::start(
+        &[
+            "--scene",
+            scene.to_str().unwrap(),
+            "--db",
+            db.to_str().unwrap(),
+            "--body-timeout-s",
+            "1",
+            "--idle-timeout-s",
+            "5",
+        ],
+        &[],
+    );
+    let address = server.base.trim_start_matches("http://").to_owned();
+    let mut slow = tokio::net::TcpStream::connect(&address).await.unwrap();
+    let head = "POST /api/explain HTTP/1.1\r\nHost: 127.0.0.1\r\nContent-Type: application/json\r\nContent-Length: 200\r\n\r\n";
+    slow.write_all(head.as_bytes()).await.unwrap();
+    // A byte every 200 ms: each well within the idle timeout, the whole far beyond the body's.
+    let mut answer = Vec::new();
+    for byte in br#"{"query": "why can't you grasp the mug?"   "#.iter().cycle().take(60) {
+        if slow.write_all(&[*byte]).await.is_err() {
+            break;
+        }
+        let mut buf = [0_u8; 1024];
+        if let Ok(Ok(n)) = tokio::time::timeout(Duration::from_millis(200), slow.read(&mut buf)).await {
+            answer.extend_from_slice(&buf[..n]);
+            if n == 0 || answer.windows(4).any(|w| w == b"\r\n\r\n") {
+                break;
+            }
+        }
+    }
+    let text = String::from_utf8_lossy(&answer);
+    assert!(text.starts_with("HTTP/1.1 408"), "a trickled body is refused: {text:?}");
+    // A body sent at once is still read.
+    let (status, body) =
+        post(&server.url("/api/explain"), None, json!({"query": "why can't you grasp the mug?"})).await;
+    assert_eq!(status, 200, "{body}");
+}
+
 #[test]
 fn serve_refuses_to_listen_beyond_loopback_without_tokens() {
     let dir = tempfile::tempdir().unwrap();

@@ -91,6 +91,10 @@ pub struct ServeArgs {
     /// are sent a comment every 15 s, so keep it above that.
     #[arg(long, default_value_t = 120.0)]
     idle_timeout_s: f64,
+    /// A request whose body has not fully arrived this many seconds after its head is answered
+    /// 408 (a client trickling a body byte by byte).
+    #[arg(long, default_value_t = 30.0)]
+    body_timeout_s: f64,
 }
 
 /// A positive number of seconds from a flag.
@@ -136,6 +140,7 @@ pub fn run(args: ServeArgs) -> Result<()> {
             first_request: seconds(args.first_request_timeout_s, "first-request-timeout-s")?,
             header: seconds(args.header_timeout_s, "header-timeout-s")?,
             idle: seconds(args.idle_timeout_s, "idle-timeout-s")?,
+            body: seconds(args.body_timeout_s, "body-timeout-s")?,
         },
     })
 }

@@ -6,6 +6,9 @@
 //!   sending a byte every few seconds, "slowloris"),
 //! - or has neither sent nor been sent a byte for `idle` (a kept-alive connection left open; an
 //!   event stream is sent a comment every 15 s, so it stays).
+//!
+//! A request's body is bounded by `body` where it is read (`routes::ApiJson`): bytes trickled
+//! after the head keep the connection from being idle, so the idle limit alone would not end it.
 
 use axum::serve::Listener;
 use std::future::Future;
@@ -27,6 +30,8 @@ pub struct Limits {
     pub first_request: Duration,
     pub header: Duration,
     pub idle: Duration,
+    /// The longest a request's body may take to arrive, once its head has ended.
+    pub body: Duration,
 }
 
 impl Default for Limits {
@@ -36,6 +41,7 @@ impl Default for Limits {
             first_request: Duration::from_secs(10),
             header: Duration::from_secs(10),
             idle: Duration::from_secs(120),
+            body: Duration::from_secs(30),
         }
     }
 }

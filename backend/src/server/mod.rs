@@ -89,6 +89,8 @@ pub struct ServerConfig {
     pub web_dir: Option<PathBuf>,
     /// Whether viewers see the twin's ground truth in `GET /api/scene`.
     pub viewer_sees_truth: bool,
+    /// The longest a request's body may take to arrive.
+    pub body_timeout: std::time::Duration,
 }
 
 /// What every handler shares.
@@ -285,7 +287,12 @@ pub fn prepare(options: &ServeOptions) -> Result<AppState> {
         }
         (None, None) => tracing::warn!("no built web app found (run `cargo xtask run`): `/` says how to build it"),
     }
-    let config = ServerConfig { tokens: options.tokens.clone(), web_dir, viewer_sees_truth: options.viewer_sees_truth };
+    let config = ServerConfig {
+        tokens: options.tokens.clone(),
+        web_dir,
+        viewer_sees_truth: options.viewer_sees_truth,
+        body_timeout: options.limits.body,
+    };
     Ok(AppState { config: Arc::new(config), live, workers, robot })
 }
 

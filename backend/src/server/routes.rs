@@ -31,17 +31,23 @@ use tokio::sync::broadcast::error::RecvError;
 const HISTORY_TURNS: usize = 200;
 
 /// A JSON body whose rejections (bad JSON 400, wrong shape 422, wrong content type 415, too
-/// large 413) answer `{"error": ...}` like every other refusal.
+/// large 413, not all sent within the body timeout 408) answer `{"error": ...}` like every other
+/// refusal.
 #[derive(Debug)]
 pub struct ApiJson<T>(pub T);
 
-impl<T: DeserializeOwned, S: Send + Sync> FromRequest<S> for ApiJson<T> {
+impl<T: DeserializeOwned> FromRequest<AppState> for ApiJson<T> {
     type Rejection = AppError;
 
-    async fn from_request(request: Request, state: &S) -> Result<Self, Self::Rejection> {
-        match Json::<T>::from_request(request, state).await {
-            Ok(Json(value)) => Ok(ApiJson(value)),
-            Err(rejection) => Err(json_rejection(rejection)),
+    async fn from_request(request: Request, state: &AppState) -> Result<Self, Self::Rejection> {
+        let limit = state.config.body_timeout;
+        match tokio::time::timeout(limit, Json::<T>::from_request(request, state)).await {
+            Ok(Ok(Json(value))) => Ok(ApiJson(value)),
+            Ok(Err(rejection)) => Err(json_rejection(rejection)),
+            Err(_) => Err(AppError::client(
+                StatusCode::REQUEST_TIMEOUT,
+                format!("the request body did not arrive within {} s", limit.as_secs_f64()),
+            )),
         }
     }
 }
