@@ -444,13 +444,36 @@ const POINTERS: &[&str] = &[
     "see",
 ];
 
-/// Whether the rebuttal points at an object without naming it.
+/// Forms of "to be" after which "there" and "here" introduce something new ("there is a unicorn
+/// on the table", "here's a ...") rather than point at a place ("it's there").
+const EXISTENTIAL_BE: &[&str] = &["is", "are", "was", "were", "s", "isnt", "arent", "wasnt", "werent", "be", "re"];
+
+/// Whether the rebuttal points at an object without naming it. "There" and "here" point only as
+/// places ("it's over there", "there it is"), not in "there is a ..." which brings in a new thing.
 fn points_at_object(rebuttal: &str) -> bool {
-    rebuttal
-        .split(|c: char| !c.is_alphanumeric() && c != '\'')
-        .map(|w| w.trim_matches('\'').to_lowercase())
-        .map(|w| w.split('\'').next().map(str::to_owned).unwrap_or_default())
-        .any(|w| POINTERS.contains(&w.as_str()))
+    let words: Vec<String> = rebuttal
+        .split(|c: char| !c.is_alphanumeric() && c != '\'' && c != '\u{2019}')
+        .filter(|w| !w.is_empty())
+        .map(|w| w.trim_matches(['\'', '\u{2019}']).to_lowercase().replace('\u{2019}', "'"))
+        .collect();
+    // "there's" and "there s" read alike: the word, then what follows its apostrophe.
+    let split: Vec<(String, Option<String>)> = words
+        .iter()
+        .map(|w| match w.split_once('\'') {
+            Some((head, rest)) => (head.to_owned(), Some(rest.to_owned())),
+            None => (w.clone(), None),
+        })
+        .collect();
+    split.iter().enumerate().any(|(i, (word, clitic))| {
+        if !POINTERS.contains(&word.as_str()) {
+            return false;
+        }
+        if word == "there" || word == "here" {
+            let next = clitic.clone().or_else(|| split.get(i + 1).map(|(w, _)| w.clone()));
+            return !next.is_some_and(|n| EXISTENTIAL_BE.contains(&n.as_str()));
+        }
+        true
+    })
 }
 
 /// A phrase of the person's, quoted for the answer: "a unicorn".
