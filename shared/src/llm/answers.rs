@@ -198,7 +198,9 @@ fn bound(schema: &mut Value) {
 /// list of it is unbounded. Strings count twice their `maxLength` plus the quotes, for escapes.
 pub fn max_answer_chars(schema: &Value) -> Option<usize> {
     let map = schema.as_object()?;
-    if let Some(Value::Array(symbols)) = map.get("enum") {
+    // A phrase's enum is a guide ([`offer_phrases`]); a server that ignores it may write up to
+    // the phrase's `maxLength`.
+    if let Some(Value::Array(symbols)) = map.get("enum").filter(|_| !map.contains_key("maxLength")) {
         return symbols.iter().map(|s| Some(serde_json::to_string(s).ok()?.len())).max()?;
     }
     for key in ["anyOf", "oneOf"] {
@@ -291,6 +293,45 @@ pub fn restrict(schema: &mut Value, pointer: &str, symbols: &[&str]) -> bool {
     }
 }
 
+/// Offers `spans` (the person's words, [`super::grounding::phrase_spans`]) as the `enum` of every
+/// phrase the model reads in a schema (`action`, `text`, `subject`, `state`), with `null` where the
+/// phrase may be missing, so a constraining server can write only the person's words. The phrase
+/// keeps its `maxLength`, which marks its `enum` as a guide: [`conforms`] does not hold an answer
+/// to it, since the grounding check ([`PersonText::contains`]) accepts what the enum cannot list
+/// (case, inflection, typos) when a server does not constrain.
+pub fn offer_phrases(schema: &mut Value, spans: &[String]) {
+    let Some(map) = schema.as_object_mut() else {
+        return;
+    };
+    if let Some(Value::Object(properties)) = map.get_mut("properties") {
+        for (name, property) in properties.iter_mut() {
+            if matches!(name.as_str(), "action" | "text" | "subject" | "state")
+                && let Some(place) = property.as_object_mut()
+                && place.contains_key("maxLength")
+            {
+                let nullable = match place.get("type") {
+                    Some(Value::Array(types)) => types.iter().any(|t| t == "null"),
+                    _ => false,
+                };
+                let mut values: Vec<Value> = spans.iter().cloned().map(Value::String).collect();
+                if nullable {
+                    values.push(Value::Null);
+                }
+                place.insert("enum".into(), Value::Array(values));
+            }
+            offer_phrases(property, spans);
+        }
+    }
+    if let Some(items) = map.get_mut("items") {
+        offer_phrases(items, spans);
+    }
+    for key in ["anyOf", "oneOf", "allOf", "prefixItems"] {
+        if let Some(Value::Array(list)) = map.get_mut(key) {
+            list.iter_mut().for_each(|s| offer_phrases(s, spans));
+        }
+    }
+}
+
 /// Checks an answer against the schema that was sent, whatever the server enforced: every string
 /// within its `maxLength` or one of its `enum`, every list within its `maxItems`, every property
 /// of the schema and no other. A repeated symbol is allowed here (servers that ignore
@@ -299,7 +340,8 @@ pub fn conforms(value: &Value, schema: &Value) -> Result<(), Rejection> {
     let Some(map) = schema.as_object() else {
         return Ok(());
     };
-    if let Some(Value::Array(symbols)) = map.get("enum") {
+    // A phrase's enum (it has a `maxLength` too) guides the server; the grounding check judges it.
+    if let Some(Value::Array(symbols)) = map.get("enum").filter(|_| !map.contains_key("maxLength")) {
         return if symbols.contains(value) {
             Ok(())
         } else {

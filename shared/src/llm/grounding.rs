@@ -82,6 +82,45 @@ impl Word {
     }
 }
 
+/// Texts of more words than this get no phrase `enum` (the check of [`PersonText::contains`]
+/// still applies): a query has at most 2,000 characters, but a question of a few dozen words is
+/// what people say, and the list grows with the words.
+const MAX_SPAN_WORDS: usize = 40;
+/// The longest run of the person's words a phrase of the `enum` takes.
+const MAX_SPAN_LEN: usize = 5;
+/// The most words a two-word phrase may leave out between its words ("pick the box up").
+const MAX_GAP: usize = 3;
+
+/// The phrases a model may read in `text`, for the schema's `enum` of each phrase field, so that
+/// a server that constrains its output by the schema (vLLM, llama-server, Ollama) can only write
+/// the person's words: every run of one to five words, and every pair of words with up to three
+/// left out between them (a verb and its particle around the object). Each is within
+/// `max_chars`. `None` when the text has more than [`MAX_SPAN_WORDS`] words. Every phrase listed
+/// is one [`PersonText::contains`] accepts.
+pub fn phrase_spans(text: &str, max_chars: usize) -> Option<Vec<String>> {
+    let words = words(text);
+    if words.is_empty() || words.len() > MAX_SPAN_WORDS {
+        return None;
+    }
+    let mut spans: Vec<String> = Vec::new();
+    let mut push = |span: String| {
+        if span.chars().count() <= max_chars && !spans.contains(&span) {
+            spans.push(span);
+        }
+    };
+    for start in 0..words.len() {
+        for end in start + 1..=(start + MAX_SPAN_LEN).min(words.len()) {
+            push(words[start..end].join(" "));
+        }
+        for gap in 1..=MAX_GAP {
+            if let Some(last) = words.get(start + gap + 1) {
+                push(format!("{} {last}", words[start]));
+            }
+        }
+    }
+    Some(spans)
+}
+
 /// A robot symbol rather than an English word.
 fn is_symbol(word: &str) -> bool {
     word.contains(['_', '$'])
@@ -173,6 +212,30 @@ mod tests {
         check("Why can't you grasp your purple mug?", "pour", false);
         check("But the microwave is open!", "oven", false);
         check("But the microwave is opne!", "open", true);
+    }
+
+    #[test]
+    fn the_phrase_enum_holds_the_persons_words_and_only_them() {
+        let text = "Why won't you pick the box up?";
+        let spans = phrase_spans(text, 60).unwrap();
+        for wanted in ["pick", "pick up", "box", "the box", "pick the box up", "why won't you pick the"] {
+            assert!(spans.iter().any(|s| s == wanted), "{wanted:?} in {spans:?}");
+        }
+        for unwanted in ["pick box up", "up", "box pick", "put", "crate"] {
+            assert_eq!(spans.iter().any(|s| s == unwanted), unwanted == "up", "{unwanted:?} in {spans:?}");
+        }
+        // Every phrase listed passes the grounding check, and none is listed twice.
+        let person = PersonText::new(text);
+        assert!(spans.iter().all(|s| person.contains(s)));
+        let mut sorted = spans.clone();
+        sorted.sort();
+        sorted.dedup();
+        assert_eq!(sorted.len(), spans.len());
+        // Bounded: a long text has no enum, a long run is cut by characters.
+        assert!(phrase_spans(&"word ".repeat(41), 60).is_none());
+        assert!(phrase_spans("", 60).is_none());
+        assert!(phrase_spans("extraordinarily incomprehensible", 20).unwrap().iter().all(|s| s.len() <= 20));
+        assert_eq!(phrase_spans("the robot's gripper", 60).unwrap()[..3], ["the", "the robot", "the robot gripper"]);
     }
 
     #[test]

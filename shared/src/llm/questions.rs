@@ -5,8 +5,10 @@ use base64::Engine;
 use serde_json::Value;
 
 use super::answers::{
-    FusedAnswer, LocateAnswer, MatchAnswer, QueryAnswer, RebuttalAnswer, max_tokens_for, restrict, schema_for,
+    FusedAnswer, LocateAnswer, MAX_TEXT_CHARS, MatchAnswer, QueryAnswer, RebuttalAnswer, max_tokens_for, offer_phrases,
+    restrict, schema_for,
 };
+use super::grounding::phrase_spans;
 use super::prompts::{SYSTEM, Template, candidate_list, quote};
 use super::protocol::{ChatRequest, Content, ContentPart, ImageUrl, Message, ResponseFormat};
 use crate::oracle::{Candidate, MatchKind};
@@ -62,10 +64,19 @@ fn request(config: &LlmConfig, name: &str, schema: Value, user: Content) -> Chat
     }
 }
 
+/// The schema of an answer that reads phrases in `text`: the person's words are its phrases'
+/// `enum` when the text is short enough ([`phrase_spans`]).
+fn reading_schema(mut schema: Value, text: &str) -> Value {
+    if let Some(spans) = phrase_spans(text, MAX_TEXT_CHARS) {
+        offer_phrases(&mut schema, &spans);
+    }
+    schema
+}
+
 /// Reading a query (stepwise).
 pub fn query_question(config: &LlmConfig, query: &str) -> ChatRequest {
     let prompt = Template::Query.render(&[("query", &quote(query))]);
-    request(config, "query_reading", schema_for::<QueryAnswer>(), Content::Text(prompt))
+    request(config, "query_reading", reading_schema(schema_for::<QueryAnswer>(), query), Content::Text(prompt))
 }
 
 /// Which of `candidates` `phrase` means (stepwise; every kind).
@@ -86,7 +97,8 @@ pub fn match_question(config: &LlmConfig, kind: MatchKind, phrase: &str, candida
 /// Reading a rebuttal.
 pub fn rebuttal_question(config: &LlmConfig, rebuttal: &str) -> ChatRequest {
     let prompt = Template::Rebuttal.render(&[("rebuttal", &quote(rebuttal))]);
-    request(config, "rebuttal_reading", schema_for::<RebuttalAnswer>(), Content::Text(prompt))
+    let schema = reading_schema(schema_for::<RebuttalAnswer>(), rebuttal);
+    request(config, "rebuttal_reading", schema, Content::Text(prompt))
 }
 
 /// What the fused question offers: the candidates shown in the prompt, and the symbols the
@@ -106,7 +118,7 @@ pub fn fused_question(config: &LlmConfig, query: &str, offer: FusedOffer<'_>) ->
         ("actions", &candidate_list(offer.shown_actions)),
         ("query", &quote(query)),
     ]);
-    let mut schema = schema_for::<FusedAnswer>();
+    let mut schema = reading_schema(schema_for::<FusedAnswer>(), query);
     restrict(&mut schema, "/properties/skills", offer.action_symbols);
     restrict(&mut schema, "/properties/objects/items/properties/classes", offer.class_symbols);
     request(config, "explanation_reading", schema, Content::Text(prompt))

@@ -110,7 +110,7 @@ fn schemas_are_strict_with_live_enums() {
     check_schema(
         query_question(&LlmConfig::default(), "why").response_format.json_schema.schema,
         expect![[
-            r#"{"type":"object","additionalProperties":false,"properties":{"reasoning":{"type":"string","maxLength":400},"action":{"type":["string","null"],"maxLength":60},"objects":{"type":"array","items":{"required":["text","role"],"type":"object","properties":{"text":{"type":"string","maxLength":60},"role":{"type":["string","null"],"maxLength":12}},"additionalProperties":false},"maxItems":6}},"required":["reasoning","action","objects"]}"#
+            r#"{"type":"object","additionalProperties":false,"properties":{"reasoning":{"type":"string","maxLength":400},"action":{"type":["string","null"],"maxLength":60,"enum":["why",null]},"objects":{"type":"array","items":{"required":["text","role"],"type":"object","properties":{"text":{"type":"string","maxLength":60,"enum":["why"]},"role":{"type":["string","null"],"maxLength":12}},"additionalProperties":false},"maxItems":6}},"required":["reasoning","action","objects"]}"#
         ]],
     );
     let offer = FusedOffer {
@@ -519,6 +519,38 @@ fn every_question() -> Vec<ChatRequest> {
         fused_question(&config, "why", offer),
         locate_question(&config, "mug", &[0xFF, 0xD8, 0xFF]),
     ]
+}
+
+#[test]
+fn phrases_are_offered_from_the_persons_words() {
+    let config = LlmConfig::default();
+    let schema = query_question(&config, "Why can't you pick the purple mug up?").response_format.json_schema.schema;
+    let listed = |schema: &Value, pointer: &str| schema.pointer(pointer).and_then(Value::as_array).cloned();
+    let action = listed(&schema, "/properties/action/enum").unwrap();
+    assert!(action.contains(&json!("pick up")) && action.contains(&json!("pick")) && action.contains(&Value::Null));
+    let text = listed(&schema, "/properties/objects/items/properties/text/enum").unwrap();
+    assert!(text.contains(&json!("purple mug")) && text.contains(&json!("the purple mug")));
+    assert!(!text.contains(&json!("greenish cup")) && !text.contains(&Value::Null));
+    // A guide for a constraining server, not a bound: an answer that a server wrote freely is
+    // judged by the grounding check (case, inflection), so it still fits the schema.
+    let free = json!({"reasoning": "r", "action": "picking up", "objects": [{"text": "Purple Mug", "role": null}]});
+    assert_eq!(conforms(&free, &schema).map_err(|r| r.reason), Ok(()));
+    let long = json!({"reasoning": "r", "action": "p".repeat(61), "objects": []});
+    assert!(conforms(&long, &schema).is_err());
+    // The rebuttal's claimed states and subjects, the fused reading's phrases.
+    let rebuttal = rebuttal_question(&config, "but the drawer isn't locked").response_format.json_schema.schema;
+    let state = listed(&rebuttal, "/properties/claims/items/properties/state/enum").unwrap();
+    assert!(state.contains(&json!("locked")) && !state.contains(&Value::Null));
+    assert!(
+        listed(&rebuttal, "/properties/claims/items/properties/subject/enum").unwrap().contains(&json!("the drawer"))
+    );
+    let fused = &every_question()[5];
+    assert!(listed(&fused.response_format.json_schema.schema, "/properties/action/enum").is_some());
+    // A text too long to list: no enum, the bound and the grounding check stay.
+    let many = "the mug ".repeat(30);
+    let schema = query_question(&config, &many).response_format.json_schema.schema;
+    assert_eq!(schema.pointer("/properties/action/enum"), None);
+    assert_eq!(schema.pointer("/properties/action/maxLength"), Some(&json!(60)));
 }
 
 #[test]
