@@ -59,6 +59,24 @@ pub fn choose_oracle(
     })
 }
 
+/// The language-model oracle that gives a late answer ([`crate::server`]'s follow-up of an
+/// explanation whose model missed its deadline): the configured one, with the whole of one
+/// call's time (`RECONCILE_LLM_TIMEOUT_S`) as its deadline when that is longer. `None` when the
+/// language model is not the configured oracle.
+pub fn late_oracle(
+    requested: Option<OracleKind>,
+    target: OracleFor<'_>,
+) -> Result<Option<LlmOracle<HttpTransport>>, SettingsError> {
+    let Some(mut settings) = LlmSettings::from_env()? else {
+        return Ok(None);
+    };
+    if requested == Some(OracleKind::Lexical) {
+        return Ok(None);
+    }
+    settings.deadline = settings.deadline.max(settings.timeout);
+    llm_oracle(&settings, target).map(Some)
+}
+
 /// The language-model oracle over HTTP.
 pub fn llm_oracle(settings: &LlmSettings, target: OracleFor<'_>) -> Result<LlmOracle<HttpTransport>, SettingsError> {
     let transport = HttpTransport::new(settings)?;

@@ -681,3 +681,89 @@ fn the_server_answers_through_the_model_and_keeps_to_one_oracle() {
     assert_eq!(recovered["recovery"]["accepted"], true, "{recovered}");
     let _ = std::fs::remove_file(&db);
 }
+
+/// Starts `reconcile serve` on the kitchen with a language model at `model` whose answers are due
+/// within half a second; returns the server and its database (removed by the caller).
+fn serve_with_deadline(model: &ScriptedServer, name: &str) -> (server_support::Server, PathBuf) {
+    let db = std::env::temp_dir().join(format!("reconcile-{name}-{}.db", std::process::id()));
+    let _ = std::fs::remove_file(&db);
+    let scene = server_support::scene("kitchen.json");
+    let url = model.base_url();
+    let server = server_support::Server::start(
+        &["--scene", scene.to_str().unwrap(), "--db", db.to_str().unwrap()],
+        &[("RECONCILE_LLM_URL", url.as_str()), ("RECONCILE_LLM_DEADLINE_S", "0.5"), ("RECONCILE_LLM_TIMEOUT_S", "10")],
+    );
+    (server, db)
+}
+
+/// The conversation turns that follow another (the model's later answers), once the server has
+/// logged what became of the late answer.
+fn later_turns(server: &server_support::Server) -> Vec<Value> {
+    let start = std::time::Instant::now();
+    let settled =
+        || server.log.lock().unwrap().iter().any(|l| l.contains("late answer") || l.contains("answered after"));
+    while !settled() && start.elapsed() < Duration::from_secs(30) {
+        std::thread::sleep(Duration::from_millis(50));
+    }
+    assert!(settled(), "the late answer was not settled: {:?}", server.log.lock().unwrap());
+    let history: Value = reqwest::blocking::get(server.url("/api/history")).unwrap().json().unwrap();
+    history["turns"].as_array().unwrap().iter().filter(|t| !t["follows"].is_null()).cloned().collect()
+}
+
+fn explain_over_http(server: &server_support::Server, query: &str) -> Value {
+    reqwest::blocking::Client::new()
+        .post(server.url("/api/explain"))
+        .json(&json!({ "query": query }))
+        .send()
+        .unwrap()
+        .json()
+        .unwrap()
+}
+
+#[test]
+fn a_model_that_misses_the_deadline_answers_later_in_a_turn_that_follows() {
+    // The first call is answered after the half-second deadline (in a debug build the first call
+    // may even be the late one: then the quick answer asked nothing); with a whole call's time,
+    // the model reads "the green mug" as the red one, which is not what the embedded matcher
+    // said: that answer is logged and announced as a turn that follows.
+    let model = ScriptedServer::start(|body, n| {
+        let reply = match kitchen_model(body) {
+            Reply::Content(text) => Reply::Content(text.replace("mug_green", "mug_red")),
+            other => other,
+        };
+        if n == 0 { Reply::Delayed(Duration::from_secs(2), Box::new(reply)) } else { reply }
+    });
+    let (server, db) = serve_with_deadline(&model, "late");
+    let query = "Why can't you pour into the green mug?";
+    let quick = explain_over_http(&server, query);
+    assert_eq!((quick["oracle"].as_str(), quick["degraded"].as_bool()), (Some("lexical"), Some(true)), "{quick}");
+    assert!(quick["degraded_reason"].as_str().unwrap().contains("deadline"), "{quick}");
+    assert_eq!(quick["object_class"], "mug_green");
+    let later = later_turns(&server);
+    assert_eq!(later.len(), 1, "{later:?}");
+    let turn = &later[0];
+    assert_eq!(turn["query"], query);
+    assert_eq!(
+        (turn["explanation"]["oracle"].as_str(), turn["explanation"]["degraded"].as_bool()),
+        (Some("llm"), Some(false))
+    );
+    assert_eq!(turn["explanation"]["object_class"], "mug_red");
+    let history: Value = reqwest::blocking::get(server.url("/api/history")).unwrap().json().unwrap();
+    let first = history["turns"].as_array().unwrap().iter().find(|t| t["follows"].is_null()).unwrap().clone();
+    assert_eq!(turn["follows"], first["id"]);
+    let _ = std::fs::remove_file(&db);
+}
+
+#[test]
+fn a_late_answer_that_agrees_is_not_sent() {
+    // Late, but the same as the embedded matcher's answer: nothing more is said.
+    let model = ScriptedServer::start(|body, n| {
+        if n == 0 { Reply::Delayed(Duration::from_secs(2), Box::new(kitchen_model(body))) } else { kitchen_model(body) }
+    });
+    let (server, db) = serve_with_deadline(&model, "late-same");
+    let quick = explain_over_http(&server, "Why can't you pour into the green mug?");
+    assert_eq!(quick["degraded"], true, "{quick}");
+    assert_eq!(later_turns(&server), Vec::<Value>::new());
+    assert!(server.log.lock().unwrap().iter().any(|l| l.contains("agrees with the quick one")));
+    let _ = std::fs::remove_file(&db);
+}

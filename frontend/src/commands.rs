@@ -203,6 +203,7 @@ pub fn ask(ctx: Ctx, query: &str) -> bool {
         asked: Vec::new(),
         reply: Reply::Pending,
         rebuttals: Vec::new(),
+        later: None,
     });
     send(ctx, id);
     true
@@ -350,6 +351,7 @@ pub fn point_out_missed(ctx: Ctx, object: &str) -> bool {
         asked: Vec::new(),
         reply: Reply::Pending,
         rebuttals: Vec::new(),
+        later: None,
     });
     spawn_local(async move {
         answer_turn(ctx, id).await;

@@ -31,6 +31,7 @@ pub fn conversation_jsonl(turns: &[Turn], who: &str) -> String {
             explanation,
             recovery: None,
             change_id: None,
+            follows: None,
         };
         for (i, asked) in turn.asked.iter().enumerate() {
             push(explain(next(), &turn.answers[..i.min(turn.answers.len())], asked.explanation.clone()));
@@ -50,6 +51,7 @@ pub fn conversation_jsonl(turns: &[Turn], who: &str) -> String {
                 explanation: report.explanation.clone(),
                 recovery: Some(report.recovery.clone()),
                 change_id: None,
+                follows: None,
             });
         }
     }

@@ -5,7 +5,9 @@
 use crate::commands;
 use crate::ctx::Ctx;
 use crate::services::{StreamConnection, StreamSignal};
-use crate::store::{Backend, ConnectionStoreFields, PageStoreFields, StreamState, record_change, record_turn};
+use crate::store::{
+    Backend, ConnectionStoreFields, PageStoreFields, StreamState, attach_later, record_change, record_turn,
+};
 use leptos::prelude::*;
 use reconcile_core::wire::ServerEvent;
 use std::rc::Rc;
@@ -177,11 +179,18 @@ fn on_event(ctx: Ctx, name: &str, data: &str) {
             });
             commands::refresh_model(ctx);
         }
-        ServerEvent::Turn { turn } => store.history().update(|history| {
-            if let Some(history) = history {
-                record_turn(history, *turn, KEPT_TURNS);
+        ServerEvent::Turn { turn } => {
+            if turn.follows.is_some() {
+                store.conversation().update(|conversation| {
+                    attach_later(conversation, &turn);
+                });
             }
-        }),
+            store.history().update(|history| {
+                if let Some(history) = history {
+                    record_turn(history, *turn, KEPT_TURNS);
+                }
+            });
+        }
         ServerEvent::RobotLink { status } => {
             store.connection().robot_link().set(Some(status.clone()));
             store.robot().update(|robot| {

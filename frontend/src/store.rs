@@ -127,6 +127,9 @@ pub struct Turn {
     pub reply: Reply,
     /// What the person said against the explanation, oldest first.
     pub rebuttals: Vec<Rebuttal>,
+    /// The language model's own answer, when it came after the robot had answered with its
+    /// built-in matcher (the model missed the answer's deadline) and says something else.
+    pub later: Option<Box<Explanation>>,
 }
 
 /// A clarifying question of a turn and the candidate the person chose.
@@ -212,6 +215,28 @@ pub fn record_change(history: &mut HistoryReport, change: &HistoryEntry) {
 }
 
 /// Records a conversation turn of anyone in the history, keeping the latest `keep`.
+/// Gives a later answer of the language model (a turn that `follows` another) to the newest turn
+/// of this session that asked the same question and got the built-in matcher's answer; returns
+/// whether one took it.
+pub fn attach_later(conversation: &mut [Turn], later: &ConversationTurn) -> bool {
+    if later.follows.is_none() {
+        return false;
+    }
+    let waiting = conversation.iter_mut().rev().find(|turn| {
+        turn.later.is_none()
+            && turn.query == later.query
+            && turn.answers == later.answers
+            && matches!(&turn.reply, Reply::Answered { explanation, on_tablet: false } if explanation.degraded)
+    });
+    match waiting {
+        Some(turn) => {
+            turn.later = Some(Box::new(later.explanation.clone()));
+            true
+        }
+        None => false,
+    }
+}
+
 pub fn record_turn(history: &mut HistoryReport, turn: ConversationTurn, keep: usize) {
     if history.turns.iter().any(|t| t.id == turn.id) {
         return;

@@ -18,7 +18,7 @@ use reconcile_frontend::store::{
     Asked, ConnectionStoreFields, PageStoreFields, Rebuttal, RebuttalOutcome, Reply, StreamState, Turn,
 };
 use reconcile_frontend::ui::app::{Shell, SpeechSwitch};
-use reconcile_frontend::ui::conversation::{ON_TABLET_WORDS, Transcript};
+use reconcile_frontend::ui::conversation::{LATER_WORDS, ON_TABLET_WORDS, Transcript};
 use reconcile_frontend::words::{Typed, badge_words, candidate_labels, thousands, typed_problem};
 use std::cell::RefCell;
 use std::rc::Rc;
@@ -477,6 +477,50 @@ async fn a_conflict_between_a_correction_and_the_robot_is_shown() {
     let notes = texts(&root, ".history .conflict").join(" ");
     assert!(notes.contains("overrides the correction of change 1"), "{notes}");
     assert!(notes.contains("the microwave is open"), "what the correction held: {notes}");
+}
+
+#[wasm_bindgen_test]
+async fn the_language_models_later_answer_is_shown_under_the_quick_one() {
+    let fakes = Fakes::new(kitchen_report("local", true));
+    let (root, ctx) = mount_with(fakes.services(), || view! { <Shell /> });
+    commands::start(ctx);
+    settle().await;
+    fakes.events.send(StreamSignal::Open);
+    // The built-in matcher answered because the model missed its deadline.
+    let query = "Why can't you pour into the green mug?";
+    let mut quick = explained("Why can't you pour into the cup?");
+    quick.degraded = true;
+    quick.degraded_reason = Some("the language model could not be reached: the answer's deadline of 5 s passed".into());
+    ctx.store.conversation().write().push(answered(1, query, quick));
+    settle().await;
+    assert!(all(&root, ".robot.later").is_empty());
+    let model = explained(query);
+    let later = |query: &str, follows: Option<i64>| ConversationTurn {
+        id: 8,
+        kind: TurnKind::Explain,
+        who: "local".into(),
+        at: "2026-01-01T00:00:09Z".into(),
+        query: query.into(),
+        answers: Vec::new(),
+        rebuttal: None,
+        explanation: model.clone(),
+        recovery: None,
+        change_id: None,
+        follows,
+    };
+    // A turn of someone else's question, or one that follows nothing, is not this turn's.
+    for turn in [later("Why can't you grasp the apple?", Some(7)), later(query, None)] {
+        let data = serde_json::json!({"type": "turn", "turn": turn}).to_string();
+        fakes.events.send(StreamSignal::Event { name: "turn".into(), data });
+        settle().await;
+        assert!(all(&root, ".robot.later").is_empty(), "{turn:?}");
+    }
+    let data = serde_json::json!({"type": "turn", "turn": later(query, Some(7))}).to_string();
+    fakes.events.send(StreamSignal::Event { name: "turn".into(), data });
+    settle().await;
+    let shown = texts(&root, ".robot.later").join(" ");
+    assert!(shown.contains(LATER_WORDS), "{shown}");
+    assert!(shown.contains(&model.explanation), "{shown}");
 }
 
 #[wasm_bindgen_test]

@@ -240,6 +240,7 @@ async fn the_views_draw_again_on_a_change_and_not_without_one() {
         asked: Vec::new(),
         reply: Reply::Pending,
         rebuttals: Vec::new(),
+        later: None,
     });
     settle().await;
     assert_eq!(render_counts(&root), before, "no change, no frame");

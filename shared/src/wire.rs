@@ -406,6 +406,11 @@ pub struct ConversationTurn {
     /// The change the turn led to, if the model changed.
     #[serde(default)]
     pub change_id: Option<i64>,
+    /// A later answer: the language model's own answer to the explain turn of this id, which
+    /// the embedded matcher answered when the model missed the answer's deadline. Only sent when
+    /// the model's answer differs.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub follows: Option<i64>,
 }
 
 /// The answer of `GET /api/history`: every change in order, and the latest conversation turns.

@@ -23,6 +23,7 @@ use super::robot::merge::{Corrections, Observed};
 use super::store::{NewChange, NewTurn, PageQuery, Store, StoreError, StoredChange};
 use super::workers::{WorkError, Workers};
 use axum::http::StatusCode;
+use reconcile_core::llm::missed_deadline;
 use reconcile_core::oracle::CameraFrame;
 use reconcile_core::recover::WorldDelta;
 use reconcile_core::scene::{InstanceEntry, Scene, SceneError, SceneFile, build_scene};
@@ -283,7 +284,7 @@ impl LiveModel {
 
     /// Explains `query` on the current model and logs the turn.
     pub async fn explain(
-        &self,
+        self: &Arc<Self>,
         workers: &Workers,
         who: &str,
         query: String,
@@ -295,15 +296,69 @@ impl LiveModel {
         let turn = NewTurn {
             kind: TurnKind::Explain,
             who: who.to_owned(),
-            query,
-            answers,
+            query: query.clone(),
+            answers: answers.clone(),
             rebuttal: None,
             explanation: explanation.clone(),
             recovery: None,
+            follows: None,
         };
         let turn = self.store.log_turn(turn).await.map_err(AppError::internal)?;
+        let id = turn.id;
         self.announce(ServerEvent::Turn { turn: Box::new(turn) });
+        if missed_deadline(&explanation) {
+            let (this, workers, who) = (Arc::clone(self), workers.clone(), who.to_owned());
+            let given = explanation.clone();
+            tokio::spawn(async move { this.follow_up(&workers, snapshot, id, who, query, answers, given).await });
+        }
         Ok(explanation)
+    }
+
+    /// The language model's later answer to explain turn `id`, which the embedded matcher
+    /// answered (`given`) when the model missed the deadline: asked again with a whole call's
+    /// time and, if it says something else about the same model, logged and announced as a turn
+    /// that `follows` it. Nothing is said when the model agrees, fails again, or the model
+    /// changed meanwhile (the answer would be about a world that is gone).
+    #[expect(clippy::too_many_arguments, reason = "the turn being followed, field by field")]
+    async fn follow_up(
+        &self,
+        workers: &Workers,
+        snapshot: Arc<Snapshot>,
+        id: i64,
+        who: String,
+        query: String,
+        answers: Vec<String>,
+        given: Explanation,
+    ) {
+        let Some(late) = workers.late_explain(Arc::clone(&snapshot.scene), query.clone(), answers.clone()).await else {
+            tracing::info!(turn = id, "the language model gave no late answer");
+            return;
+        };
+        if self.snapshot().version != snapshot.version {
+            tracing::info!(turn = id, "the language model's late answer is about a model that has changed; not sent");
+            return;
+        }
+        if same_answer(&late, &given) {
+            tracing::info!(turn = id, "the language model's late answer agrees with the quick one; not sent");
+            return;
+        }
+        let turn = NewTurn {
+            kind: TurnKind::Explain,
+            who,
+            query,
+            answers,
+            rebuttal: None,
+            explanation: late,
+            recovery: None,
+            follows: Some(id),
+        };
+        match self.store.log_turn(turn).await {
+            Ok(turn) => {
+                tracing::info!(turn = turn.id, follows = id, "the language model answered after its deadline");
+                self.announce(ServerEvent::Turn { turn: Box::new(turn) });
+            }
+            Err(error) => tracing::warn!(%error, "a late answer of the language model could not be logged"),
+        }
     }
 
     /// Runs a recovery and, if the model changes, commits and publishes the change. Runs to the
@@ -349,6 +404,7 @@ impl LiveModel {
                 rebuttal: Some(rebuttal.clone()),
                 explanation: report.explanation.clone(),
                 recovery: Some(report.recovery.clone()),
+                follows: None,
             };
             let delta = match recovered.change {
                 Some(model_change) => {
@@ -574,6 +630,24 @@ fn robot_message(version: u64, change: Option<HistoryEntry>, world: &WorldReport
             acknowledged_change: None,
         },
     }
+}
+
+/// Whether two explanations say the same thing about the model, whoever answered: the same
+/// finding, about the same symbols, with the same question back.
+fn same_answer(a: &Explanation, b: &Explanation) -> bool {
+    let key = |e: &Explanation| {
+        (
+            e.divergence,
+            e.action.clone(),
+            e.object_class.clone(),
+            e.object_instance.clone(),
+            e.blocked_action.clone(),
+            e.unmet_preconditions.clone(),
+            e.available_action.clone(),
+            e.candidates.clone(),
+        )
+    };
+    key(a) == key(b)
 }
 
 fn work_error(error: WorkError) -> AppError {

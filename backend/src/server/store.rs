@@ -5,7 +5,7 @@
 //! committed (group commit), so an answer of 200 always follows a durable write, and many
 //! concurrent explains share one fsync instead of each paying for its own.
 //!
-//! Schema (version 3):
+//! Schema (version 4):
 //! - `changes(id, kind, who, at, scene, query, rebuttal, recovery_case, delta, state_before,
 //!   state_after, undoes, conflicts)`: one row per accepted change, applied in `id` order. `delta`
 //!   is the JSON of [`WorldDelta`] (the literals that really changed, the instances added and
@@ -14,8 +14,9 @@
 //!   history page shows are worked out from the live model backwards through the deltas, so a
 //!   change costs the same to write at change 100,000 as at change 10. `undoes` is the change an
 //!   undo reverts (indexed); `conflicts` the JSON of the corrections a robot change overrode.
-//! - `turns(id, kind, who, at, query, rebuttal, explanation, recovery, change_id, answers)`: the
-//!   conversation log, the answers as JSON.
+//! - `turns(id, kind, who, at, query, rebuttal, explanation, recovery, change_id, answers,
+//!   follows)`: the conversation log, the answers as JSON; `follows` (version 4) is the explain
+//!   turn a language model's late answer follows.
 
 use reconcile_core::recover::WorldDelta;
 use reconcile_core::wire::{
@@ -29,7 +30,7 @@ use std::sync::mpsc;
 use std::time::{SystemTime, UNIX_EPOCH};
 use tokio::sync::oneshot;
 
-const SCHEMA_VERSION: i64 = 3;
+const SCHEMA_VERSION: i64 = 4;
 /// The most requests committed in one transaction.
 const MAX_BATCH: usize = 512;
 
@@ -104,6 +105,8 @@ pub struct NewTurn {
     pub rebuttal: Option<String>,
     pub explanation: Explanation,
     pub recovery: Option<Recovery>,
+    /// The explain turn this one is the language model's later answer to.
+    pub follows: Option<i64>,
 }
 
 /// Why the store failed (the detail goes to the log, not to the client).
@@ -299,6 +302,10 @@ fn migrate(connection: &mut Connection) -> Result<(), StoreError> {
         // Changes gain the conflicts a robot change records; undos are found by index.
         tx.execute_batch("ALTER TABLE changes ADD COLUMN conflicts TEXT;")?;
     }
+    if version < 4 {
+        // Turns gain the explain turn a later answer of the language model follows.
+        tx.execute_batch("ALTER TABLE turns ADD COLUMN follows INTEGER REFERENCES turns(id);")?;
+    }
     tx.execute_batch("CREATE INDEX IF NOT EXISTS changes_undoes ON changes (undoes);")?;
     if version < SCHEMA_VERSION {
         tx.execute(
@@ -453,7 +460,7 @@ fn read_undo_target(connection: &Connection, version: i64) -> Result<Option<Stor
 
 fn read_turns(connection: &Connection, limit: usize) -> Result<Vec<ConversationTurn>, StoreError> {
     let mut statement = connection.prepare(
-        "SELECT id, kind, who, at, query, rebuttal, explanation, recovery, change_id, answers
+        "SELECT id, kind, who, at, query, rebuttal, explanation, recovery, change_id, answers, follows
          FROM (SELECT * FROM turns ORDER BY id DESC LIMIT ?1) ORDER BY id",
     )?;
     let rows = statement.query_map([limit as i64], |row| {
@@ -468,6 +475,7 @@ fn read_turns(connection: &Connection, limit: usize) -> Result<Vec<ConversationT
             row.get::<_, Option<String>>(7)?,
             row.get::<_, Option<i64>>(8)?,
             row.get::<_, Option<String>>(9)?,
+            row.get::<_, Option<i64>>(10)?,
         ))
     })?;
     // The conversation log is a record, not the model: a row that does not read back (a disk
@@ -475,7 +483,7 @@ fn read_turns(connection: &Connection, limit: usize) -> Result<Vec<ConversationT
     let mut turns = Vec::new();
     for (n, row) in rows.enumerate() {
         let turn = row.map_err(StoreError::from).and_then(
-            |(id, kind, who, at, query, rebuttal, explanation, recovery, change_id, answers)| {
+            |(id, kind, who, at, query, rebuttal, explanation, recovery, change_id, answers, follows)| {
                 Ok(ConversationTurn {
                     id,
                     kind: json(&format!("\"{kind}\""))?,
@@ -487,6 +495,7 @@ fn read_turns(connection: &Connection, limit: usize) -> Result<Vec<ConversationT
                     explanation: json(&explanation)?,
                     recovery: recovery.map(|r| json(&r)).transpose()?,
                     change_id,
+                    follows,
                 })
             },
         );
@@ -546,8 +555,8 @@ fn insert_turn(
         TurnKind::Recover => "recover",
     };
     tx.execute(
-        "INSERT INTO turns (kind, who, at, query, rebuttal, explanation, recovery, change_id, answers)
-         VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9)",
+        "INSERT INTO turns (kind, who, at, query, rebuttal, explanation, recovery, change_id, answers, follows)
+         VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10)",
         params![
             kind,
             turn.who,
@@ -558,6 +567,7 @@ fn insert_turn(
             turn.recovery.as_ref().map(to_json),
             change_id,
             Some(&turn.answers).filter(|a| !a.is_empty()).map(to_json),
+            turn.follows,
         ],
     )?;
     Ok(ConversationTurn {
@@ -571,6 +581,7 @@ fn insert_turn(
         explanation: turn.explanation,
         recovery: turn.recovery,
         change_id,
+        follows: turn.follows,
     })
 }
 

@@ -756,7 +756,9 @@ async fn a_database_of_schema_version_1_is_migrated() {
     let connection = rusqlite::Connection::open(&db).unwrap();
     let version: String =
         connection.query_row("SELECT value FROM meta WHERE key = 'schema_version'", [], |r| r.get(0)).unwrap();
-    assert_eq!(version, "3");
+    assert_eq!(version, "4");
+    // The late answers' column is there: a turn reads back without `follows`.
+    assert!(history["turns"][0].get("follows").is_none(), "{history}");
 }
 
 /// Without tokens only this machine's pages may talk to the server: a foreign `Host` (DNS

@@ -3,7 +3,8 @@
 //! it is built on the thread that uses it and never moves). Async handlers queue a job and await
 //! its answer; the runtime's threads never block on the pipeline.
 
-use reconcile_backend::oracles::{OracleFor, OracleKind, StrategyKind, choose_oracle};
+use reconcile_backend::llm::LlmSettings;
+use reconcile_backend::oracles::{OracleFor, OracleKind, StrategyKind, choose_oracle, late_oracle};
 use reconcile_core::explain::{ExplainOptions, QueryError, explain_answered};
 use reconcile_core::lexical::LexicalOracle;
 use reconcile_core::oracle::{CameraFrame, Oracle};
@@ -45,11 +46,17 @@ enum Job {
     },
 }
 
-/// The pool of pipeline threads.
+/// The pool of pipeline threads, and the one thread of late answers.
 #[derive(Debug, Clone)]
 pub struct Workers {
     jobs: SyncSender<Job>,
+    /// The thread that asks the language model again, with a whole call's time, when it missed
+    /// an answer's deadline; `None` when the language model is not the configured oracle.
+    late: Option<SyncSender<Job>>,
 }
+
+/// At most this many late answers wait; more are not asked (the person has the quick answer).
+const LATE_QUEUE: usize = 2;
 
 impl std::fmt::Debug for Job {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
@@ -113,7 +120,36 @@ impl Workers {
                 }
             })?;
         }
-        Ok(Workers { jobs })
+        let late = match (kind, LlmSettings::from_env()) {
+            (Some(OracleKind::Lexical), _) | (_, Ok(None) | Err(_)) => None,
+            _ => Some(Self::start_late(strategy)?),
+        };
+        Ok(Workers { jobs, late })
+    }
+
+    /// The thread of late answers: each explanation is asked of the language model alone (no
+    /// fallback: an answer that does not come or does not validate is no answer).
+    fn start_late(strategy: StrategyKind) -> std::io::Result<SyncSender<Job>> {
+        let (jobs, receiver) = mpsc::sync_channel::<Job>(LATE_QUEUE);
+        std::thread::Builder::new().name("reconcile-late".into()).spawn(move || {
+            while let Ok(job) = receiver.recv() {
+                let Job::Explain { scene, query, answers, reply } = job else { continue };
+                let target = OracleFor { scene: &scene, strategy, use_dictionary: true };
+                let Ok(Some(mut oracle)) = late_oracle(Some(OracleKind::Llm), target) else { continue };
+                let _ = reply.send(explain_answered(&scene, &query, &answers, &mut oracle, ExplainOptions::default()));
+            }
+        })?;
+        Ok(jobs)
+    }
+
+    /// The language model's own answer to `query`, asked again with a whole call's time after it
+    /// missed the answer's deadline; `None` when there is no language model, the late thread is
+    /// busy, or the model did not answer (the answer would be the embedded matcher's again).
+    pub async fn late_explain(&self, scene: Arc<Scene>, query: String, answers: Vec<String>) -> Option<Explanation> {
+        let late = self.late.as_ref()?;
+        let (reply, answer) = oneshot::channel();
+        late.try_send(Job::Explain { scene, query, answers, reply }).ok()?;
+        answer.await.ok()?.ok().filter(|e| !e.degraded)
     }
 
     fn submit(&self, job: Job) -> Result<(), WorkError> {

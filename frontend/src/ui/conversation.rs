@@ -27,6 +27,9 @@ pub const DEBOUNCE_MS: u32 = 200;
 /// The words that say an answer came from the browser's core.
 pub const ON_TABLET_WORDS: &str = "Answered on this tablet; the robot's server is offline.";
 
+/// The words over the language model's answer when it came after the built-in matcher's.
+pub const LATER_WORDS: &str = "The language model has answered after all, and it reads your question differently:";
+
 /// Example questions offered on an empty conversation.
 const EXAMPLES: [&str; 3] = [
     "Why can't you pour into the green mug?",
@@ -151,6 +154,18 @@ pub fn TurnView(#[prop(into)] turn: Field<Turn>) -> impl IntoView {
             view! { <Answer turn_id=id explanation=*explanation on_tablet /> }.into_any()
         }
     };
+    let later = Memo::new(move |_| turn.later().get());
+    let later = move || {
+        later.get().map(|explanation| {
+            view! {
+                <div class="robot later">
+                    <RobotHead divergence=explanation.divergence on_tablet=false />
+                    <p class="note">{LATER_WORDS}</p>
+                    <p class="explanation">{explanation.explanation.clone()}</p>
+                </div>
+            }
+        })
+    };
     view! {
         <li class="turn">
             <div class="person">
@@ -159,6 +174,7 @@ pub fn TurnView(#[prop(into)] turn: Field<Turn>) -> impl IntoView {
             </div>
             {asked}
             {reply}
+            {later}
             <Rebuttals turn />
             <Show when=rebuttable>
                 <RebuttalBox turn_id=id />

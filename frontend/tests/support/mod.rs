@@ -447,6 +447,7 @@ pub fn answered(id: u64, query: &str, explanation: Explanation) -> Turn {
         asked: Vec::new(),
         reply: Reply::Answered { explanation: Box::new(explanation), on_tablet: false },
         rebuttals: Vec::new(),
+        later: None,
     }
 }
 

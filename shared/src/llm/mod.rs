@@ -54,6 +54,16 @@ pub enum Strategy {
     Fused,
 }
 
+/// The words of a reason that says the answer's deadline passed ([`TransportError::Deadline`]).
+pub const DEADLINE_PASSED: &str = "the answer's deadline";
+
+/// Whether an explanation is the embedded matcher's because the language model missed the
+/// answer's deadline (rather than failing or answering nonsense), so that a later answer of the
+/// model's may still come.
+pub fn missed_deadline(explanation: &crate::wire::Explanation) -> bool {
+    explanation.degraded && explanation.degraded_reason.as_deref().is_some_and(|r| r.contains(DEADLINE_PASSED))
+}
+
 /// Why one chat-completions call failed, as the shell reports it.
 #[derive(Debug, Clone, PartialEq)]
 pub enum TransportError {
@@ -85,7 +95,7 @@ impl fmt::Display for TransportError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
             TransportError::Timeout { seconds } => write!(f, "no answer within {seconds} s"),
-            TransportError::Deadline { seconds } => write!(f, "the answer's deadline of {seconds} s passed"),
+            TransportError::Deadline { seconds } => write!(f, "{DEADLINE_PASSED} of {seconds} s passed"),
             TransportError::Connection(summary) => f.write_str(summary),
             TransportError::Status(code) => write!(f, "the server answered HTTP {code}"),
             TransportError::Config(summary) => f.write_str(summary),
