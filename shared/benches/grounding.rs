@@ -1,16 +1,18 @@
 //! Criterion benchmarks of grounding by joins on the generated household problem
 //! (`reconcile_core::alfred`: 20 schemas of up to 5 typed parameters, `:adl`): the applicable
 //! actions at 250 objects and their growth from 50 to 1000, a page of blocked actions, the
-//! kitchen's whole graph, and explanations on the household scene.
+//! kitchen's whole graph, explanations on the household scene, and enabling plans.
 //!
 //! `cargo bench -p reconcile-core --bench grounding`; the medians are in the README.
 
 use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
 use reconcile_core::alfred;
 use reconcile_core::explain::{ExplainOptions, explain};
+use reconcile_core::graph::relaxed::RelaxedBound;
 use reconcile_core::graph::{GraphPage, Grounder, State};
 use reconcile_core::lexical::LexicalOracle;
 use reconcile_core::pddl::{parse_domain, parse_problem};
+use reconcile_core::plan::enabling_plan;
 use reconcile_core::scene::{Scene, build_scene, load_scene};
 use std::hint::black_box;
 
@@ -64,7 +66,8 @@ fn kitchen_graph(c: &mut Criterion) {
 
 /// Explanations on the household scene of 250 objects: an available action (FD), a blocked
 /// one made possible in one step, a question back among many instances, and a blocked one
-/// that nothing makes possible within three steps (the complete search proves it).
+/// that nothing makes possible within three steps (the relaxed lower bound proves it before
+/// any search).
 const QUERIES: &[(&str, &str)] = &[
     ("FD", "Why can't you pick up the mug?"),
     ("D_SA-done", "Why can't you rinse the kettle?"),
@@ -84,9 +87,49 @@ fn explain_household(c: &mut Criterion) {
     group.finish();
 }
 
+/// Enabling plans on the household of 250 objects: the hard case of [`explain_household`]
+/// without the rest of the pipeline (filling the kettle, for which no plan of three steps
+/// exists: the relaxed bound alone, and the whole answer), and a sample of blocked actions.
+fn kettle(c: &mut Criterion) {
+    let mut group = c.benchmark_group("enabling_plan");
+    let (grounder, state) = household(250);
+    let world = alfred::world(250, 7);
+    let name = world.objects.iter().find(|(_, ty)| ty == "pot").map(|(n, _)| n.replace('$', "-"));
+    let kettle = name.and_then(|n| grounder.object(&n)).unwrap_or_else(|| panic!("the household has a pot"));
+    let fill = grounder.schema("fill").unwrap_or_else(|| panic!("the domain has fill"));
+    let target = grounder.best(&state, fill, &[None, Some(kettle)], 5).unwrap_or_else(|| panic!("a fill")).action;
+    group.bench_function("relaxed-bound/kettle-250", |b| {
+        b.iter(|| black_box(RelaxedBound::new(&grounder, &target).steps(&state, 3)))
+    });
+    group.bench_function("none-within-3/kettle-250", |b| {
+        b.iter(|| black_box(enabling_plan(&grounder, &state, &target, 3)))
+    });
+    // Every 25th of the first 500 blocked actions whose static preconditions hold (without the
+    // bound, with `enabling_plan_unpruned`, about 17 times slower).
+    let graph = grounder.graph(&state, GraphPage { offset: 0, limit: 500 });
+    let targets: Vec<_> = graph
+        .blocked
+        .iter()
+        .step_by(25)
+        .map(|(text, _)| {
+            let words: Vec<&str> = text.trim_matches(['(', ')']).split(' ').collect();
+            let schema = grounder.schema(words[0]).unwrap_or_else(|| panic!("{text}"));
+            grounder.ground(schema, &words[1..]).unwrap_or_else(|| panic!("{text}"))
+        })
+        .collect();
+    group.bench_function("sample/household-250", |b| {
+        b.iter(|| {
+            for target in &targets {
+                black_box(enabling_plan(&grounder, &state, target, 3));
+            }
+        })
+    });
+    group.finish();
+}
+
 criterion_group! {
     name = benches;
     config = Criterion::default().sample_size(20);
-    targets = applicable, blocked_page, kitchen_graph, explain_household
+    targets = applicable, blocked_page, kitchen_graph, explain_household, kettle
 }
 criterion_main!(benches);

@@ -685,6 +685,10 @@ impl<'a> Pipeline<'a> {
             });
             out.enabling_actions = plan.iter().map(|a| grounder.render_action(a)).collect();
             self.note(4, "action_graph.blocked", format!("enabled by {}", out.enabling_actions.join(" ")));
+        } else {
+            let steps = self.options.max_enabling_steps;
+            let noun = if steps == 1 { "step" } else { "steps" };
+            self.note(4, "action_graph.blocked", format!("no enabling plan within {steps} {noun}"));
         }
         out.explanation = explanation;
         self.finish(out)

@@ -15,6 +15,7 @@
 //! against, for small worlds.
 
 mod join;
+pub mod relaxed;
 
 use crate::pddl::{Atom, Condition, Domain, EffectItem, OBJECT_TYPE, Term, TypedName};
 use join::{Join, Order};

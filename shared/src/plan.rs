@@ -12,7 +12,16 @@
 //! with the last step restricted to the schemas that change an unmet precondition. It runs only
 //! up to one step fewer than the guess, so a plan is returned only when no shorter one exists,
 //! and when the guess found nothing it proves that nothing exists within the bound.
+//!
+//! Both are cut short by a relaxed lower bound on the steps still needed ([`RelaxedBound`]):
+//! when it exceeds the bound at the start, there is no plan and neither search runs; the guess
+//! starts at that many steps; and the breadth-first search drops every state from which the
+//! bound says the steps left cannot suffice. The bound never exceeds the length of a real
+//! plan, so only states from which no plan fits are dropped, and the answer, including which of
+//! several shortest plans is returned, is the one the searches give without it
+//! ([`enabling_plan_unpruned`]).
 
+use crate::graph::relaxed::RelaxedBound;
 use crate::graph::{GroundAction, Grounder, ObjectId, State, StateDifference};
 use std::collections::{HashMap, HashSet};
 
@@ -47,6 +56,16 @@ pub fn enabling_actions(
 
 /// What would make `target` available within `max_steps` actions: see [`Enabling`].
 pub fn enabling_plan(grounder: &Grounder, state: &State, target: &GroundAction, max_steps: usize) -> Enabling {
+    plan_with(grounder, state, target, max_steps, true)
+}
+
+/// [`enabling_plan`] without the relaxed lower bound: the same answer, found the slow way. The
+/// reference the pruning is tested against.
+pub fn enabling_plan_unpruned(grounder: &Grounder, state: &State, target: &GroundAction, max_steps: usize) -> Enabling {
+    plan_with(grounder, state, target, max_steps, false)
+}
+
+fn plan_with(grounder: &Grounder, state: &State, target: &GroundAction, max_steps: usize, prune: bool) -> Enabling {
     let assessment = grounder.assess(state, target);
     if assessment.is_available() {
         return Enabling::Available;
@@ -54,9 +73,17 @@ pub fn enabling_plan(grounder: &Grounder, state: &State, target: &GroundAction, 
     if grounder.blocked_for_ever(&assessment) {
         return Enabling::NoneWithin(max_steps);
     }
-    let guess = (1..=max_steps).find_map(|depth| search(grounder, state, target, depth, &mut Vec::new()));
+    let mut relaxed = prune.then(|| RelaxedBound::new(grounder, target));
+    // No plan is shorter than the relaxed bound: beyond the bound, there is none at all.
+    let least = relaxed.as_mut().map_or(1, |r| r.steps(state, max_steps));
+    if least > max_steps {
+        return Enabling::NoneWithin(max_steps);
+    }
+    let guess = (least.max(1)..=max_steps).find_map(|depth| search(grounder, state, target, depth, &mut Vec::new()));
     let bound = guess.as_ref().map_or(max_steps, |plan| plan.len() - 1);
-    match (breadth_first(grounder, state, target, bound), guess) {
+    let shorter =
+        if bound < least { None } else { breadth_first_with(grounder, state, target, bound, relaxed.as_mut()) };
+    match (shorter, guess) {
         (Some(shorter), _) => Enabling::Plan(shorter),
         (None, Some(plan)) => Enabling::Plan(plan),
         (None, None) => Enabling::NoneWithin(max_steps),
@@ -64,13 +91,26 @@ pub fn enabling_plan(grounder: &Grounder, state: &State, target: &GroundAction, 
 }
 
 /// A shortest plan of at most `max_steps` actions after which `target` is available, by
-/// breadth-first search over the states the relevant available actions lead to. Among plans
-/// of the same length, the first in the order of schemas, then of arguments.
+/// breadth-first search over the states the relevant available actions lead to, without the
+/// states from which the relaxed bound says the steps left cannot suffice. Among plans of the
+/// same length, the first in the order of schemas, then of arguments.
 pub fn breadth_first(
     grounder: &Grounder,
     state: &State,
     target: &GroundAction,
     max_steps: usize,
+) -> Option<Vec<GroundAction>> {
+    breadth_first_with(grounder, state, target, max_steps, Some(&mut RelaxedBound::new(grounder, target)))
+}
+
+/// [`breadth_first`], dropping the states from which `relaxed` says the steps left do not
+/// suffice (none dropped without it).
+fn breadth_first_with(
+    grounder: &Grounder,
+    state: &State,
+    target: &GroundAction,
+    max_steps: usize,
+    mut relaxed: Option<&mut RelaxedBound<'_>>,
 ) -> Option<Vec<GroundAction>> {
     if max_steps == 0 {
         return None;
@@ -120,7 +160,8 @@ pub fn breadth_first(
                     if grounder.assess(&after, target).is_available() {
                         return Some(longer);
                     }
-                    if !last_step {
+                    let left = max_steps - depth - 1;
+                    if !last_step && relaxed.as_mut().is_none_or(|r| r.steps(&after, left) <= left) {
                         next.push((after, longer));
                     }
                 }

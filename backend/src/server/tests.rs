@@ -165,6 +165,59 @@ async fn world_and_actions_show_the_live_model() {
 }
 
 #[tokio::test]
+async fn actions_pages_the_blocked_actions_and_counts_what_it_leaves_out() {
+    let (state, _dir) = kitchen(Tokens::default());
+    let router = app(state);
+    let blocked = |page: &Value| -> Vec<String> { page["blocked"].as_object().unwrap().keys().cloned().collect() };
+    let omitted = |page: &Value| page["omitted"].as_u64().unwrap_or(0);
+    let get = |uri: String| {
+        let router = router.clone();
+        async move {
+            let (status, page) = call(&router, "GET", &uri, None, None).await;
+            assert_eq!(status, StatusCode::OK, "{uri}: {page}");
+            page
+        }
+    };
+    // The default page lists every blocked action that can become available; the omitted count
+    // is then those that never can.
+    let full = get("/api/actions".into()).await;
+    let all = blocked(&full);
+    assert!(all.len() > 5, "{full}");
+    let never = omitted(&full);
+
+    // `limit` and `offset` cut a window out of the same sorted list; what lies outside it is
+    // counted as omitted, and the available actions are always listed in full.
+    for (query, window) in [
+        ("limit=3&offset=2", 2..5),
+        ("offset=2&limit=3", 2..5),
+        ("limit=2", 0..2),
+        ("offset=4", 4..all.len()),
+        ("limit=0", 0..0),
+        ("offset=0&limit=10000", 0..all.len()),
+    ] {
+        let page = get(format!("/api/actions?{query}")).await;
+        assert_eq!(blocked(&page), all[window.clone()], "{query}");
+        assert_eq!(omitted(&page), never + (all.len() - window.len()) as u64, "{query}");
+        assert_eq!(page["available"], full["available"], "{query}");
+    }
+    // Past the end: no blocked action, all of them counted.
+    let page = get(format!("/api/actions?offset={}", all.len() + 10)).await;
+    assert_eq!(blocked(&page), Vec::<String>::new());
+    assert_eq!(omitted(&page), never + all.len() as u64);
+
+    // A value that is not a whole number, or a limit above the largest page, is refused with a
+    // 400 that says what to give; it is not clamped.
+    for uri in ["/api/actions?limit=abc", "/api/actions?offset=-1", "/api/actions?limit=99999999999999999999999"] {
+        refused(call(&router, "GET", uri, None, None).await, StatusCode::BAD_REQUEST, "whole numbers");
+    }
+    refused(
+        call(&router, "GET", "/api/actions?limit=10001", None, None).await,
+        StatusCode::BAD_REQUEST,
+        "limit must be at most 10000",
+    );
+}
+
+#[tokio::test]
 async fn roles_decide_who_may_read_explain_and_change() {
     let (state, _dir) = kitchen(both_tokens());
     let router = app(state);
