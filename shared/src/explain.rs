@@ -15,9 +15,9 @@
 //! action comes with what would enable it.
 
 use crate::graph::{Assessment, GroundAction, ObjectId};
-use crate::lexical::{LexicalOracle, place_of};
+use crate::lexical::{LexicalOracle, place_of, result_descriptions};
 use crate::naming::{Namer, capitalise, join_and};
-use crate::oracle::{Candidate, MatchKind, ObjectPhrase, Oracle, OracleError, choose_checked};
+use crate::oracle::{Candidate, Choice, MatchKind, ObjectPhrase, Oracle, OracleError, checked, choose_checked};
 use crate::plan::{already_done, enabling_actions};
 use crate::scene::Scene;
 use crate::wire::{Divergence, Explanation, TraceStep};
@@ -186,7 +186,14 @@ struct Pipeline<'a> {
     /// The person's answers to questions asked earlier in this turn, and which were taken.
     answers: &'a [String],
     taken: Vec<bool>,
+    /// Phrases beside the object that name nothing known ("on standby", "to Grandma"): words of
+    /// the action, offered with it to the skills.
+    left_out: Vec<ObjectPhrase>,
 }
+
+/// A skill chosen with less confidence than this is a guess by meaning alone (no word of the
+/// phrase names it): taken only when no narrower or wider tier of skills has one named.
+const GUESS_CONFIDENCE: f32 = 0.4;
 
 /// Phrases longer than this are cut before they reach an oracle.
 const MAX_PHRASE_CHARS: usize = 120;
@@ -201,6 +208,7 @@ impl<'a> Pipeline<'a> {
             trace: Vec::new(),
             answers,
             taken: vec![false; answers.len()],
+            left_out: Vec::new(),
         }
     }
 
@@ -245,8 +253,14 @@ impl<'a> Pipeline<'a> {
         class_candidates(self.scene, self.options.use_dictionary)
     }
 
+    /// The skills, each also described by what it changes (its effects), so that a skill named
+    /// in a room's own words is found by its result ("inflate" for `pump_up`).
     fn action_candidates(&self) -> Vec<Candidate> {
-        action_candidates(self.scene, self.options.use_dictionary)
+        let mut candidates = action_candidates(self.scene, self.options.use_dictionary);
+        for (candidate, schema) in candidates.iter_mut().zip(&self.scene.domain.actions) {
+            candidate.descriptions.extend(result_descriptions(schema));
+        }
+        candidates
     }
 
     fn has_instances(&self, class: &str) -> bool {
@@ -323,10 +337,33 @@ impl<'a> Pipeline<'a> {
     /// first (the first one not introduced as a source or a tool).
     fn read(&mut self, query: &str) -> Result<(Option<String>, Vec<ObjectPhrase>), OracleError> {
         let parts = self.oracle.read_query(query)?;
-        let action_phrase = parts.action.map(|a| a.chars().take(MAX_PHRASE_CHARS).collect::<String>());
+        let mut action_phrase = parts.action.map(|a| a.chars().take(MAX_PHRASE_CHARS).collect::<String>());
         let mut phrases = parts.objects;
         phrases.iter_mut().for_each(|p| p.text = p.text.chars().take(MAX_PHRASE_CHARS).collect());
         phrases.retain(|p| !p.text.trim().is_empty());
+        // The embedded reader may take a verb it knows only from the wide vocabulary for an
+        // object ("latch the gate", "press play on the keyboard"): a first phrase of one such
+        // word that names no class, before another phrase, belongs to the action when the query
+        // has none or the word is in a skill's name.
+        let in_skill_name =
+            |w: &str| self.scene.domain.actions.iter().any(|a| a.name.split(['_', '-']).any(|x| x == w));
+        if self.oracle.name() == "lexical"
+            && phrases.len() >= 2
+            && phrases[0].role.is_none()
+            && let [word] = phrases[0].text.split_whitespace().collect::<Vec<_>>().as_slice()
+            && (action_phrase.is_none() || in_skill_name(word))
+            && crate::lexical::Lexicon::embedded().is_any_verb(word)
+        {
+            let word = (*word).to_owned();
+            let candidates = self.class_candidates();
+            if self.choose(MatchKind::ObjectClass, &word, &candidates)?.is_empty() {
+                action_phrase = Some(match action_phrase {
+                    Some(a) => format!("{a} {word}"),
+                    None => word,
+                });
+                phrases.remove(0);
+            }
+        }
         if let Some(primary) =
             phrases.iter().position(|p| !matches!(p.role.as_deref(), Some("from" | "with" | "using" | "by")))
         {
@@ -369,6 +406,26 @@ impl<'a> Pipeline<'a> {
             self.note(1, "object_database", finding);
             objects.push(Object { phrase, class });
         }
+        // Another phrase than the one the question is about that names no object the robot knows
+        // and no household thing ("give the teddy *to Mia*", "move the chair *into the sun*") is
+        // a person, a place or a purpose, not an unknown object: it is left out.
+        // A thing of the household ("into the kitchen cabinet") stays an unknown object.
+        let lexicon = crate::lexical::Lexicon::embedded();
+        let no_thing = |p: &ObjectPhrase| {
+            p.text.split_whitespace().next_back().is_none_or(|w| !lexicon.is_noun(&lexicon.lemma(w)))
+        };
+        if self.oracle.name() == "lexical" && objects.first().is_some_and(|o| !matches!(o.class, Class::Unknown)) {
+            let mut kept = Vec::new();
+            for (i, o) in objects.into_iter().enumerate() {
+                if i > 0 && matches!(o.class, Class::Unknown) && no_thing(&o.phrase) {
+                    self.note(1, "object_database", format!("\"{}\" is no object I know: left out", o.phrase.text));
+                    self.left_out.push(o.phrase);
+                } else {
+                    kept.push(o);
+                }
+            }
+            objects = kept;
+        }
         if let Some(unknown) = objects.iter().find(|o| matches!(o.class, Class::Unknown)) {
             let doing = match &out.query_action {
                 Some(a) => format!(", so I cannot {a} it"),
@@ -382,7 +439,10 @@ impl<'a> Pipeline<'a> {
             );
             return Ok(ControlFlow::Break(self.finish(answer)));
         }
-        if let Some((phrase, classes)) = objects.iter().find_map(|o| match &o.class {
+        // Only the object the question is about is asked about; another phrase that fits several
+        // observed classes ("off the hook") stands for all of them, and the skills' parameters
+        // choose.
+        if let Some((phrase, classes)) = objects.first().and_then(|o| match &o.class {
             Class::Ambiguous { classes, observed: true } => Some((o.phrase.text.clone(), classes.clone())),
             _ => None,
         }) {
@@ -412,11 +472,46 @@ impl<'a> Pipeline<'a> {
                 with_roles.push_str(role);
             }
         }
-        let schemas: Vec<usize> = self
-            .choose(MatchKind::Action, &with_roles, &action_candidates)?
-            .into_iter()
-            .filter_map(|i| self.scene.grounder.schema(&action_candidates[i].symbol))
-            .collect();
+        for p in &self.left_out {
+            with_roles.push(' ');
+            if let Some(role) = &p.role {
+                with_roles.push_str(role);
+                with_roles.push(' ');
+            }
+            with_roles.push_str(&p.text);
+        }
+        // The narrowest tier whose skill a word names; a guess by meaning alone among the skills
+        // that take the object before a named skill that cannot take it.
+        let mut chosen = Vec::new();
+        let mut guess = None;
+        let tiers = self.skill_tiers(&action_candidates, objects);
+        let last = tiers.len().saturating_sub(1);
+        for (k, tier) in tiers.into_iter().enumerate() {
+            if k == last && k > 0 && guess.is_some() {
+                break;
+            }
+            let offered: Vec<Candidate> = tier.iter().map(|&i| action_candidates[i].clone()).collect();
+            let phrase: String = with_roles.chars().take(MAX_PHRASE_CHARS).collect();
+            // One question per tier: the choice is checked here, not asked again.
+            match self.oracle.choose(MatchKind::Action, &phrase, &offered)? {
+                Choice::One { index, confidence } if confidence < GUESS_CONFIDENCE => {
+                    guess = guess.or_else(|| tier.get(index).copied());
+                }
+                choice => {
+                    chosen = checked(choice, offered.len())?.into_iter().map(|i| tier[i]).collect();
+                }
+            }
+            if !chosen.is_empty() {
+                break;
+            }
+        }
+        if chosen.is_empty()
+            && let Some(g) = guess
+        {
+            chosen.push(g);
+        }
+        let schemas: Vec<usize> =
+            chosen.into_iter().filter_map(|i| self.scene.grounder.schema(&action_candidates[i].symbol)).collect();
         let schema_names: Vec<String> =
             schemas.iter().map(|&s| self.scene.grounder.schema_name(s).to_owned()).collect();
         self.note(
@@ -432,6 +527,45 @@ impl<'a> Pipeline<'a> {
             out.action = Some(only.clone());
         }
         Ok(schemas)
+    }
+
+    /// The skills offered to the embedded matcher, narrowest first: those that take the primary
+    /// object and every other named object beside it, those that take the primary object, then
+    /// all. A room's own skill for the object ("switch on" the strip light is `illuminate`, not
+    /// the heater's `start_up`) is then found before a better-named skill that cannot take it.
+    /// A language model reads the whole query and weighs the types itself: it is offered all.
+    fn skill_tiers(&self, candidates: &[Candidate], objects: &[Object]) -> Vec<Vec<usize>> {
+        let all: Vec<usize> = (0..candidates.len()).collect();
+        if self.oracle.name() != "lexical" {
+            return vec![all];
+        }
+        let grounder = &self.scene.grounder;
+        let instances = |o: &Object| match &o.class {
+            Class::Known(c) => self.instances(c),
+            Class::Ambiguous { classes, observed: true } => classes.iter().flat_map(|c| self.instances(c)).collect(),
+            _ => Vec::new(),
+        };
+        let primary = objects.first().map(instances).unwrap_or_default();
+        let others: Vec<Vec<ObjectId>> = objects.iter().skip(1).map(instances).filter(|i| !i.is_empty()).collect();
+        let schema_of = |i: usize| grounder.schema(&candidates[i].symbol);
+        let takes_primary = |s: usize| primary.iter().any(|&p| !grounder.parameters_accepting(s, p).is_empty());
+        let takes_all = |s: usize| {
+            primary.iter().any(|&p| {
+                !grounder.parameters_accepting(s, p).is_empty()
+                    && others.iter().all(|set| set.iter().any(|&x| self.fits_beside(s, p, x)))
+            })
+        };
+        let mut tiers: Vec<Vec<usize>> = Vec::new();
+        if !primary.is_empty() {
+            if !others.is_empty() {
+                tiers.push(all.iter().copied().filter(|&i| schema_of(i).is_some_and(takes_all)).collect());
+            }
+            tiers.push(all.iter().copied().filter(|&i| schema_of(i).is_some_and(takes_primary)).collect());
+        }
+        tiers.push(all);
+        tiers.retain(|t| !t.is_empty());
+        tiers.dedup();
+        tiers
     }
 
     /// The instances the query is about: those of the primary phrase's class, narrowed to the
@@ -459,8 +593,13 @@ impl<'a> Pipeline<'a> {
             }
         }
         for o in objects.iter().skip(1) {
-            let Class::Known(c) = &o.class else { continue };
-            let others = self.instances(c);
+            let others: Vec<ObjectId> = match &o.class {
+                Class::Known(c) => self.instances(c),
+                Class::Ambiguous { classes, observed: true } => {
+                    classes.iter().flat_map(|c| self.instances(c)).collect()
+                }
+                _ => continue,
+            };
             if others.is_empty() {
                 continue;
             }

@@ -176,14 +176,17 @@ pub fn choose_checked(
     if candidates.is_empty() {
         return Ok(Vec::new());
     }
+    checked(oracle.choose(kind, phrase, candidates)?, candidates.len())
+}
+
+/// The indices of a choice among `offered` candidates, sorted (empty for no match), or
+/// `InvalidAnswer` when an index names no candidate offered: the check of [`choose_checked`], for
+/// a caller that looks at the choice itself first (its confidence).
+pub fn checked(choice: Choice, offered: usize) -> Result<Vec<usize>, OracleError> {
     let valid = |i: usize| {
-        if i < candidates.len() {
-            Ok(i)
-        } else {
-            Err(OracleError::InvalidAnswer(format!("chose candidate {i} of {}", candidates.len())))
-        }
+        if i < offered { Ok(i) } else { Err(OracleError::InvalidAnswer(format!("chose candidate {i} of {offered}"))) }
     };
-    Ok(match oracle.choose(kind, phrase, candidates)? {
+    Ok(match choice {
         Choice::One { index, .. } => vec![valid(index)?],
         Choice::Several(indices) => {
             let mut checked = indices.into_iter().map(valid).collect::<Result<Vec<_>, _>>()?;

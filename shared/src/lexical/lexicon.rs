@@ -12,6 +12,12 @@ const HOUSEHOLD: &str = include_str!("../../../assets/lexicon/household.tsv");
 
 /// How far up the hypernym hierarchy similarity looks.
 const MAX_HOPS: u8 = 6;
+/// A result verb's senses that count for [`Lexicon::result_similarity`] (its commonest), and the
+/// person's verb's.
+const RESULT_SENSE_RANK: u8 = 2;
+const RESULT_SAID_RANK: u8 = 8;
+/// The senses of a verb that [`Lexicon::common_verb_similarity`] compares.
+const COMMON_SENSE_RANK: u8 = 3;
 
 /// A part of speech of the lexicon.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -653,6 +659,29 @@ impl Lexicon {
         }
     }
 
+    /// For a value of a dimension whose two values deny each other, the other value's name
+    /// (`closed` for `open`, `unlocked` for `locked`).
+    pub(crate) fn opposite_value(&self, m: Modifier) -> Option<&str> {
+        let (_, positive, negative) = self.contraries.iter().find(|(d, _, _)| *d == m.dimension)?;
+        let other = if m.value == *positive {
+            *negative
+        } else if m.value == *negative {
+            *positive
+        } else {
+            return None;
+        };
+        self.values.get(other as usize).map(String::as_str)
+    }
+
+    /// Whether `word` names a value of a dimension whose two values deny each other (`on`,
+    /// `off`, `open`, `closed`).
+    pub(crate) fn is_contrary_value(&self, word: &str) -> bool {
+        self.contraries.iter().any(|(_, p, n)| {
+            self.values.get(*p as usize).is_some_and(|v| v == word)
+                || self.values.get(*n as usize).is_some_and(|v| v == word)
+        })
+    }
+
     /// The name of a modifier's dimension and value: `("colour", "green")`.
     pub fn modifier_name(&self, m: Modifier) -> (&str, &str) {
         (
@@ -664,6 +693,14 @@ impl Lexicon {
     /// Whether the lexicon has `lemma` as a noun (household senses).
     pub fn is_noun(&self, lemma: &str) -> bool {
         self.entries.get(lemma).is_some_and(|e| !e.nouns.is_empty())
+    }
+
+    /// Whether the lexicon has `lemma` as a verb of either layer (`blow_up` is only in the wide
+    /// vocabulary).
+    pub fn is_any_verb(&self, lemma: &str) -> bool {
+        self.entries
+            .get(lemma)
+            .is_some_and(|e| !e.verbs.is_empty() || !e.wide_verbs.is_empty() || !e.concepts.is_empty())
     }
 
     /// Whether the lexicon has `lemma` as a manipulation verb or an action-concept member.
@@ -815,6 +852,64 @@ impl Lexicon {
                     if let Some(h) = up(syn_a, *sb).or_else(|| up(syn_b, *sa)) {
                         best = best.max(0.75 - 0.1 * f32::from(h - 1));
                     }
+                }
+            }
+        }
+        best
+    }
+
+    /// How surely a person's verb names a skill's result verb (`inflate` of `(inflated ?b)`):
+    /// the same lemma 1, an action concept as in [`Lexicon::verb_similarity`], a shared synset
+    /// 0.9 only when it is one of the result verb's two commonest senses and not a rare sense
+    /// of the person's verb (blow up ~ inflate, not make ~ hold).
+    pub fn result_similarity(&self, said: &str, result: &str) -> f32 {
+        if said == result {
+            return 1.0;
+        }
+        let (Some(ea), Some(eb)) = (self.entries.get(said), self.entries.get(result)) else {
+            return 0.0;
+        };
+        let mut best = 0.0f32;
+        for (ca, wa) in &ea.concepts {
+            for (cb, wb) in &eb.concepts {
+                if ca == cb && (*wa >= 1.0 || *wb >= 1.0) {
+                    best = best.max(0.92 * wa * wb);
+                }
+            }
+        }
+        let common = ea.verbs.iter().chain(&ea.wide_verbs).any(|(sa, ra)| {
+            *ra <= RESULT_SAID_RANK
+                && eb.verbs.iter().chain(&eb.wide_verbs).any(|(sb, rb)| sa == sb && *rb <= RESULT_SENSE_RANK)
+        });
+        if common {
+            best = best.max(0.9);
+        }
+        best
+    }
+
+    /// [`Lexicon::verb_similarity`] over the two verbs' commonest senses only (sense rank at
+    /// most 3 of both), without action concepts: "open" and "unlatch", not "make" and "raise".
+    pub fn common_verb_similarity(&self, a: &str, b: &str) -> f32 {
+        let (Some(ea), Some(eb)) = (self.entries.get(a), self.entries.get(b)) else {
+            return 0.0;
+        };
+        let mut best = 0.0f32;
+        let common = |e: &Entry| -> Vec<u32> {
+            e.verbs.iter().chain(&e.wide_verbs).filter(|(_, r)| *r <= COMMON_SENSE_RANK).map(|(s, _)| *s).collect()
+        };
+        for sa in common(ea) {
+            let Some(syn_a) = self.synsets.get(sa as usize) else { continue };
+            for sb in common(eb) {
+                let Some(syn_b) = self.synsets.get(sb as usize) else { continue };
+                if sa == sb {
+                    best = best.max(0.85);
+                } else if syn_a.links.contains(&sb)
+                    || syn_b.links.contains(&sa)
+                    || syn_a.parents.contains(&sb)
+                    || syn_b.parents.contains(&sa)
+                {
+                    // The same verb group, or one hop of hypernymy.
+                    best = best.max(0.75);
                 }
             }
         }

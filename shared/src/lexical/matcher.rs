@@ -3,6 +3,7 @@
 
 use std::collections::HashMap;
 
+use super::RESULT_PREFIX;
 use super::lexicon::{Lexicon, Modifier, Pos, WordClass, max_typos};
 use super::tokens::{Piece, edit_distance, tokens, words};
 use crate::oracle::{Candidate, Choice, MatchKind};
@@ -25,6 +26,10 @@ const PART_OF_NAME: f32 = 0.8;
 /// A phrase's head that a candidate's name has among its words, when it names the candidate only
 /// as a kind of its head (a hardcover is a book): enough to tell it from another book.
 const SAID_IN_NAME: f32 = 0.06;
+/// Weight of a verb that says what a skill changes (its PDDL effect), below its own name.
+const RESULT_HEAD_WEIGHT: f32 = 0.95;
+/// At most this many effects of a skill are read.
+const MAX_RESULTS: usize = 8;
 /// At most this many words of a phrase or description are looked at.
 const MAX_PHRASE_WORDS: usize = 16;
 
@@ -75,6 +80,8 @@ struct Term {
     /// A noun before the head of its name ("fabric" of "fabric softener"): it names the thing
     /// only by itself, not by what is a kind of it (a towel is a fabric, not a softener).
     before_head: bool,
+    /// A verb of what the skill changes (its effect), matched by [`Lexicon::result_similarity`].
+    result: bool,
 }
 
 /// What a candidate offers to match against.
@@ -94,6 +101,16 @@ struct View {
     only_particles: bool,
     /// Phrasal skills: the verb without its particles (`hang` of `hang_up`).
     base_verb: Option<String>,
+    /// Action candidates: the skill's own verb is in no action concept (`glow` of `glow_on`).
+    foreign_verb: bool,
+    /// Action candidates: the words of what the skill makes true (`on charge` of
+    /// `(on_charge ?g)`), content words lemmatised and particles apart.
+    results: Vec<(Vec<String>, Vec<String>)>,
+    /// Action candidates: whether the skill is a switch that makes a plain state true
+    /// (`(shining ?l)`, `(playing ?g)`, and nothing else) or false: a state no particle relates
+    /// and no action concept names, which "switch it on" or "turn it off" may mean.
+    makes_state: bool,
+    ends_state: bool,
     /// Objects: nouns that make the candidate's own name a subkind (`hair` of "hair brush").
     noun_modifiers: Vec<String>,
 }
@@ -152,7 +169,17 @@ fn verb_of(lex: &Lexicon, token: &str) -> Option<String> {
 fn term(lex: &Lexicon, w: &str, pos: Pos, weight: f32) -> Term {
     let lemma = lex.base_form(w, pos).unwrap_or_else(|| lex.lemma(w));
     let known = lex.is_known_word(w);
-    Term { lemma, raw: w.to_string(), known, weight, primary: false, content: false, lone: false, before_head: false }
+    Term {
+        lemma,
+        raw: w.to_string(),
+        known,
+        weight,
+        primary: false,
+        content: false,
+        lone: false,
+        before_head: false,
+        result: false,
+    }
 }
 
 /// Joins adjacent words that form a known compound (`coffee mug` -> `coffee_mug`,
@@ -283,9 +310,11 @@ fn view(lex: &Lexicon, kind: MatchKind, c: &Candidate) -> View {
         let is_particle = |w: &String| lex.has_class(w, WordClass::Particle) || lex.has_class(w, WordClass::Prep);
         v.particles = sym.iter().skip(1).filter(|w| is_particle(w)).cloned().collect();
         v.only_particles = sym.len() > 1 && sym.iter().skip(1).all(is_particle);
+
         let raw = sym.clone();
         let sym = compounds(lex, sym, Pos::Verb);
         read_action_words(lex, &mut v, &sym, 1.0);
+        v.foreign_verb = v.heads.first().is_some_and(|t| lex.concepts(&t.lemma).is_empty());
         // A phrasal skill (`hang_up`) is also named by its verb alone: "hang the towel back on
         // the rail".
         if v.only_particles && sym.len() < raw.len() {
@@ -306,11 +335,16 @@ fn view(lex: &Lexicon, kind: MatchKind, c: &Candidate) -> View {
                 content: false,
                 lone: false,
                 before_head: false,
+                result: false,
             });
             let result_lemma = lex.lemma(result);
             v.nouns.retain(|n| *n != result_lemma);
         }
-        for (i, d) in c.descriptions.iter().enumerate().take(8) {
+        for d in c.descriptions.iter().filter_map(|d| d.strip_prefix(RESULT_PREFIX)).take(MAX_RESULTS) {
+            read_result_words(lex, &mut v, d);
+        }
+        let plain = c.descriptions.iter().filter(|d| !d.starts_with(RESULT_PREFIX));
+        for (i, d) in plain.enumerate().take(8) {
             let w = DESCRIPTION_WEIGHTS.get(i).copied().unwrap_or(0.8) * 0.95;
             let ws: Vec<String> = chunks(lex, d).into_iter().flatten().collect();
             let ws = compounds(lex, ws, Pos::Verb);
@@ -412,6 +446,7 @@ fn read_action_words(lex: &Lexicon, v: &mut View, ws: &[String], weight: f32) {
                 content: false,
                 lone: false,
                 before_head: false,
+                result: false,
             });
             verb_found = true;
             continue;
@@ -428,10 +463,90 @@ fn read_action_words(lex: &Lexicon, v: &mut View, ws: &[String], weight: f32) {
     }
 }
 
+/// The verbs that say a skill's result (`inflated` -> inflate, `not locked` -> unlock, `on charge`
+/// -> charge): the inflected verbs among the predicate's words, else its last word when it is a
+/// verb; for a deleted predicate, the opposite of a state word that has one (`not drawer open`
+/// -> close). They name the skill a little less surely than its own name.
+fn read_result_words(lex: &Lexicon, v: &mut View, text: &str) {
+    let (only, text) = match text.strip_prefix("only ") {
+        Some(rest) => (true, rest),
+        None => (false, text),
+    };
+    let (deleted, text) = match text.strip_prefix("not ") {
+        Some(rest) => (true, rest),
+        None => (false, text),
+    };
+    let ws: Vec<String> = tokens(text).into_iter().take(MAX_PHRASE_WORDS).collect();
+    let is_particle = |w: &str| lex.has_class(w, WordClass::Particle) || lex.has_class(w, WordClass::Prep);
+    if !deleted {
+        let content: Vec<String> = ws.iter().filter(|w| !is_particle(w)).map(|w| lex.lemma(w)).collect();
+        let particles: Vec<String> = ws.iter().filter(|w| is_particle(w)).cloned().collect();
+        if !content.is_empty() {
+            v.results.push((content, particles));
+        }
+    }
+    let plain = only
+        && !ws.is_empty()
+        && !ws.iter().any(|w| is_particle(w))
+        && ws.iter().all(|w| {
+            let verb = lex.base_form(w, Pos::Verb).unwrap_or_else(|| w.clone());
+            lex.concepts(&verb).is_empty() && lex.modifier(w).is_none_or(|m| lex.opposite_value(m).is_none())
+        });
+    if plain && deleted {
+        v.ends_state = true;
+    } else if plain {
+        v.makes_state = true;
+    }
+    let mut verbs: Vec<(String, String)> = Vec::new();
+    if deleted {
+        for w in &ws {
+            let opposite = lex.modifier(w).and_then(|m| lex.opposite_value(m)).map(str::to_string);
+            if let Some(o) = opposite
+                && let Some(verb) = lex.base_form(&o, Pos::Verb)
+            {
+                verbs.push((verb, w.clone()));
+            }
+        }
+    } else {
+        for w in ws.iter().filter(|w| !is_particle(w)) {
+            if let Some(verb) = lex.base_form(w, Pos::Verb).or_else(|| lex.wide_base_form(w, Pos::Verb))
+                && verb != *w
+            {
+                verbs.push((verb, w.clone()));
+            }
+        }
+        if verbs.is_empty()
+            && let Some(last) = ws.iter().rev().find(|w| !is_particle(w))
+            && let Some(verb) = lex.base_form(last, Pos::Verb).or_else(|| result_verb(lex, last))
+        {
+            verbs.push((verb, last.clone()));
+        }
+    }
+    for (lemma, raw) in verbs {
+        if v.heads.iter().any(|t| t.lemma == lemma) {
+            continue;
+        }
+        v.heads.push(Term {
+            lemma,
+            raw,
+            known: true,
+            weight: RESULT_HEAD_WEIGHT,
+            primary: false,
+            content: false,
+            lone: false,
+            before_head: false,
+            result: true,
+        });
+    }
+}
+
 /// How well a probe word matches a candidate term, before the term's weight.
 fn word_score(lex: &Lexicon, p: &Probe, t: &Term, pos: Pos) -> f32 {
     if p.lemma == t.lemma || p.text == t.raw || p.text == t.lemma {
         return 1.0;
+    }
+    if t.result {
+        return lex.result_similarity(&p.lemma, &t.lemma);
     }
     let relation = |anc: &HashMap<u32, u8>, lemma: &str| match pos {
         Pos::Verb => lex.verb_similarity(lemma, &t.lemma),
@@ -649,7 +764,7 @@ fn action_phrase(
     let lemma = lex.base_form(verb, Pos::Verb).unwrap_or_else(|| verb.clone());
     for p in &preps {
         let compound = format!("{lemma}_{p}");
-        if lex.is_verb(&compound) {
+        if lex.is_any_verb(&compound) {
             let others: Vec<String> = preps.iter().filter(|x| *x != p).cloned().collect();
             readings.push(ActionReading {
                 head: probe(lex, &compound, Pos::Verb, cache),
@@ -686,6 +801,17 @@ const RESULT_WEIGHT: f32 = 0.95;
 const ACTION_MARGIN: f32 = 0.09;
 /// Only skills named this surely are offered beside the best (a concept's member or better).
 const NEAR_FLOOR: f32 = 0.86;
+/// A skill's result said in so many words names it like its own name with its particle.
+const RESULT_SAID_SCORE: f32 = 1.1;
+/// A skill no word names is chosen by meaning alone from this similarity, when the next skill
+/// is this much further.
+const LOOSE_THRESHOLD: f32 = 0.7;
+const LOOSE_MARGIN: f32 = 0.05;
+/// How near a phrasal verb of switching on or off ("turn it on") is to a skill that makes a
+/// plain state true or false.
+const STATE_GUESS: f32 = 0.72;
+/// A choice by meaning alone is reported with its similarity times this: a guess.
+const GUESS_FACTOR: f32 = 0.4;
 /// A preposition of the skill's name said in the phrase ("put it *in*" for `place_in`).
 const PREP_SAID: f32 = 0.1;
 
@@ -693,8 +819,10 @@ const PREP_SAID: f32 = 0.1;
 /// of manner no action concept lists (a kind of putting or moving) with exactly the skill's
 /// particles ("pop the heater on" for `switch_on`) is as good as the threshold.
 fn score_readings(lex: &Lexicon, readings: &[ActionReading], particles: &[String], v: &View) -> ActionScore {
-    let best =
-        readings.iter().map(|r| r.weight * score_action(lex, &r.head, &r.preps, &r.nouns, v)).fold(0.0f32, f32::max);
+    let best = readings
+        .iter()
+        .map(|r| r.weight * score_action(lex, &r.head, &r.preps, &r.nouns, v, true))
+        .fold(0.0f32, f32::max);
     // The particles of the skill's phrasal verb (those beside it are scored by `score_action`).
     let mut mine: Vec<&str> =
         v.particles.iter().filter(|p| !v.preps.contains(p)).map(|p| same_preposition(p)).collect();
@@ -706,7 +834,6 @@ fn score_readings(lex: &Lexicon, readings: &[ActionReading], particles: &[String
         (false, false) => Some(mine.iter().all(|p| said.contains(p))),
         _ => None,
     };
-    let scored = |score: f32| ActionScore { score, agreement };
     let mut phrasal = 0.0f32;
     if let Some(base) = &v.base_verb {
         // The verb of a phrasal skill with the skill's particles is the skill ("get it out of the
@@ -721,6 +848,30 @@ fn score_readings(lex: &Lexicon, readings: &[ActionReading], particles: &[String
             }
         }
     }
+    // The skill's result said in so many words ("put the phone *on charge*" for a skill that
+    // makes `(on_charge ?g)`): as sure as its own name with its particle.
+    // Its particles too ("*on* charge"), or the noun alone ("put charge"), a little less.
+    let result_said = readings
+        .first()
+        .map(|r| {
+            v.results
+                .iter()
+                .filter(|(content, _)| content.iter().all(|c| r.nouns.contains(c)))
+                .map(|(_, parts)| {
+                    let all = parts.iter().all(|p| said.contains(&same_preposition(p)));
+                    if all { RESULT_SAID_SCORE } else { RESULT_SAID_SCORE - PREP_SAID }
+                })
+                .fold(0.0f32, f32::max)
+        })
+        .unwrap_or(0.0);
+    let best = best.max(result_said);
+    // How surely the skill's own name or description (not only its result) names it.
+    let own = readings
+        .iter()
+        .map(|r| r.weight * score_action(lex, &r.head, &r.preps, &r.nouns, v, false))
+        .fold(phrasal, f32::max)
+        .max(result_said);
+    let scored = |score: f32| ActionScore { score, agreement, loose: 0.0, own: own.min(score) };
     if best >= ACTION_THRESHOLD {
         // The skill's own particles said, or others said instead: "take it out" is `take_out`
         // rather than `pick_up`.
@@ -744,7 +895,31 @@ fn score_readings(lex: &Lexicon, readings: &[ActionReading], particles: &[String
     let manner = readings
         .first()
         .is_some_and(|r| lex.concepts(&r.head.lemma).is_empty() && lex.is_manner_of_action(&r.head.lemma));
-    scored(if manner && v.only_particles && !mine.is_empty() && mine == said { ACTION_THRESHOLD } else { 0.0 })
+    // A skill named by a verb of the room's own and a state particle (`glow_on`, `lamp_off`):
+    // any verb with exactly that particle ("switch the night light on", "put the lamp on").
+    let own: Vec<&str> = v.particles.iter().map(|p| same_preposition(p)).collect();
+    let phrasal_said = readings.iter().any(|r| own.iter().all(|p| r.head.lemma.ends_with(&format!("_{p}"))));
+    let state = v.foreign_verb
+        && v.only_particles
+        && !own.is_empty()
+        && phrasal_said
+        && own.iter().all(|p| lex.is_contrary_value(p) && said.contains(p));
+    let by_particle = state || (manner && v.only_particles && !mine.is_empty() && mine == said);
+    // "Switch the strip light on" for `illuminate`, which makes `(shining ?l)`: a guess.
+    let state_said = readings.iter().any(|r| {
+        r.head.lemma.rsplit_once('_').is_some_and(|(_, p)| match p {
+            "on" => v.makes_state && !v.ends_state,
+            "off" => v.ends_state && !v.makes_state,
+            _ => false,
+        })
+    });
+    let guess = if state_said && v.particles.is_empty() { STATE_GUESS } else { 0.0 };
+    ActionScore {
+        score: if by_particle { ACTION_THRESHOLD } else { 0.0 },
+        agreement,
+        loose: loose(lex, readings, v).max(guess),
+        own: if state { ACTION_THRESHOLD } else { 0.0 },
+    }
 }
 
 /// A skill's score for a phrase, and whether the phrase said the particles of the skill's
@@ -753,10 +928,38 @@ fn score_readings(lex: &Lexicon, readings: &[ActionReading], particles: &[String
 struct ActionScore {
     score: f32,
     agreement: Option<bool>,
+    /// When nothing names the skill: how near the phrase's verb is to the skill's own verb or
+    /// result by meaning alone (a verb group, one hop of hypernymy: "open" for `unlatch`).
+    loose: f32,
+    /// How surely the skill's own name names it, not only what it changes.
+    own: f32,
 }
 
-fn score_action(lex: &Lexicon, head: &Probe, preps: &[String], nouns: &[String], v: &View) -> f32 {
-    let mut score = v.heads.iter().map(|t| word_score(lex, head, t, Pos::Verb) * t.weight).fold(0.0, f32::max);
+/// The best head similarity of a phrase's readings to a skill's verbs, for the skill that no
+/// word names: used only when it is clearly the nearest of the skills offered.
+fn loose(lex: &Lexicon, readings: &[ActionReading], v: &View) -> f32 {
+    readings
+        .iter()
+        .flat_map(|r| {
+            v.heads.iter().map(move |t| {
+                let s = if t.result || r.head.lemma == t.lemma {
+                    word_score(lex, &r.head, t, Pos::Verb)
+                } else {
+                    lex.common_verb_similarity(&r.head.lemma, &t.lemma)
+                };
+                r.weight * s * t.weight
+            })
+        })
+        .fold(0.0f32, f32::max)
+}
+
+fn score_action(lex: &Lexicon, head: &Probe, preps: &[String], nouns: &[String], v: &View, results: bool) -> f32 {
+    let mut score = v
+        .heads
+        .iter()
+        .filter(|t| results || !t.result)
+        .map(|t| word_score(lex, head, t, Pos::Verb) * t.weight)
+        .fold(0.0, f32::max);
     if score < ACTION_THRESHOLD {
         return 0.0;
     }
@@ -846,10 +1049,30 @@ pub(crate) fn choose(
 /// The best skill, and every skill close to it; when the best one's particles were said
 /// ("take it *out*" for `take_out`), not those whose own particles were not (`pick_up`).
 fn decide_action(scored: &[ActionScore]) -> Choice {
-    let scores: Vec<f32> = scored.iter().map(|s| s.score).collect();
+    let mut scores: Vec<f32> = scored.iter().map(|s| s.score).collect();
+    let best = scores.iter().copied().fold(f32::NEG_INFINITY, f32::max);
+    // A skill named by its own words goes before those that only make what the verb says
+    // (`grasp` before `take_out`, which also leaves the thing grasped).
+    if scored.iter().any(|s| s.own >= ACTION_THRESHOLD && s.own >= best - ACTION_MARGIN) {
+        for (score, s) in scores.iter_mut().zip(scored) {
+            *score = if s.own >= ACTION_THRESHOLD { s.own } else { 0.0 };
+        }
+    }
     let best = scores.iter().copied().fold(f32::NEG_INFINITY, f32::max);
     if best.is_nan() || best < ACTION_THRESHOLD {
-        return Choice::NoMatch;
+        // No skill is named: the one clearly nearest by meaning, if any.
+        let mut order: Vec<usize> = (0..scored.len()).collect();
+        order.sort_by(|&a, &b| scored[b].loose.total_cmp(&scored[a].loose));
+        return match order.as_slice() {
+            [first, rest @ ..]
+                if scored[*first].loose >= LOOSE_THRESHOLD
+                    && rest.first().is_none_or(|s| scored[*s].loose + LOOSE_MARGIN <= scored[*first].loose) =>
+            {
+                // Below the pipeline's confidence of a guess (0.4).
+                Choice::One { index: *first, confidence: scored[*first].loose * GUESS_FACTOR }
+            }
+            _ => Choice::NoMatch,
+        };
     }
     let said = scored.iter().any(|s| s.score >= best - ACTION_MARGIN && s.agreement == Some(true));
     let near: Vec<usize> = (0..scores.len())

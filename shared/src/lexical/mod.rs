@@ -9,6 +9,12 @@
 //! verbs, and a wide vocabulary (whole WordNet files, and `alias` lines for regional names) that
 //! only relates words ("brolly" is an umbrella, "lower" is turning down). [`place_of`] splits
 //! the place off an object phrase ("the glass I left *by the kettle*") for the pipeline.
+//!
+//! Skills are also described by what they change ([`result_descriptions`], from the PDDL
+//! effects): a skill named in a room's own words (`pump_up`, `glow_on`) is found by its result
+//! ("blow up the ball" makes `(inflated ?b)`, "put it on charge" makes `(on_charge ?g)`), by its
+//! state particle ("switch the night light on"), or, when no word names any skill that takes the
+//! object, guessed by meaning alone (a switch that changes one state for "turn it on").
 
 mod lexicon;
 mod matcher;
@@ -27,6 +33,44 @@ pub use place::{Place, place_of};
 pub use tokens::tokens;
 
 use crate::oracle::{Candidate, Choice, MatchKind, Oracle, OracleError, QueryParts, RebuttalParts};
+use crate::pddl::{ActionSchema, EffectItem, Term};
+
+/// A skill's description that says what the skill changes ("result: inflated", "result: not
+/// lid down"), from its PDDL effects: a skill named in a room's own words (`pump_up`,
+/// `glow_on`) is also named by its result ("inflate the ball").
+pub const RESULT_PREFIX: &str = "result: ";
+
+/// The descriptions of what `schema` changes about its parameters: one per effect atom with a
+/// parameter among its arguments, `not ` before a deleted one, the predicate's words spaced;
+/// `only ` before the one effect of a skill that changes nothing but one state of one thing (a
+/// switch: `illuminate` makes `(shining ?l)` and nothing else).
+pub fn result_descriptions(schema: &ActionSchema) -> Vec<String> {
+    let mut out: Vec<String> = Vec::new();
+    if let [e @ (EffectItem::Add(atom) | EffectItem::Del(atom))] = schema.effects.as_slice()
+        && matches!(atom.args.as_slice(), [Term::Var(_)])
+    {
+        let deleted = matches!(e, EffectItem::Del(_));
+        let words = atom.predicate.replace(['_', '-'], " ");
+        out.push(format!("{RESULT_PREFIX}only {}{words}", if deleted { "not " } else { "" }));
+        return out;
+    }
+    for e in &schema.effects {
+        let (atom, deleted) = match e {
+            EffectItem::Add(a) => (a, false),
+            EffectItem::Del(a) => (a, true),
+            _ => continue,
+        };
+        if !atom.args.iter().any(|t| matches!(t, Term::Var(_))) {
+            continue;
+        }
+        let words = atom.predicate.replace(['_', '-'], " ");
+        let text = format!("{RESULT_PREFIX}{}{words}", if deleted { "not " } else { "" });
+        if !out.contains(&text) {
+            out.push(text);
+        }
+    }
+    out
+}
 
 /// Typo corrections remembered by an oracle are capped at this many words.
 const MAX_CACHE: usize = 4096;
