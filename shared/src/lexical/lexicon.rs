@@ -46,6 +46,21 @@ struct Synset {
     ancestors: Vec<(u32, u8)>,
 }
 
+/// How surely two words name one action concept: 0.92 times their memberships, when at least one
+/// of them belongs to it directly (two derived memberships, fly and place both below "move", are
+/// no match).
+fn concept_similarity(a: &Entry, b: &Entry) -> f32 {
+    let mut best = 0.0f32;
+    for (ca, wa) in &a.concepts {
+        for (cb, wb) in &b.concepts {
+            if ca == cb && (*wa >= 1.0 || *wb >= 1.0) {
+                best = best.max(0.92 * wa * wb);
+            }
+        }
+    }
+    best
+}
+
 /// What the lexicon knows of one lemma.
 #[derive(Debug, Default, Clone)]
 pub(crate) struct Entry {
@@ -826,15 +841,7 @@ impl Lexicon {
         let (Some(ea), Some(eb)) = (self.entries.get(a), self.entries.get(b)) else {
             return 0.0;
         };
-        let mut best = 0.0f32;
-        for (ca, wa) in &ea.concepts {
-            for (cb, wb) in &eb.concepts {
-                // Two derived memberships (fly and place are both below "move") are no match.
-                if ca == cb && (*wa >= 1.0 || *wb >= 1.0) {
-                    best = best.max(0.92 * wa * wb);
-                }
-            }
-        }
+        let mut best = concept_similarity(ea, eb);
         for (sa, _) in ea.verbs.iter().chain(&ea.wide_verbs) {
             let Some(syn_a) = self.synsets.get(*sa as usize) else {
                 continue;
@@ -869,14 +876,7 @@ impl Lexicon {
         let (Some(ea), Some(eb)) = (self.entries.get(said), self.entries.get(result)) else {
             return 0.0;
         };
-        let mut best = 0.0f32;
-        for (ca, wa) in &ea.concepts {
-            for (cb, wb) in &eb.concepts {
-                if ca == cb && (*wa >= 1.0 || *wb >= 1.0) {
-                    best = best.max(0.92 * wa * wb);
-                }
-            }
-        }
+        let mut best = concept_similarity(ea, eb);
         let common = ea.verbs.iter().chain(&ea.wide_verbs).any(|(sa, ra)| {
             *ra <= RESULT_SAID_RANK
                 && eb.verbs.iter().chain(&eb.wide_verbs).any(|(sb, rb)| sa == sb && *rb <= RESULT_SENSE_RANK)
