@@ -511,6 +511,9 @@ fn with_a_twin_the_camera_answer_is_a_hint_and_the_twin_judges() {
     assert!(!added_extra(&r).contains_key("source"));
 }
 
+/// What the fuzzer found, as the person's rebuttal.
+const FUZZER_FOUND: &[&str] = &["theikee_'ubag microwav% is\u{b}m\0\0\0ikea_cv% is"];
+
 /// Inputs the fuzzer reported (`shared/fuzz/artifacts/`), kept so that they are read on every
 /// test run. This one was reported as a timeout (11 s) while the fuzzer ran at nice 19 on a fully
 /// loaded machine; alone it is read in about a second under AddressSanitizer, most of it loading
@@ -519,7 +522,7 @@ fn with_a_twin_the_camera_answer_is_a_hint_and_the_twin_judges() {
 fn rebuttals_the_fuzzer_found_are_answered() {
     let scene = common::scene("kitchen");
     let query = "Why won't you put the green mug in the microwave?";
-    for rebuttal in ["theikee_'ubag microwav% is\u{b}m\0\0\0ikea_cv% is"] {
+    for rebuttal in FUZZER_FOUND {
         let r = run(&scene, query, rebuttal);
         // Symbols written by the person are not read as the robot's: nothing is overwritten.
         assert!(r.report.recovery.state_changes.is_empty(), "{rebuttal:?}: {:?}", r.report.recovery);
