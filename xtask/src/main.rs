@@ -182,6 +182,25 @@ fn test_steps(steps: &mut Steps) -> Result<()> {
     Ok(())
 }
 
+/// The size of `target/` and the space left beside it, as `"; target/ 6.1 GB, 40.2 GB free"`
+/// (empty when `du` or `df` cannot tell): a cold run needs several gigabytes, and a full disk
+/// shows up first as a linker's or archiver's error far from its cause.
+fn disk_report() -> String {
+    let target = std::env::var_os("CARGO_TARGET_DIR").map_or_else(|| root().join("target"), PathBuf::from);
+    let kib = |command: &mut Command, column: usize| -> Option<f64> {
+        let text = output(command).ok()?;
+        let line = text.lines().last()?;
+        Some(line.split_whitespace().nth(column)?.parse::<f64>().ok()? / (1024.0 * 1024.0))
+    };
+    let used = kib(Command::new("du").args(["-sk"]).arg(&target), 0);
+    let free = kib(Command::new("df").args(["-Pk"]).arg(&target), 3);
+    match (used, free) {
+        (Some(used), Some(free)) => format!("; target/ {used:.1} GB, {free:.1} GB free"),
+        (None, Some(free)) => format!("; {free:.1} GB free"),
+        _ => String::new(),
+    }
+}
+
 /// The steps run so far and how long each took.
 #[derive(Debug, Default)]
 struct Steps {
@@ -194,7 +213,12 @@ impl Steps {
         let started = Instant::now();
         let result = body();
         let took = started.elapsed();
-        eprintln!("######## {name}: {} in {:.1} s", if result.is_ok() { "done" } else { "FAILED" }, took.as_secs_f64());
+        eprintln!(
+            "######## {name}: {} in {:.1} s{}",
+            if result.is_ok() { "done" } else { "FAILED" },
+            took.as_secs_f64(),
+            disk_report()
+        );
         self.done.push((name.to_owned(), took, result.is_ok()));
         result
     }
