@@ -18,6 +18,7 @@ use crate::graph::{Assessment, GroundAction, ObjectId};
 use crate::lexical::{LexicalOracle, place_of, result_descriptions};
 use crate::naming::{Namer, capitalise, join_and};
 use crate::oracle::{Candidate, Choice, MatchKind, ObjectPhrase, Oracle, OracleError, checked, choose_checked};
+use crate::pddl::{EffectItem, Term};
 use crate::plan::{already_done, enabling_actions};
 use crate::scene::Scene;
 use crate::wire::{Divergence, Explanation, TraceStep};
@@ -398,6 +399,7 @@ impl<'a> Pipeline<'a> {
         let mut objects = Vec::new();
         for phrase in phrases {
             let class = self.match_class(&phrase, &class_candidates)?;
+            let class = self.placed_class(&phrase, class)?;
             let finding = match &class {
                 Class::Known(c) => format!("\"{}\" is the known class {c}", phrase.text),
                 Class::Unknown => format!("\"{}\" matches no class", phrase.text),
@@ -417,7 +419,10 @@ impl<'a> Pipeline<'a> {
         if self.oracle.name() == "lexical" && objects.first().is_some_and(|o| !matches!(o.class, Class::Unknown)) {
             let mut kept = Vec::new();
             for (i, o) in objects.into_iter().enumerate() {
-                if i > 0 && matches!(o.class, Class::Unknown) && no_thing(&o.phrase) {
+                // "fetch the stool *for the bathroom*": whom or what an action is for is no
+                // object it acts on.
+                let purpose = o.phrase.role.as_deref() == Some("for");
+                if i > 0 && matches!(o.class, Class::Unknown) && (purpose || no_thing(&o.phrase)) {
                     self.note(1, "object_database", format!("\"{}\" is no object I know: left out", o.phrase.text));
                     self.left_out.push(o.phrase);
                 } else {
@@ -456,6 +461,38 @@ impl<'a> Pipeline<'a> {
         Ok(ControlFlow::Continue(objects))
     }
 
+    /// "The cabinet by the crate", when an oak and a pine cabinet both fit "cabinet": the
+    /// place the phrase names picks the class whose instance is there (by the world model's
+    /// relations or the twin's positions), when it is one class only.
+    fn placed_class(&mut self, phrase: &ObjectPhrase, class: Class) -> Result<Class, OracleError> {
+        let Class::Ambiguous { classes, observed: true } = &class else { return Ok(class) };
+        let Some(place) = place_of(&phrase.text) else { return Ok(class) };
+        let landmarks = self.landmarks(&place.landmark)?;
+        if landmarks.is_empty() {
+            return Ok(class);
+        }
+        let all: Vec<ObjectId> = classes.iter().flat_map(|c| self.instances(c)).collect();
+        let (placed, how) = self.placed(&all, &landmarks, place.nearby);
+        if placed.is_empty() || placed.len() == all.len() {
+            return Ok(class);
+        }
+        let mut of: Vec<&String> = classes
+            .iter()
+            .filter(|c| {
+                self.scene.instances_of(c).any(|i| placed.iter().any(|&p| self.scene.grounder.object_name(p) == i.id))
+            })
+            .collect();
+        of.dedup();
+        match of.as_slice() {
+            [one] => {
+                let one = (*one).clone();
+                self.note(1, "object_database", format!("\"{}\" is {one} by {how}", phrase.text));
+                Ok(Class::Known(one))
+            }
+            _ => Ok(class),
+        }
+    }
+
     /// Which skills the action phrase names. The prepositions of the objects belong to the verb
     /// too: "take ... out of" is `take_out`, "put ... in" is `place_in`, "put ... on" is `place`.
     fn skills(
@@ -485,6 +522,7 @@ impl<'a> Pipeline<'a> {
         let mut chosen = Vec::new();
         let mut guess = None;
         let tiers = self.skill_tiers(&action_candidates, objects);
+        let transfer = self.transfer_skill(&action_candidates, &tiers, objects, action_phrase);
         let last = tiers.len().saturating_sub(1);
         for (k, tier) in tiers.into_iter().enumerate() {
             if k == last && k > 0 && guess.is_some() {
@@ -500,6 +538,13 @@ impl<'a> Pipeline<'a> {
                 choice => {
                     chosen = checked(choice, offered.len())?.into_iter().map(|i| tier[i]).collect();
                 }
+            }
+            // "pop the trowel in the crate", "take the trowel out of the crate": a verb of
+            // putting or taking that names no skill relating the two things means the one skill
+            // that does.
+            if k == 0 && chosen.is_empty() && transfer.is_some() {
+                chosen.extend(transfer);
+                break;
             }
             if !chosen.is_empty() {
                 break;
@@ -527,6 +572,69 @@ impl<'a> Pipeline<'a> {
             out.action = Some(only.clone());
         }
         Ok(schemas)
+    }
+
+    /// The one skill that takes the object and every other named object, when the person puts
+    /// one into, onto or out of the other with a verb of putting, taking or moving (an action
+    /// concept's member or a manner of one: "pop", "take"); embedded matcher only.
+    fn transfer_skill(
+        &self,
+        candidates: &[Candidate],
+        tiers: &[Vec<usize>],
+        objects: &[Object],
+        action_phrase: &str,
+    ) -> Option<usize> {
+        if self.oracle.name() != "lexical" || objects.len() < 2 {
+            return None;
+        }
+        let instances = |o: &Object| match &o.class {
+            Class::Known(c) => self.instances(c),
+            _ => Vec::new(),
+        };
+        let primary = instances(&objects[0]);
+        let roles: Vec<&str> = objects.iter().skip(1).filter_map(|o| o.phrase.role.as_deref()).collect();
+        if roles.len() + 1 != objects.len() || !roles.iter().all(|r| TRANSFER_ROLES.contains(r)) {
+            return None;
+        }
+        // Taking out of or off a thing ends a relation between the two; putting into or onto
+        // one ends none.
+        let source = roles.iter().any(|r| SOURCE_ROLES.contains(r));
+        let fitting: Vec<(usize, usize)> = tiers
+            .first()?
+            .iter()
+            .filter_map(|&i| Some((i, self.scene.grounder.schema(&candidates[i].symbol)?)))
+            .filter(|&(i, schema)| {
+                let ends_relation =
+                    self.scene.domain.actions.iter().find(|a| a.name == candidates[i].symbol).is_some_and(|a| {
+                        a.effects.iter().any(|e| {
+                            matches!(e, EffectItem::Del(atom)
+                            if atom.args.iter().filter(|t| matches!(t, Term::Var(_))).count() >= 2)
+                        })
+                    });
+                ends_relation == source
+                    && objects
+                        .iter()
+                        .skip(1)
+                        .all(|o| instances(o).iter().any(|&x| primary.iter().any(|&p| self.fits_beside(schema, p, x))))
+            })
+            .collect();
+        let [(only, _)] = fitting.as_slice() else { return None };
+        let only = *only;
+        let lexicon = crate::lexical::Lexicon::embedded();
+        let verb = action_phrase.split_whitespace().next()?;
+        let verb = lexicon.base_form(verb, crate::lexical::Pos::Verb).unwrap_or_else(|| verb.to_owned());
+        // A verb of taking with where from; a verb of putting (or a manner of an action no
+        // concept lists, "pop") with where to. "Hand me the can *in the crate*" says
+        // where the can is.
+        let concepts: &[&str] = if source { &["grasp", "move"] } else { &["place", "insert", "move"] };
+        let named = lexicon.concepts(&verb);
+        let listed: Vec<&str> = named.iter().filter(|(_, w)| *w >= 1.0).map(|(c, _)| *c).collect();
+        let moving = if listed.is_empty() {
+            !source && (named.iter().any(|(c, _)| concepts.contains(c)) || lexicon.is_manner_of_action(&verb))
+        } else {
+            listed.iter().any(|c| concepts.contains(c))
+        };
+        moving.then_some(only)
     }
 
     /// The skills offered to the embedded matcher, narrowest first: those that take the primary
@@ -584,6 +692,7 @@ impl<'a> Pipeline<'a> {
         // no parameter of the skills takes beside the object ("bring me the book *from the
         // shelf*").
         let mut places: Vec<(String, Vec<ObjectId>, bool)> = Vec::new();
+        let mut sources: Vec<(String, Vec<ObjectId>)> = Vec::new();
         if let (Some(o), Some(_)) = (primary, &instances)
             && let Some(place) = place_of(&o.phrase.text)
         {
@@ -607,12 +716,25 @@ impl<'a> Pipeline<'a> {
                 schemas.iter().any(|&s| primary.iter().any(|&p| others.iter().any(|&x| self.fits_beside(s, p, x))))
             });
             if fits || o.phrase.role.is_none() {
+                // "take the trowel out of the crate": where it is taken from also says which
+                // trowel, when the world model relates only some of them to the crate.
+                if fits && o.phrase.role.as_deref().is_some_and(|r| SOURCE_ROLES.contains(&r)) {
+                    sources.push((o.phrase.text.clone(), others.clone()));
+                }
                 secondary.push(others);
             } else {
                 places.push((o.phrase.text.clone(), others, false));
             }
         }
         if let Some(all) = instances.as_mut() {
+            for (phrase, sources) in sources {
+                let (placed, how) = self.placed(all, &sources, false);
+                if how == RELATIONS && placed.len() < all.len() && !placed.is_empty() {
+                    let names: Vec<&str> = placed.iter().map(|&i| self.scene.grounder.object_name(i)).collect();
+                    self.note(3, "world_model", format!("\"{phrase}\" holds {} by {how}", names.join(", ")));
+                    *all = placed;
+                }
+            }
             for (phrase, landmarks, nearby) in places {
                 let (placed, how) = self.placed(all, &landmarks, nearby);
                 if placed.len() < all.len() && !placed.is_empty() {
@@ -657,7 +779,7 @@ impl<'a> Pipeline<'a> {
             })
             .collect();
         if !related.is_empty() {
-            return (related, "the world model's relations");
+            return (related, RELATIONS);
         }
         if let Some(nearest) = self.nearest(instances, &landmark_names) {
             return (vec![nearest], "the twin's positions");
@@ -676,7 +798,7 @@ impl<'a> Pipeline<'a> {
             let shared: Vec<ObjectId> =
                 instances.iter().copied().filter(|&i| supports(name(i)).iter().any(|s| theirs.contains(s))).collect();
             if !shared.is_empty() {
-                return (shared, "the world model's relations");
+                return (shared, RELATIONS);
             }
         }
         (instances.to_vec(), "")
@@ -1111,6 +1233,15 @@ impl<'a> Pipeline<'a> {
         out
     }
 }
+
+/// How [`Pipeline::placed`] tells instances by what the world model relates them to.
+const RELATIONS: &str = "the world model's relations";
+
+/// Prepositions by which one thing is put into, onto or taken out of another.
+const TRANSFER_ROLES: &[&str] = &["in", "into", "inside", "on", "onto", "out of", "from", "off", "off of", "out"];
+
+/// Prepositions that name where a thing is taken from ("out of the crate", "off the shelf").
+const SOURCE_ROLES: &[&str] = &["from", "out of", "out", "off", "off of"];
 
 /// The action schemas as candidates for an oracle, each with its dictionary entry (unless left
 /// out).

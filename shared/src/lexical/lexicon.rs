@@ -557,6 +557,20 @@ impl Lexicon {
         None
     }
 
+    /// The singulars a plural noun may have by the suffix rules alone, even when the plural is
+    /// a lemma of its own ("glasses" is also spectacles; "beer glasses" are beer glasses).
+    pub(crate) fn regular_singulars(&self, word: &str) -> Vec<String> {
+        const RULES: &[(&str, &str)] =
+            &[("ies", "y"), ("ses", "s"), ("xes", "x"), ("ches", "ch"), ("shes", "sh"), ("s", "")];
+        RULES
+            .iter()
+            .filter_map(|(suffix, repl)| {
+                word.strip_suffix(suffix).filter(|s| s.len() >= 2).map(|s| format!("{s}{repl}"))
+            })
+            .filter(|c| c != word)
+            .collect()
+    }
+
     /// The lemma of `word` (lower case): its base form as a noun, else as a verb, else as an
     /// adjective, else the word itself.
     pub fn lemma(&self, word: &str) -> String {

@@ -111,6 +111,10 @@ struct View {
     /// and no action concept names, which "switch it on" or "turn it off" may mean.
     makes_state: bool,
     ends_state: bool,
+    /// Action candidates: the value a skill leaves a two-valued state in, when its one effect is
+    /// a state named by such a value (`(lamp_lit_on ?l)` added: `on` true; deleted: `on` false), as
+    /// the positive value's word and whether it holds after the skill.
+    state_values: Vec<(String, bool)>,
     /// Objects: nouns that make the candidate's own name a subkind (`hair` of "hair brush").
     noun_modifiers: Vec<String>,
 }
@@ -208,7 +212,25 @@ fn compounds(lex: &Lexicon, ws: Vec<String>, pos: Pos) -> Vec<String> {
                 };
                 // "tool box" is a toolbox, "tooth brush" a toothbrush.
                 let closed = c.replace('_', "");
+                // "beer glasses": the plural's regular singular, when its base form is a
+                // lemma of another sense ("glasses").
+                let singular = || {
+                    let singulars = if pos == Pos::Noun { lex.regular_singulars(&ws[i + n - 1]) } else { Vec::new() };
+                    singulars
+                        .into_iter()
+                        .flat_map(|s| {
+                            let open =
+                                ws[i..i + n - 1].iter().cloned().chain(std::iter::once(s.clone())).collect::<Vec<_>>();
+                            let closed = open.concat();
+                            // "beer glasses" are beer glasses, "tea cups" teacups.
+                            let closed = (n == 2 && closed_compound(lex, &closed, &s)).then_some(closed);
+                            std::iter::once(open.join("_")).chain(closed)
+                        })
+                        .find(|c| ok(c))
+                };
                 if ok(&c) {
+                    joined = Some((c, n));
+                } else if let Some(c) = singular() {
                     joined = Some((c, n));
                 } else if ok(&c2) {
                     joined = Some((c2, n));
@@ -496,6 +518,15 @@ fn read_result_words(lex: &Lexicon, v: &mut View, text: &str) {
         v.ends_state = true;
     } else if plain {
         v.makes_state = true;
+    }
+    // `lamp_lit_on`, `fan_off`: a state named by a value of a two-valued dimension; "switch it
+    // off" leaves it off whatever the skill is called.
+    if only
+        && ws.len() >= 2
+        && let Some(last) = ws.last()
+        && let Some((positive, negative)) = lex.modifier(last).and_then(|m| lex.contrary(m))
+    {
+        v.state_values.push((positive.to_string(), negative == deleted));
     }
     let mut verbs: Vec<(String, String)> = Vec::new();
     if deleted {
@@ -904,6 +935,17 @@ fn score_readings(lex: &Lexicon, readings: &[ActionReading], particles: &[String
         && !own.is_empty()
         && phrasal_said
         && own.iter().all(|p| lex.is_contrary_value(p) && said.contains(p));
+    // "Switch the lamp off" for `lamp_down`, whose one effect deletes `(lamp_lit_on ?l)`: the
+    // particle says the value the skill leaves the state in.
+    // Only a particle of a phrasal verb ("switch off", "put on"), not a preposition of the
+    // object ("write *on* the notepad").
+    let value_said = said.iter().any(|p| {
+        readings.iter().any(|r| r.head.lemma.ends_with(&format!("_{p}")))
+            && lex.modifier(p).and_then(|m| lex.contrary(m)).is_some_and(|(positive, negative)| {
+                v.state_values.iter().any(|(value, holds)| value == positive && *holds != negative)
+            })
+    });
+    let state = state || value_said;
     let by_particle = state || (manner && v.only_particles && !mine.is_empty() && mine == said);
     // "Switch the strip light on" for `illuminate`, which makes `(shining ?l)`: a guess.
     let state_said = readings.iter().any(|r| {
@@ -1042,8 +1084,39 @@ pub(crate) fn choose(
         for c in candidates {
             scores.push(score_object(lex, &p, views.get(lex, kind, c)));
         }
+        // "the cabinet doors", "the dresser handle": a part that names no candidate of its
+        // own stands for the whole the noun before it names.
+        if matches!(decide(&scores), Choice::NoMatch)
+            && let Some(whole) = whole_of_part(lex, &p, cache)
+        {
+            scores = candidates.iter().map(|c| score_object(lex, &whole, views.get(lex, kind, c))).collect();
+        }
     }
     decide(&scores)
+}
+
+/// The phrase of the whole a part belongs to: the noun before a part word (`part` in the
+/// lexicon) that heads the phrase, with the other words as they were.
+fn whole_of_part(lex: &Lexicon, p: &ObjectPhrase, cache: &mut HashMap<String, Option<String>>) -> Option<ObjectPhrase> {
+    let head = p.head.as_ref()?;
+    if !(lex.has_class(&head.lemma, WordClass::Part) || lex.has_class(&head.text, WordClass::Part)) {
+        return None;
+    }
+    let at = p.before_head.checked_sub(1)?;
+    let noun = p.modifiers.get(at)?;
+    if noun.modifier.is_some() || (noun.known && !lex.is_noun(&noun.lemma)) {
+        return None;
+    }
+    let mut modifiers: Vec<Probe> = Vec::new();
+    let mut whole = None;
+    for (i, m) in p.modifiers.iter().enumerate() {
+        if i == at {
+            whole = Some(probe(lex, &m.text, Pos::Noun, cache));
+        } else {
+            modifiers.push(probe(lex, &m.text, Pos::Adjective, cache));
+        }
+    }
+    Some(ObjectPhrase { head: whole, modifiers, before_head: at })
 }
 
 /// The best skill, and every skill close to it; when the best one's particles were said

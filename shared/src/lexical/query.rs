@@ -86,6 +86,10 @@ fn classify(lex: &Lexicon, pieces: &[Piece]) -> Vec<Vec<Tok>> {
             Cls::Particle
         } else if has(WordClass::Frame) {
             Cls::Frame
+        } else if has(WordClass::Filler) && !has(WordClass::Position) && !lex.is_noun(&lex.lemma(&w)) {
+            // "the secateurs *yet*", "*just* pass me the trowel": an adverb of time or stance says
+            // nothing of the thing or the action, and ends a phrase like a frame word.
+            Cls::Frame
         } else {
             Cls::Content
         };
@@ -230,6 +234,16 @@ fn person_between(lex: &Lexicon, toks: &[Tok], from: usize, to: usize) -> bool {
         && between.iter().any(|t| lex.has_class(&t.text, WordClass::SelfRef) || t.text == "me" || t.text == "us")
 }
 
+/// A noun of the measure a container holds ("capful", "spoonfuls", "bucketful"): English makes
+/// them with "-ful", and their phrase names the stuff after "of", like a partitive.
+fn measure_noun(w: &str) -> bool {
+    let stem = w.strip_suffix("fuls").or_else(|| w.strip_suffix("ful"));
+    stem.is_some_and(|s| s.len() >= 3)
+}
+
+/// Object pronouns, which follow a verb.
+const OBJECT_PRONOUNS: &[&str] = &["it", "them", "him", "her", "me", "us"];
+
 /// Subject pronouns that open a relative clause after a noun.
 const RELATIVE_SUBJECTS: &[&str] = &["i", "we", "you", "u", "he", "she", "they"];
 
@@ -297,8 +311,28 @@ fn read_sentence(lex: &Lexicon, toks: &[Tok]) -> Reader {
                     prev = Cls::Frame;
                     continue;
                 }
+                // "I told you to bring it", "I've asked you to fetch it": the verb after
+                // "you to" is the action asked for; what came before frames it. So is the verb
+                // after "to" when what was read as the action is no verb ("why is it so *hard*
+                // to lift the crate").
+                if t.text == "to"
+                    && r.action.is_some()
+                    && idx > 0
+                    && (matches!(toks[idx - 1].text.as_str(), "you" | "u")
+                        || (r.objects.is_empty() && !is_verb_word(lex, &r.action_verb)))
+                    && next.is_some_and(|n| n.cls == Cls::Content && lex.base_form(&n.text, Pos::Verb).is_some())
+                {
+                    r = Reader::default();
+                    prev = Cls::Frame;
+                    continue;
+                }
                 // "a couple of cups": the phrase goes on after "of".
-                if t.text == "of" && !r.np.is_empty() && r.np.iter().all(|w| lex.has_class(w, WordClass::Partitive)) {
+                // "the door of the cabinet": a part of a thing stands for the thing.
+                let part = r.np.last().is_some_and(|w| lex.has_class(w, WordClass::Part));
+                if t.text == "of"
+                    && !r.np.is_empty()
+                    && (part || r.np.iter().all(|w| lex.has_class(w, WordClass::Partitive) || measure_noun(w)))
+                {
                     r.np.clear();
                     r.np_indefinite = false;
                     continue;
@@ -355,7 +389,10 @@ fn read_sentence(lex: &Lexicon, toks: &[Tok]) -> Reader {
                 let noun = lex.base_form(&t.text, Pos::Noun).is_some();
                 let verb = lex.base_form(&t.text, Pos::Verb).is_some();
                 let next_starts_np = next.is_some_and(|n| matches!(n.cls, Cls::Det | Cls::Content));
-                let next_particle = next.is_some_and(|n| n.cls == Cls::Particle);
+                // "switch it off": an object pronoun after a word that may be a noun or a verb
+                // makes it the verb.
+                let next_particle =
+                    next.is_some_and(|n| n.cls == Cls::Particle || OBJECT_PRONOUNS.contains(&n.text.as_str()));
                 let take_verb = r.action.is_none()
                     && verb_pos
                     && (if noun {
@@ -466,8 +503,19 @@ fn light_verb(lex: &Lexicon, r: &mut Reader) {
 /// both, and another sentence the object when it names none ("Where is my cup? Why can't you
 /// bring it?"); other sentences ("It's dark in here.") are about something else.
 pub(crate) fn read(lex: &Lexicon, query: &str) -> QueryParts {
-    let sentences: Vec<Reader> = classify(lex, &words(query)).iter().map(|s| read_sentence(lex, s)).collect();
-    let (action, mut objects) = match sentences.iter().position(|r| r.action.is_some()) {
+    let mut sentences: Vec<Reader> = Vec::new();
+    let mut ranks: Vec<u8> = Vec::new();
+    for s in classify(lex, &words(query)) {
+        for clause in clauses(lex, &s) {
+            let r = read_sentence(lex, clause);
+            ranks.push(request_rank(lex, clause, &r));
+            sentences.push(r);
+        }
+    }
+    // The clause that asks the robot for something: the first of the best rank.
+    let best = ranks.iter().copied().max().unwrap_or(0);
+    let main = (best > 0).then(|| ranks.iter().position(|&k| k == best)).flatten();
+    let (action, mut objects) = match main {
         Some(main) => {
             let mut objects = sentences[main].objects.clone();
             if objects.is_empty() {
@@ -497,6 +545,73 @@ pub(crate) fn read(lex: &Lexicon, query: &str) -> QueryParts {
         }
     }
     QueryParts { action, objects }
+}
+
+/// The clauses of a sentence: a part after a comma or a dash that has a verb of its own ("It's
+/// gloomy in here, *can you switch the lamp on*", "I'm looking for the can, *can't you grab it*") is a
+/// clause; a part without one ("pass the trowel, *please*", "the mug, *the blue one*") goes on
+/// the clause before it.
+fn clauses<'a>(lex: &Lexicon, toks: &'a [Tok]) -> Vec<&'a [Tok]> {
+    let mut out: Vec<&'a [Tok]> = Vec::new();
+    let mut start = 0;
+    let mut part = 0;
+    for i in 0..=toks.len() {
+        if i < toks.len() && toks[i].cls != Cls::Break {
+            continue;
+        }
+        let segment = toks.get(part + 1..i).unwrap_or(&[]);
+        // "..., there's a frost", "..., it's gone cold": a subject and a verb say something
+        // of their own, even when the reader finds no action in it.
+        let statement = segment.len() >= 2
+            && STATEMENT_SUBJECTS.contains(&segment[0].text.as_str())
+            && matches!(segment[1].cls, Cls::Frame | Cls::Content);
+        if part > start && i > part + 1 && (statement || read_sentence(lex, segment).action.is_some()) {
+            out.push(&toks[start..part]);
+            start = part + 1;
+        }
+        part = i;
+    }
+    out.push(&toks[start..]);
+    out.retain(|c| !c.is_empty());
+    out
+}
+
+/// Whether the first word of `w` is a verb the lexicon knows, in either layer.
+fn is_verb_word(lex: &Lexicon, w: &str) -> bool {
+    w.split_whitespace().next().is_some_and(|v| {
+        lex.base_form(v, Pos::Verb).is_some() || lex.wide_base_form(v, Pos::Verb).is_some() || lex.is_verb(v)
+    })
+}
+
+/// Forms of "be", after which a verb describes its subject.
+const COPULAS: &[&str] = &["is", "are", "was", "were", "am", "be", "been", "being"];
+
+/// Subjects that open a clause of their own after a comma or a dash.
+const STATEMENT_SUBJECTS: &[&str] = &["there", "it", "i", "we", "he", "she", "they"];
+
+/// How surely a clause asks the robot for an action: 0 without one; 1 when its "action" is no
+/// verb ("it's *gloomy* in here", "that can is so *heavy*") or describes a thing ("the lamp is
+/// *blinding*"); 2 when the person says what they
+/// themselves do ("*I'm looking for* the can", "*I want* to water the ferns"); 3 when it is put to the robot
+/// ("can't you grab it", "switch it off").
+fn request_rank(lex: &Lexicon, toks: &[Tok], r: &Reader) -> u8 {
+    let Some(at) = r.action_at else { return 0 };
+    if r.action.is_none() {
+        return 0;
+    }
+    let verb = &r.action_verb;
+    if !is_verb_word(lex, verb) {
+        return 1;
+    }
+    let before = toks.get(..at).unwrap_or(&[]);
+    let subject = before.iter().rev().find(|t| matches!(t.text.as_str(), "i" | "we" | "you" | "u"));
+    // "the lamp is *blinding*": a verb after "is" with no person says how a thing is.
+    let described = before.last().is_some_and(|t| COPULAS.contains(&t.text.as_str()));
+    match subject.map(|t| t.text.as_str()) {
+        Some("i" | "we") => 2,
+        None if described => 1,
+        _ => 3,
+    }
 }
 
 /// Kinds of stuff (mass nouns) that a query may name as the contents of an action.

@@ -97,7 +97,12 @@ pub(crate) fn words(text: &str) -> Vec<Piece> {
     let mut cur = String::new();
     let mut cur_len = 0usize;
     let flush = |cur: &mut String, cur_len: &mut usize, out: &mut Vec<Piece>, count: &mut usize| {
-        if !cur.is_empty() && *cur_len <= MAX_WORD_LEN {
+        // A dash standing alone ("far too bright - switch it off") parts two clauses, like a comma.
+        if !cur.is_empty() && cur.chars().all(|c| c == '-') {
+            if out.last().is_some_and(|p| !p.is_break()) {
+                out.push(Piece::Break);
+            }
+        } else if !cur.is_empty() && *cur_len <= MAX_WORD_LEN {
             let w = cur.trim_matches(|c| c == '\'' || c == '-' || c == '_');
             for part in expand(w) {
                 out.push(Piece::Word(part));
@@ -127,7 +132,9 @@ pub(crate) fn words(text: &str) -> Vec<Piece> {
                 if out.last().is_some_and(|p| !p.is_break()) {
                     out.push(Piece::End);
                 }
-            } else if matches!(c, ',' | ';' | ':' | '(' | ')' | '"') && out.last().is_some_and(|p| !p.is_break()) {
+            } else if matches!(c, ',' | ';' | ':' | '(' | ')' | '"' | '\u{2013}' | '\u{2014}')
+                && out.last().is_some_and(|p| !p.is_break())
+            {
                 out.push(Piece::Break);
             }
         }

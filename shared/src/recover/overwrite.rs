@@ -178,7 +178,21 @@ fn ground_claim(
     let subjects = match &claim.subject {
         Some(phrase) => match instances(scene, phrase, oracle, options)? {
             Ok(ids) => ids,
-            Err(problem) => return Ok(Err(problem)),
+            Err(problem) => {
+                // "The wall socket is on" for an unmet `(mains_on)`: a thing the robot does not
+                // know may carry a state of the world that has no object.
+                let world: Vec<&(Atom, bool)> = context.unmet.iter().filter(|(a, _)| a.args.is_empty()).collect();
+                if !world.is_empty() && claim.other.is_none() {
+                    let general = Claim { subject: None, ..claim.clone() };
+                    let context = Context { unmet: world.into_iter().cloned().collect(), blocked_args: Vec::new() };
+                    if let Ok(found) = ground_claim(scene, &context, &general, oracle, options, namer)?
+                        && context.mentions(&found.0)
+                    {
+                        return Ok(Ok(found));
+                    }
+                }
+                return Ok(Err(problem));
+            }
         },
         None => Vec::new(),
     };
