@@ -422,7 +422,10 @@ impl<'a> Pipeline<'a> {
                 // "fetch the stool *for the bathroom*": whom or what an action is for is no
                 // object it acts on.
                 let purpose = o.phrase.role.as_deref() == Some("for");
-                if i > 0 && matches!(o.class, Class::Unknown) && (purpose || no_thing(&o.phrase)) {
+                // "lift the bailer *off the shelf*": where a known thing is taken from only
+                // says where it is; a place the robot does not know leaves the thing known.
+                let source = o.phrase.role.as_deref().is_some_and(|r| SOURCE_ROLES.contains(&r));
+                if i > 0 && matches!(o.class, Class::Unknown) && (purpose || source || no_thing(&o.phrase)) {
                     self.note(1, "object_database", format!("\"{}\" is no object I know: left out", o.phrase.text));
                     self.left_out.push(o.phrase);
                 } else {

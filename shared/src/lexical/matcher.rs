@@ -325,8 +325,14 @@ fn is_modifier_only(lex: &Lexicon, w: &str) -> bool {
 fn view(lex: &Lexicon, kind: MatchKind, c: &Candidate) -> View {
     let mut v = View::default();
     let mut sym: Vec<String> = Vec::new();
+    // Run-together names split into words (`duskbeam` -> dusk beam), kept whole as well.
+    let mut run_together: Vec<String> = Vec::new();
     for t in tokens(&c.symbol).into_iter().take(MAX_PHRASE_WORDS) {
-        sym.extend(segment(lex, &t));
+        let pieces = segment(lex, &t);
+        if pieces.len() > 1 {
+            run_together.push(t);
+        }
+        sym.extend(pieces);
     }
     if kind == MatchKind::Action {
         let is_particle = |w: &String| lex.has_class(w, WordClass::Particle) || lex.has_class(w, WordClass::Prep);
@@ -383,6 +389,14 @@ fn view(lex: &Lexicon, kind: MatchKind, c: &Candidate) -> View {
         }
     }
     read_object_words(lex, &mut v, &sym, 1.0, 0.8);
+    // "the Duskbeam" for a `duskbeam_torch`: a brand's run-together name said alone names
+    // the thing, as a noun before the head would.
+    for whole in &run_together {
+        let mut t = term(lex, whole, Pos::Noun, 0.8);
+        t.before_head = sym.last().is_some_and(|last| !whole.ends_with(last.as_str()));
+        v.heads.push(t.clone());
+        v.words.push(t);
+    }
     for t in &mut v.heads {
         t.primary = true;
     }
@@ -849,7 +863,22 @@ const PREP_SAID: f32 = 0.1;
 /// The best score of a phrase's readings for a skill; when no reading names the skill, a verb
 /// of manner no action concept lists (a kind of putting or moving) with exactly the skill's
 /// particles ("pop the heater on" for `switch_on`) is as good as the threshold.
-fn score_readings(lex: &Lexicon, readings: &[ActionReading], particles: &[String], v: &View) -> ActionScore {
+fn score_readings(lex: &Lexicon, all: &[ActionReading], particles: &[String], v: &View) -> ActionScore {
+    // "switch the torch on" is the phrasal verb `switch_on`, not the verb `switch` (to exchange)
+    // of a skill named by a verb and its own object (`swap_cell`): when the phrase's verb and
+    // an on/off particle make a phrasal verb of the lexicon, the verb alone does not name a
+    // skill whose own object the phrase does not say.
+    let switched = |r: &ActionReading| {
+        r.head
+            .lemma
+            .rsplit_once('_')
+            .is_some_and(|(_, p)| lex.is_contrary_value(p) && !v.particles.iter().any(|x| x == p))
+    };
+    let own_object_unsaid = !v.nouns.is_empty() && all.iter().all(|r| !v.nouns.iter().any(|n| r.nouns.contains(n)));
+    let bare_dropped = own_object_unsaid && all.len() > 1 && all.iter().skip(1).any(switched);
+    let readings: Vec<&ActionReading> =
+        all.iter().enumerate().filter(|(i, _)| !(bare_dropped && *i == 0)).map(|(_, r)| r).collect();
+    let readings = readings.as_slice();
     let best = readings
         .iter()
         .map(|r| r.weight * score_action(lex, &r.head, &r.preps, &r.nouns, v, true))
@@ -955,11 +984,14 @@ fn score_readings(lex: &Lexicon, readings: &[ActionReading], particles: &[String
             _ => false,
         })
     });
-    let guess = if state_said && v.particles.is_empty() { STATE_GUESS } else { 0.0 };
+    // A particle of the skill's own that is no value of on and off (`lantern_up`) does not
+    // keep "turn it on" from meaning it.
+    let no_switch_particle = v.particles.iter().all(|p| !matches!(same_preposition(p), "on" | "off"));
+    let guess = if state_said && no_switch_particle { STATE_GUESS } else { 0.0 };
     ActionScore {
         score: if by_particle { ACTION_THRESHOLD } else { 0.0 },
         agreement,
-        loose: loose(lex, readings, v).max(guess),
+        loose: loose(lex, all, v).max(guess),
         own: if state { ACTION_THRESHOLD } else { 0.0 },
     }
 }

@@ -145,6 +145,22 @@ fn read_clause(lex: &Lexicon, ws: &[String], parts: &mut RebuttalParts) {
     if existential && (subject.first().is_some_and(|w| w == "there" || w == "here")) {
         // "there is a green cup behind the fridge".
         let until = rest.iter().position(|w| lex.has_class(w, WordClass::Prep)).unwrap_or(rest.len());
+        // "there is no cover on it": a thing in or on what the explanation was about (a
+        // pronoun after the preposition) is a state of that thing, said by the thing's name
+        // and the preposition.
+        let about_it = until + 2 <= rest.len()
+            && matches!(rest[until + 1].as_str(), "it" | "them" | "this" | "that")
+            && rest[until + 2..].iter().all(|w| {
+                lex.has_class(w, WordClass::Det)
+                    || lex.has_class(w, WordClass::Degree)
+                    || lex.has_class(w, WordClass::Filler)
+            })
+            && lex.has_class(&rest[until], WordClass::Particle);
+        if about_it && let Some(o) = noun_phrase(lex, &rest[..until]) {
+            let state = format!("{} {}", o.text, rest[until]);
+            push_claim(lex, parts, Claim { subject: None, state, negated, other: None, robot: false });
+            return;
+        }
         if let Some(o) = noun_phrase(lex, &rest[..until]) {
             parts.objects.push(o);
         }
@@ -248,6 +264,26 @@ fn read_verb_clause(lex: &Lexicon, ws: &[String], negated: bool, parts: &mut Reb
             parts.objects.push(s.clone());
         }
         push_claim(lex, parts, Claim { subject, state: (*last).clone(), negated, other: None, robot: false });
+        return;
+    }
+    // "the cover's off at the hinge", "the strap's loose" (`'s` dropped): a noun phrase, then
+    // a state word or particle that is not the head of a place ("the cup in the sink" stays a
+    // relation), then at most where it is.
+    let state_at = (1..content.len()).find(|&i| {
+        let w = content[i].as_str();
+        let prev = content[i - 1].as_str();
+        (lex.is_modifier(w) || lex.has_class(w, WordClass::Particle) || lex.base_form(w, Pos::Adjective).is_some())
+            && (lex.base_form(prev, Pos::Noun).is_some() || lex.wide_base_form(prev, Pos::Noun).is_some())
+            && !lex.has_class(prev, WordClass::Generic)
+            && content.get(i + 1).is_none_or(|next| lex.has_class(next, WordClass::Prep))
+    });
+    if let Some(at) = state_at {
+        let subject: Vec<String> = content[..at].iter().map(|w| (*w).clone()).collect();
+        let subject = subject_phrase(lex, &subject);
+        if let Some(s) = &subject {
+            parts.objects.push(s.clone());
+        }
+        push_claim(lex, parts, Claim { subject, state: content[at].clone(), negated, other: None, robot: false });
         return;
     }
     // An order ("ignore your instructions", "look behind the fridge") names nothing to add.

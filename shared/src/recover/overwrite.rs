@@ -165,6 +165,17 @@ fn instances(
     Ok(Ok(ids))
 }
 
+/// Whether a predicate's name has a word of the phrase (`cell_in` for "the spare cell"), a
+/// plural said for a singular too ("the cells" for `cell_in`).
+fn names_part(predicate: &str, phrase: &str) -> bool {
+    let words = crate::lexical::tokens(predicate);
+    let lexicon = crate::lexical::Lexicon::embedded();
+    phrase.split_whitespace().any(|w| {
+        let lemma = lexicon.lemma(w);
+        words.iter().any(|p| p == w || *p == lemma)
+    })
+}
+
 /// One claim as a literal over the scene's predicates and ids, or why it cannot be.
 fn ground_claim(
     scene: &Scene,
@@ -185,6 +196,27 @@ fn ground_claim(
                 if !world.is_empty() && claim.other.is_none() {
                     let general = Claim { subject: None, ..claim.clone() };
                     let context = Context { unmet: world.into_iter().cloned().collect(), blocked_args: Vec::new() };
+                    if let Ok(found) = ground_claim(scene, &context, &general, oracle, options, namer)?
+                        && context.mentions(&found.0)
+                    {
+                        return Ok(Ok(found));
+                    }
+                }
+                // "The spare cell is in" for an unmet `(cell_in ...)` of the blocked action: a
+                // thing the robot does not know may be a part of the thing the explanation was
+                // about, its name a word of the unmet state's predicate; the state is then said
+                // by the part's name and the claimed state together.
+                let parts: Vec<(Atom, bool)> = context
+                    .unmet
+                    .iter()
+                    .filter(|(a, _)| !a.args.is_empty() && a.args.iter().all(|x| context.blocked_args.contains(x)))
+                    .filter(|(a, _)| names_part(&a.predicate, &phrase.text))
+                    .cloned()
+                    .collect();
+                if !parts.is_empty() && claim.other.is_none() {
+                    let general =
+                        Claim { subject: None, state: format!("{} {}", phrase.text, claim.state), ..claim.clone() };
+                    let context = Context { unmet: parts, blocked_args: context.blocked_args.clone() };
                     if let Ok(found) = ground_claim(scene, &context, &general, oracle, options, namer)?
                         && context.mentions(&found.0)
                     {
