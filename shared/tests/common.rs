@@ -1,7 +1,9 @@
 //! Helpers shared by the core's integration tests: loading scenes and fixtures from `assets/`.
 #![allow(dead_code, reason = "each test binary uses part of these helpers")]
 
+use reconcile_core::recover::Recovered;
 use reconcile_core::scene::{Scene, SceneError, load_scene};
+use reconcile_core::wire::ChangeOp;
 use std::path::{Path, PathBuf};
 
 /// The workspace's `assets/` folder.
@@ -21,4 +23,21 @@ pub fn scene(name: &str) -> Scene {
     let path = folder.join(format!("{name}.json"));
     let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
     scene_from(&format!("{name}.json"), &text, &folder).unwrap_or_else(|e| panic!("{e}"))
+}
+
+/// Loads a scene written in a test (`json`, named `name`) whose domain file `domain_file` is the
+/// test's `domain` text; any other file it names is missing.
+pub fn inline_scene(name: &str, json: &str, domain_file: &str, domain: &str) -> Scene {
+    let mut read = |file: &str| if file == domain_file { Ok(domain.to_owned()) } else { Err(format!("no {file}")) };
+    load_scene(name, json, &mut read).unwrap_or_else(|e| panic!("{name}: {e}"))
+}
+
+/// A recovery's state changes as `+literal` / `-literal`.
+pub fn changes(r: &Recovered) -> Vec<String> {
+    r.report
+        .recovery
+        .state_changes
+        .iter()
+        .map(|c| format!("{}{}", if c.op == ChangeOp::Add { "+" } else { "-" }, c.literal))
+        .collect()
 }

@@ -29,12 +29,13 @@
 //! - the plural of a compound whose last word is a lemma of its own ("glasses").
 #![expect(clippy::unwrap_used, reason = "tests fail loudly")]
 
+mod common;
+
 use reconcile_core::explain::{ExplainOptions, explain};
 use reconcile_core::lexical::LexicalOracle;
 use reconcile_core::oracle::Oracle;
 use reconcile_core::recover::{RecoverOptions, recover};
-use reconcile_core::scene::{Scene, load_scene};
-use reconcile_core::wire::ChangeOp;
+use reconcile_core::scene::Scene;
 
 const DOMAIN: &str = r#"(define (domain conservatory)
   (:requirements :strips :typing :negative-preconditions)
@@ -120,9 +121,7 @@ fn scene(state: &[&str]) -> Scene {
         r#""state": ["(hand_free)", "(packed_in trowel$3 seed_crate$5)", "(doors_open oak_cabinet$7)"]"#,
         &format!("\"state\": [{}]", state.iter().map(|s| format!("\"{s}\"")).collect::<Vec<_>>().join(", ")),
     );
-    let mut read =
-        |file: &str| if file == "conservatory.pddl" { Ok(DOMAIN.to_owned()) } else { Err(format!("no {file}")) };
-    load_scene("conservatory.json", &json, &mut read).unwrap()
+    common::inline_scene("conservatory.json", &json, "conservatory.pddl", DOMAIN)
 }
 
 /// The robot's hand is free, the second trowel is in the crate, the oak cabinet's doors are
@@ -288,13 +287,7 @@ fn plural_compounds_whose_last_word_is_a_lemma_of_its_own() {
 /// The recovery's state changes as `+literal` / `-literal`.
 fn recovered(state: &[&str], query: &str, rebuttal: &str) -> (Vec<String>, Vec<String>) {
     let r = recover(&scene(state), query, rebuttal, &mut LexicalOracle::new(), &RecoverOptions::default()).unwrap();
-    let rec = &r.report.recovery;
-    let changes = rec
-        .state_changes
-        .iter()
-        .map(|c| format!("{}{}", if c.op == ChangeOp::Add { "+" } else { "-" }, c.literal))
-        .collect();
-    (changes, rec.now_available.clone())
+    (common::changes(&r), r.report.recovery.now_available.clone())
 }
 
 #[test]

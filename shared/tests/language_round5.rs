@@ -22,11 +22,12 @@
 //!   skill named by a verb and an object of its own (`swap_cell`) that the person did not say.
 #![expect(clippy::unwrap_used, reason = "tests fail loudly")]
 
+mod common;
+
 use reconcile_core::explain::{ExplainOptions, explain};
 use reconcile_core::lexical::LexicalOracle;
 use reconcile_core::recover::{RecoverOptions, recover};
-use reconcile_core::scene::{Scene, load_scene};
-use reconcile_core::wire::ChangeOp;
+use reconcile_core::scene::Scene;
 
 const DOMAIN: &str = r#"(define (domain boathouse)
   (:requirements :strips :typing :negative-preconditions)
@@ -109,9 +110,7 @@ const SCENE_JSON: &str = r#"{
 }"#;
 
 fn scene() -> Scene {
-    let mut read =
-        |file: &str| if file == "boathouse.pddl" { Ok(DOMAIN.to_owned()) } else { Err(format!("no {file}")) };
-    load_scene("boathouse.json", SCENE_JSON, &mut read).unwrap()
+    common::inline_scene("boathouse.json", SCENE_JSON, "boathouse.pddl", DOMAIN)
 }
 
 /// The divergence, the class and the skill of the answer (`-` for none).
@@ -126,13 +125,7 @@ fn explained(query: &str) -> (String, String, String) {
 
 /// The recovery's state changes as `+literal` / `-literal`.
 fn recovered(query: &str, rebuttal: &str) -> Vec<String> {
-    let r = recover(&scene(), query, rebuttal, &mut LexicalOracle::new(), &RecoverOptions::default()).unwrap();
-    r.report
-        .recovery
-        .state_changes
-        .iter()
-        .map(|c| format!("{}{}", if c.op == ChangeOp::Add { "+" } else { "-" }, c.literal))
-        .collect()
+    common::changes(&recover(&scene(), query, rebuttal, &mut LexicalOracle::new(), &RecoverOptions::default()).unwrap())
 }
 
 #[test]

@@ -5,23 +5,15 @@
 
 mod common;
 
+use common::changes;
+
 use reconcile_core::lexical::LexicalOracle;
 use reconcile_core::recover::{RecoverOptions, Recovered, recover};
 use reconcile_core::scene::Scene;
-use reconcile_core::wire::{ChangeOp, RecoveryCase};
+use reconcile_core::wire::RecoveryCase;
 
 fn run(scene: &Scene, query: &str, rebuttal: &str) -> Recovered {
     recover(scene, query, rebuttal, &mut LexicalOracle::new(), &RecoverOptions::default()).unwrap()
-}
-
-/// The state changes as `+literal` / `-literal`.
-fn changes(r: &Recovered) -> Vec<String> {
-    r.report
-        .recovery
-        .state_changes
-        .iter()
-        .map(|c| format!("{}{}", if c.op == ChangeOp::Add { "+" } else { "-" }, c.literal))
-        .collect()
 }
 
 fn check_overwrite(scene: &Scene, query: &str, rebuttal: &str, want: &[&str], now: &str) {
