@@ -176,6 +176,28 @@ fn names_part(predicate: &str, phrase: &str) -> bool {
     })
 }
 
+/// A claim grounded against only the `unmet` states given (none: no literal), kept when it is
+/// one of them: how a claim about a thing the robot does not know can still answer the
+/// explanation.
+fn ground_on(
+    scene: &Scene,
+    unmet: Vec<(Atom, bool)>,
+    blocked_args: Vec<String>,
+    claim: &Claim,
+    oracle: &mut dyn Oracle,
+    options: &RecoverOptions,
+    namer: &Namer<'_>,
+) -> Result<Option<(Atom, bool)>, OracleError> {
+    if unmet.is_empty() {
+        return Ok(None);
+    }
+    let context = Context { unmet, blocked_args };
+    Ok(match ground_claim(scene, &context, claim, oracle, options, namer)? {
+        Ok(found) if context.mentions(&found.0) => Some(found),
+        _ => None,
+    })
+}
+
 /// One claim as a literal over the scene's predicates and ids, or why it cannot be.
 fn ground_claim(
     scene: &Scene,
@@ -190,36 +212,30 @@ fn ground_claim(
         Some(phrase) => match instances(scene, phrase, oracle, options)? {
             Ok(ids) => ids,
             Err(problem) => {
-                // "The wall socket is on" for an unmet `(mains_on)`: a thing the robot does not
-                // know may carry a state of the world that has no object.
-                let world: Vec<&(Atom, bool)> = context.unmet.iter().filter(|(a, _)| a.args.is_empty()).collect();
-                if !world.is_empty() && claim.other.is_none() {
+                if claim.other.is_none() {
+                    // "The wall socket is on" for an unmet `(mains_on)`: a thing the robot does
+                    // not know may carry a state of the world that has no object.
+                    let world: Vec<(Atom, bool)> =
+                        context.unmet.iter().filter(|(a, _)| a.args.is_empty()).cloned().collect();
                     let general = Claim { subject: None, ..claim.clone() };
-                    let context = Context { unmet: world.into_iter().cloned().collect(), blocked_args: Vec::new() };
-                    if let Ok(found) = ground_claim(scene, &context, &general, oracle, options, namer)?
-                        && context.mentions(&found.0)
-                    {
+                    if let Some(found) = ground_on(scene, world, Vec::new(), &general, oracle, options, namer)? {
                         return Ok(Ok(found));
                     }
-                }
-                // "The spare cell is in" for an unmet `(cell_in ...)` of the blocked action: a
-                // thing the robot does not know may be a part of the thing the explanation was
-                // about, its name a word of the unmet state's predicate; the state is then said
-                // by the part's name and the claimed state together.
-                let parts: Vec<(Atom, bool)> = context
-                    .unmet
-                    .iter()
-                    .filter(|(a, _)| !a.args.is_empty() && a.args.iter().all(|x| context.blocked_args.contains(x)))
-                    .filter(|(a, _)| names_part(&a.predicate, &phrase.text))
-                    .cloned()
-                    .collect();
-                if !parts.is_empty() && claim.other.is_none() {
+                    // "The spare cell is in" for an unmet `(cell_in ...)` of the blocked action: a
+                    // thing the robot does not know may be a part of the thing the explanation
+                    // was about, its name a word of the unmet state's predicate; the state is then
+                    // said by the part's name and the claimed state together.
+                    let parts: Vec<(Atom, bool)> = context
+                        .unmet
+                        .iter()
+                        .filter(|(a, _)| !a.args.is_empty() && a.args.iter().all(|x| context.blocked_args.contains(x)))
+                        .filter(|(a, _)| names_part(&a.predicate, &phrase.text))
+                        .cloned()
+                        .collect();
                     let general =
                         Claim { subject: None, state: format!("{} {}", phrase.text, claim.state), ..claim.clone() };
-                    let context = Context { unmet: parts, blocked_args: context.blocked_args.clone() };
-                    if let Ok(found) = ground_claim(scene, &context, &general, oracle, options, namer)?
-                        && context.mentions(&found.0)
-                    {
+                    let blocked_args = context.blocked_args.clone();
+                    if let Some(found) = ground_on(scene, parts, blocked_args, &general, oracle, options, namer)? {
                         return Ok(Ok(found));
                     }
                 }
