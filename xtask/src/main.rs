@@ -187,13 +187,13 @@ fn test_steps(steps: &mut Steps) -> Result<()> {
 /// shows up first as a linker's or archiver's error far from its cause.
 fn disk_report() -> String {
     let target = std::env::var_os("CARGO_TARGET_DIR").map_or_else(|| root().join("target"), PathBuf::from);
-    let kib = |command: &mut Command, column: usize| -> Option<f64> {
+    let gib = |command: &mut Command, column: usize| -> Option<f64> {
         let text = output(command).ok()?;
         let line = text.lines().last()?;
         Some(line.split_whitespace().nth(column)?.parse::<f64>().ok()? / (1024.0 * 1024.0))
     };
-    let used = kib(Command::new("du").args(["-sk"]).arg(&target), 0);
-    let free = kib(Command::new("df").args(["-Pk"]).arg(&target), 3);
+    let used = gib(Command::new("du").args(["-sk"]).arg(&target), 0);
+    let free = gib(Command::new("df").args(["-Pk"]).arg(&target), 3);
     match (used, free) {
         (Some(used), Some(free)) => format!("; target/ {used:.1} GB, {free:.1} GB free"),
         (None, Some(free)) => format!("; {free:.1} GB free"),
