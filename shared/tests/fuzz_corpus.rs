@@ -3,25 +3,15 @@
 //! target (the scene loader, the PDDL parser, the query and rebuttal readers, the request
 //! bodies) and is answered or refused, never a panic. Fuzzing needs nightly and hours; this keeps
 //! what it found checked by every `cargo test`.
-#![expect(clippy::unwrap_used, clippy::expect_used, reason = "tests")]
+#![expect(clippy::expect_used, reason = "tests")]
 
-use reconcile_core::explain::{ExplainOptions, explain};
-use reconcile_core::lexical::LexicalOracle;
-use reconcile_core::recover::{RecoverOptions, recover};
-use reconcile_core::scene::{Scene, load_scene};
-use reconcile_core::wire::{ExplainRequest, RecoverRequest};
 use std::collections::BTreeMap;
 use std::io::Read;
 use std::panic::{AssertUnwindSafe, catch_unwind};
-use std::sync::OnceLock;
 
-const KITCHEN_SCENE: &str = include_str!("../../assets/scenes/kitchen.json");
-const KITCHEN_DOMAIN: &str = include_str!("../../assets/scenes/kitchen.pddl");
-
-fn kitchen() -> &'static Scene {
-    static KITCHEN: OnceLock<Scene> = OnceLock::new();
-    KITCHEN.get_or_init(|| load_scene("kitchen.json", KITCHEN_SCENE, &mut |_| Ok(KITCHEN_DOMAIN.to_owned())).unwrap())
-}
+/// The fuzz targets' own entry points.
+#[path = "../fuzz/fuzz_targets/common.rs"]
+mod targets;
 
 /// The regular files of a gzipped tar archive, as `(path, bytes)`: the archive is written by
 /// GNU tar (`cargo xtask fuzz --keep`) with short names, so the ustar header's name and size
@@ -55,39 +45,6 @@ fn archive_files(gzipped: &[u8]) -> Vec<(String, Vec<u8>)> {
     files
 }
 
-/// Runs one input as its target does.
-fn replay(target: &str, data: &[u8]) {
-    match target {
-        "scene" => {
-            if let Ok(text) = std::str::from_utf8(data) {
-                let _ = load_scene("fuzzed.json", text, &mut |_| Ok(KITCHEN_DOMAIN.to_owned()));
-            }
-        }
-        "pddl" => {
-            if let Ok(text) = std::str::from_utf8(data) {
-                let _ = reconcile_core::pddl::parse_domain(text);
-                let _ = reconcile_core::pddl::parse_problem(text);
-            }
-        }
-        "query" => {
-            if let Ok(query) = std::str::from_utf8(data) {
-                let _ = explain(kitchen(), query, &mut LexicalOracle::new(), ExplainOptions::default());
-            }
-        }
-        "rebuttal" => {
-            if let Ok(rebuttal) = std::str::from_utf8(data) {
-                let query = "Why won't you put the green mug in the microwave?";
-                let _ = recover(kitchen(), query, rebuttal, &mut LexicalOracle::new(), &RecoverOptions::default());
-            }
-        }
-        "request" => {
-            let _ = serde_json::from_slice::<ExplainRequest>(data);
-            let _ = serde_json::from_slice::<RecoverRequest>(data);
-        }
-        other => panic!("the corpus holds a folder `{other}` that no fuzz target has"),
-    }
-}
-
 #[test]
 fn every_input_the_fuzzer_kept_is_answered_without_a_panic() {
     let gzipped = include_bytes!("../fuzz/corpus.tar.gz");
@@ -97,13 +54,13 @@ fn every_input_the_fuzzer_kept_is_answered_without_a_panic() {
     for (path, data) in &files {
         let (target, _) = path.split_once('/').expect("every input is in its target's folder");
         *per_target.entry(target).or_default() += 1;
-        if catch_unwind(AssertUnwindSafe(|| replay(target, data))).is_err() {
+        if catch_unwind(AssertUnwindSafe(|| targets::run(target, data))).is_err() {
             panicked.push(path.clone());
         }
     }
     assert!(panicked.is_empty(), "inputs that panicked: {panicked:?}");
     // The archive holds every target, each with the inputs a real run kept.
-    for target in ["scene", "pddl", "query", "rebuttal", "request"] {
+    for target in targets::TARGETS {
         let count = per_target.get(target).copied().unwrap_or(0);
         assert!(count >= 100, "the kept corpus has {count} inputs for `{target}`: {per_target:?}");
     }

@@ -3,9 +3,7 @@
 
 use libfuzzer_sys::fuzz_target;
 
-fuzz_target!(|data: &[u8]| {
-    if let Ok(text) = std::str::from_utf8(data) {
-        let _ = reconcile_core::pddl::parse_domain(text);
-        let _ = reconcile_core::pddl::parse_problem(text);
-    }
-});
+#[path = "common.rs"]
+mod common;
+
+fuzz_target!(|data: &[u8]| common::run("pddl", data));

@@ -3,14 +3,8 @@
 #![no_main]
 
 use libfuzzer_sys::fuzz_target;
-use reconcile_core::explain::{ExplainOptions, explain};
-use reconcile_core::lexical::LexicalOracle;
 
 #[path = "common.rs"]
 mod common;
 
-fuzz_target!(|data: &[u8]| {
-    if let Ok(query) = std::str::from_utf8(data) {
-        let _ = explain(common::kitchen(), query, &mut LexicalOracle::new(), ExplainOptions::default());
-    }
-});
+fuzz_target!(|data: &[u8]| common::run("query", data));

@@ -3,15 +3,8 @@
 #![no_main]
 
 use libfuzzer_sys::fuzz_target;
-use reconcile_core::lexical::LexicalOracle;
-use reconcile_core::recover::{RecoverOptions, recover};
 
 #[path = "common.rs"]
 mod common;
 
-fuzz_target!(|data: &[u8]| {
-    if let Ok(rebuttal) = std::str::from_utf8(data) {
-        let query = "Why won't you put the green mug in the microwave?";
-        let _ = recover(common::kitchen(), query, rebuttal, &mut LexicalOracle::new(), &RecoverOptions::default());
-    }
-});
+fuzz_target!(|data: &[u8]| common::run("rebuttal", data));

@@ -3,9 +3,8 @@
 #![no_main]
 
 use libfuzzer_sys::fuzz_target;
-use reconcile_core::wire::{ExplainRequest, RecoverRequest};
 
-fuzz_target!(|data: &[u8]| {
-    let _ = serde_json::from_slice::<ExplainRequest>(data);
-    let _ = serde_json::from_slice::<RecoverRequest>(data);
-});
+#[path = "common.rs"]
+mod common;
+
+fuzz_target!(|data: &[u8]| common::run("request", data));
