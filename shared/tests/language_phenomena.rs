@@ -12,11 +12,12 @@
 //! polarity, pronouns and "that one", perfect tense with particles, and evidence clauses.
 #![expect(clippy::unwrap_used, reason = "tests fail loudly")]
 
+mod common;
+
 use reconcile_core::explain::{ExplainOptions, explain, explain_answered};
 use reconcile_core::lexical::LexicalOracle;
 use reconcile_core::recover::{RecoverOptions, recover};
-use reconcile_core::scene::{Scene, load_scene};
-use reconcile_core::wire::ChangeOp;
+use reconcile_core::scene::Scene;
 
 const DOMAIN: &str = r#"(define (domain snug)
   (:requirements :strips :typing :negative-preconditions)
@@ -166,8 +167,7 @@ const SCENE_JSON: &str = r#"{
 }"#;
 
 fn scene() -> Scene {
-    let mut read = |file: &str| if file == "snug.pddl" { Ok(DOMAIN.to_owned()) } else { Err(format!("no {file}")) };
-    load_scene("snug.json", SCENE_JSON, &mut read).unwrap()
+    common::inline_scene("snug.json", SCENE_JSON, "snug.pddl", DOMAIN)
 }
 
 /// Each query gives the divergence (`?` for a question back), the class and the instance (`-`
@@ -306,13 +306,7 @@ fn check_recover(rows: &[(&str, &str, &[&str], bool)]) {
     let mut failures = Vec::new();
     for (query, rebuttal, want, exact) in rows {
         let r = recover(&scene, query, rebuttal, &mut LexicalOracle::new(), &RecoverOptions::default()).unwrap();
-        let mut got: Vec<String> = r
-            .report
-            .recovery
-            .state_changes
-            .iter()
-            .map(|c| format!("{}{}", if c.op == ChangeOp::Add { "+" } else { "-" }, c.literal))
-            .collect();
+        let mut got = common::changes(&r);
         got.sort();
         let mut wanted: Vec<String> = want.iter().map(|w| (*w).to_owned()).collect();
         wanted.sort();

@@ -5,11 +5,12 @@
 //! rebuttals with pronouns, parts, evidence clauses and negated states of either polarity.
 #![expect(clippy::unwrap_used, reason = "tests fail loudly")]
 
+mod common;
+
 use reconcile_core::explain::{ExplainOptions, explain};
 use reconcile_core::lexical::LexicalOracle;
 use reconcile_core::recover::{RecoverOptions, recover};
-use reconcile_core::scene::{Scene, load_scene};
-use reconcile_core::wire::ChangeOp;
+use reconcile_core::scene::Scene;
 
 const DOMAIN: &str = r#"(define (domain laundry)
   (:requirements :strips :typing :negative-preconditions)
@@ -117,8 +118,7 @@ const SCENE_JSON: &str = r#"{
 }"#;
 
 fn scene() -> Scene {
-    let mut read = |file: &str| if file == "laundry.pddl" { Ok(DOMAIN.to_owned()) } else { Err(format!("no {file}")) };
-    load_scene("utility.json", SCENE_JSON, &mut read).unwrap()
+    common::inline_scene("utility.json", SCENE_JSON, "laundry.pddl", DOMAIN)
 }
 
 /// Each query gives the divergence (`?` for a question back), the class and the instance (`-`
@@ -199,13 +199,7 @@ fn check_recover(rows: &[(&str, &str, &[&str])]) {
     let mut failures = Vec::new();
     for (query, rebuttal, want) in rows {
         let r = recover(&scene, query, rebuttal, &mut LexicalOracle::new(), &RecoverOptions::default()).unwrap();
-        let got: Vec<String> = r
-            .report
-            .recovery
-            .state_changes
-            .iter()
-            .map(|c| format!("{}{}", if c.op == ChangeOp::Add { "+" } else { "-" }, c.literal))
-            .collect();
+        let got = common::changes(&r);
         if !r.report.recovery.accepted || want.iter().any(|w| !got.iter().any(|g| g == w)) {
             failures
                 .push(format!("{query:?} / {rebuttal:?}: got {got:?} {:?}, want {want:?}", r.report.recovery.refusal));
