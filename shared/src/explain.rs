@@ -348,7 +348,7 @@ impl<'a> Pipeline<'a> {
         // has none or the word is in a skill's name.
         let in_skill_name =
             |w: &str| self.scene.domain.actions.iter().any(|a| a.name.split(['_', '-']).any(|x| x == w));
-        if self.oracle.name() == "lexical"
+        if self.oracle.reads_word_by_word()
             && phrases.len() >= 2
             && phrases[0].role.is_none()
             && let [word] = phrases[0].text.split_whitespace().collect::<Vec<_>>().as_slice()
@@ -416,7 +416,7 @@ impl<'a> Pipeline<'a> {
         let no_thing = |p: &ObjectPhrase| {
             p.text.split_whitespace().next_back().is_none_or(|w| !lexicon.is_noun(&lexicon.lemma(w)))
         };
-        if self.oracle.name() == "lexical" && objects.first().is_some_and(|o| !matches!(o.class, Class::Unknown)) {
+        if self.oracle.reads_word_by_word() && objects.first().is_some_and(|o| !matches!(o.class, Class::Unknown)) {
             let mut kept = Vec::new();
             for (i, o) in objects.into_iter().enumerate() {
                 // "fetch the stool *for the bathroom*": whom or what an action is for is no
@@ -587,7 +587,7 @@ impl<'a> Pipeline<'a> {
         objects: &[Object],
         action_phrase: &str,
     ) -> Option<usize> {
-        if self.oracle.name() != "lexical" || objects.len() < 2 {
+        if !self.oracle.reads_word_by_word() || objects.len() < 2 {
             return None;
         }
         let instances = |o: &Object| match &o.class {
@@ -647,7 +647,7 @@ impl<'a> Pipeline<'a> {
     /// A language model reads the whole query and weighs the types itself: it is offered all.
     fn skill_tiers(&self, candidates: &[Candidate], objects: &[Object]) -> Vec<Vec<usize>> {
         let all: Vec<usize> = (0..candidates.len()).collect();
-        if self.oracle.name() != "lexical" {
+        if !self.oracle.reads_word_by_word() {
             return vec![all];
         }
         let grounder = &self.scene.grounder;

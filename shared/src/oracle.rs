@@ -123,6 +123,15 @@ pub trait Oracle {
     /// Reads the claims and object phrases of a rebuttal.
     fn read_rebuttal(&mut self, rebuttal: &str) -> Result<RebuttalParts, OracleError>;
 
+    /// Whether the oracle reads a text word by word, as the embedded matcher does. The pipeline
+    /// then helps it with what a reader of the whole sentence weighs itself: a lone verb read as
+    /// an object phrase, a purpose or a source that is no object acted on, the skills that can
+    /// take the object offered first, the instance a second object picks. A language model
+    /// (the default) is offered every candidate and left to weigh them.
+    fn reads_word_by_word(&self) -> bool {
+        false
+    }
+
     /// Whether the oracle can look at a camera image ([`Oracle::locate_in`]). The embedded
     /// matcher reads text only.
     fn sees_images(&self) -> bool {

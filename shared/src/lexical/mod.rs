@@ -93,6 +93,10 @@ impl Oracle for LexicalOracle {
         "lexical"
     }
 
+    fn reads_word_by_word(&self) -> bool {
+        true
+    }
+
     fn read_query(&mut self, query: &str) -> Result<QueryParts, OracleError> {
         Ok(query::read(Lexicon::embedded(), query))
     }
