@@ -280,6 +280,14 @@ impl<'a> Pipeline<'a> {
             [] => Class::Unknown,
             [one] => Class::Known(one.clone()),
             _ => {
+                // A person saying "the grow light" among lights means the class of that very
+                // name (`grow_light`), not another light (`festoon_lights`).
+                let said: Vec<String> = phrase.text.split_whitespace().map(str::to_lowercase).collect();
+                let named: Vec<&String> =
+                    classes.iter().filter(|c| said.len() > 1 && crate::lexical::tokens(c) == said).collect();
+                if let [one] = named.as_slice() {
+                    return Ok(Class::Known((*one).clone()));
+                }
                 // A person saying "the mug" where one kind of mug is in sight means that one.
                 let observed: Vec<String> = classes.iter().filter(|c| self.has_instances(c)).cloned().collect();
                 match observed.as_slice() {
@@ -408,6 +416,9 @@ impl<'a> Pipeline<'a> {
             self.note(1, "object_database", finding);
             objects.push(Object { phrase, class });
         }
+        if self.oracle.reads_word_by_word() {
+            self.aspect_owner(&mut objects, &class_candidates)?;
+        }
         // Another phrase than the one the question is about that names no object the robot knows
         // and no household thing ("give the teddy *to Mia*", "move the chair *into the sun*") is
         // a person, a place or a purpose, not an unknown object: it is left out.
@@ -464,6 +475,62 @@ impl<'a> Pipeline<'a> {
         Ok(ControlFlow::Continue(objects))
     }
 
+    /// "Change the *channel* on the TV", "turn the *treadmill speed* up", "read a *chapter* of the
+    /// book": a first phrase that matches no class (or several) and is headed by a noun of a
+    /// setting, a measure or a content (`aspect` in the lexicon) is about the thing it belongs
+    /// to: a later phrase that names a known class, else (when it matched none) the words before
+    /// its head. The aspect's words go
+    /// with the action, for a skill that names them ("change_channel").
+    fn aspect_owner(&mut self, objects: &mut Vec<Object>, candidates: &[Candidate]) -> Result<(), OracleError> {
+        let lexicon = crate::lexical::Lexicon::embedded();
+        // A noun of a setting that also names a thing ("volume", a book) among several classes
+        // is a setting too when a later phrase names a known thing.
+        let Some(first) = objects.first().filter(|o| matches!(o.class, Class::Unknown | Class::Ambiguous { .. }))
+        else {
+            return Ok(());
+        };
+        let unknown = matches!(first.class, Class::Unknown);
+        let words: Vec<&str> = first.phrase.text.split_whitespace().collect();
+        let Some((head, before)) = words.split_last() else { return Ok(()) };
+        if !lexicon.is_aspect(head) {
+            return Ok(());
+        }
+        let (head, before) = (head.to_string(), before.join(" "));
+        if let Some(owner) = objects.iter().skip(1).position(|o| matches!(o.class, Class::Known(_))) {
+            let aspect = objects.remove(0);
+            // "The channel *on* the TV": the preposition says whose setting it is, not where
+            // the action puts anything.
+            let mut owner = objects.remove(owner);
+            owner.phrase.role = None;
+            self.note(
+                1,
+                "object_database",
+                format!(
+                    "\"{}\" is a setting or a part of \"{}\": the question is about it",
+                    aspect.phrase.text, owner.phrase.text
+                ),
+            );
+            self.left_out.push(aspect.phrase);
+            objects.insert(0, owner);
+            return Ok(());
+        }
+        if before.is_empty() || !unknown {
+            return Ok(());
+        }
+        let phrase = ObjectPhrase { text: before, role: first.phrase.role.clone() };
+        let class = self.match_class(&phrase, candidates)?;
+        if matches!(class, Class::Known(_)) {
+            self.note(
+                1,
+                "object_database",
+                format!("\"{}\" is a setting of \"{}\": the question is about it", first.phrase.text, phrase.text),
+            );
+            self.left_out.push(ObjectPhrase { text: head, role: None });
+            objects[0] = Object { phrase, class };
+        }
+        Ok(())
+    }
+
     /// "The cabinet by the crate", when an oak and a pine cabinet both fit "cabinet": the
     /// place the phrase names picks the class whose instance is there (by the world model's
     /// relations or the twin's positions), when it is one class only.
@@ -505,7 +572,7 @@ impl<'a> Pipeline<'a> {
         objects: &[Object],
     ) -> Result<Vec<usize>, OracleError> {
         let action_candidates = self.action_candidates();
-        let mut with_roles = action_phrase.to_owned();
+        let mut with_roles = self.switching(action_phrase, objects).unwrap_or_else(|| action_phrase.to_owned());
         for role in objects.iter().filter_map(|o| o.phrase.role.as_deref()) {
             if !with_roles.split_whitespace().any(|w| w == role) {
                 with_roles.push(' ');
@@ -558,6 +625,14 @@ impl<'a> Pipeline<'a> {
         {
             chosen.push(g);
         }
+        // "Set the alarm clock for seven": a verb of putting said with no place and no particle
+        // names no skill that puts the thing somewhere (one of two parameters or more).
+        if self.place_unsaid(action_phrase, objects) {
+            let actions = &self.scene.domain.actions;
+            chosen.retain(|&i| {
+                actions.iter().find(|a| a.name == action_candidates[i].symbol).is_none_or(|a| a.parameters.len() < 2)
+            });
+        }
         let schemas: Vec<usize> =
             chosen.into_iter().filter_map(|i| self.scene.grounder.schema(&action_candidates[i].symbol)).collect();
         let schema_names: Vec<String> =
@@ -575,6 +650,41 @@ impl<'a> Pipeline<'a> {
             out.action = Some(only.clone());
         }
         Ok(schemas)
+    }
+
+    /// Whether the action phrase is a lone verb of putting that needs a place (`placing` in the
+    /// lexicon), with one object and no other phrase: "set the alarm clock". Embedded matcher
+    /// only.
+    fn place_unsaid(&self, action_phrase: &str, objects: &[Object]) -> bool {
+        let lexicon = crate::lexical::Lexicon::embedded();
+        let [verb] = action_phrase.split_whitespace().collect::<Vec<_>>()[..] else { return false };
+        let verb = lexicon.base_form(verb, crate::lexical::Pos::Verb).unwrap_or_else(|| verb.to_owned());
+        self.oracle.reads_word_by_word()
+            && lexicon.needs_place(&verb)
+            && self.left_out.is_empty()
+            && matches!(objects, [only] if only.phrase.role.is_none())
+    }
+
+    /// "Put the heater on", "set the fan off": a verb of putting with a particle of on or off and
+    /// no place to put the thing (no object introduced by the particle) switches the thing, as
+    /// "turn ... on" does; the phrase offered to the skills says so. Embedded matcher only.
+    fn switching(&self, action_phrase: &str, objects: &[Object]) -> Option<String> {
+        if !self.oracle.reads_word_by_word() {
+            return None;
+        }
+        let lexicon = crate::lexical::Lexicon::embedded();
+        let words: Vec<&str> = action_phrase.split_whitespace().collect();
+        let (verb, rest) = words.split_first()?;
+        let verb = lexicon.base_form(verb, crate::lexical::Pos::Verb).unwrap_or_else(|| (*verb).to_owned());
+        let putting = lexicon.concepts(&verb).iter().any(|(c, w)| *c == "place" && *w >= 1.0);
+        let particle = rest.iter().copied().find(|w| matches!(*w, "on" | "off"))?;
+        let placed =
+            objects.iter().any(|o| o.phrase.role.as_deref().is_some_and(|r| matches!(r, "on" | "off" | "onto")));
+        if !putting || placed || !lexicon.is_verb(&format!("turn_{particle}")) {
+            return None;
+        }
+        let others: Vec<&str> = rest.iter().copied().filter(|w| *w != particle).collect();
+        Some(std::iter::once("turn").chain(std::iter::once(particle)).chain(others).collect::<Vec<_>>().join(" "))
     }
 
     /// The one skill that takes the object and every other named object, when the person puts

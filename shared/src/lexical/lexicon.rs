@@ -16,6 +16,8 @@ const MAX_HOPS: u8 = 6;
 /// person's verb's.
 const RESULT_SENSE_RANK: u8 = 2;
 const RESULT_SAID_RANK: u8 = 8;
+/// The senses of the verb said whose troponyms [`Lexicon::common_verb_similarity`] relates.
+const MAIN_SENSE_RANK: u8 = 2;
 /// The senses of a verb that [`Lexicon::common_verb_similarity`] compares.
 const COMMON_SENSE_RANK: u8 = 3;
 
@@ -112,6 +114,12 @@ pub(crate) enum WordClass {
     Subordinate,
     /// Verbs of perceiving: "I can *see* it is on".
     Perceive,
+    /// Nouns of a setting, a measure or a content of a thing, not a thing of their own: "turn
+    /// the *volume* up on the radio", "read me a *chapter* of the book".
+    Aspect,
+    /// Verbs of putting that need a place said with them: "*set* the cup down", but "set the
+    /// alarm" is no putting.
+    Placing,
 }
 
 /// The embedded lexicon (from `assets/lexicon/`).
@@ -307,6 +315,8 @@ impl Lexicon {
                         "cover" => WordClass::Cover,
                         "subordinate" => WordClass::Subordinate,
                         "perceive" => WordClass::Perceive,
+                        "aspect" => WordClass::Aspect,
+                        "placing" => WordClass::Placing,
                         _ => continue,
                     };
                     for w in &f[1..] {
@@ -719,6 +729,18 @@ impl Lexicon {
         )
     }
 
+    /// Whether `word` names a setting, a measure or a content of a thing ("volume", "speed",
+    /// "chapter"), which a phrase means of the thing it belongs to.
+    pub fn is_aspect(&self, word: &str) -> bool {
+        self.has_class(word, WordClass::Aspect) || self.has_class(&self.lemma(word), WordClass::Aspect)
+    }
+
+    /// Whether `lemma` is a verb of putting that needs a place said with it ("put", "set"):
+    /// without a place or a particle it means something else ("set the alarm for seven").
+    pub fn needs_place(&self, lemma: &str) -> bool {
+        self.has_class(lemma, WordClass::Placing)
+    }
+
     /// Whether the lexicon has `lemma` as a noun (household senses).
     pub fn is_noun(&self, lemma: &str) -> bool {
         self.entries.get(lemma).is_some_and(|e| !e.nouns.is_empty())
@@ -903,26 +925,27 @@ impl Lexicon {
 
     /// [`Lexicon::verb_similarity`] over the two verbs' commonest senses only (sense rank at
     /// most 3 of both), without action concepts: "open" and "unlatch", not "make" and "raise".
+    /// Not symmetric: `a` is the verb said, `b` the skill's, which may be one hop below `a`.
     pub fn common_verb_similarity(&self, a: &str, b: &str) -> f32 {
         let (Some(ea), Some(eb)) = (self.entries.get(a), self.entries.get(b)) else {
             return 0.0;
         };
         let mut best = 0.0f32;
-        let common = |e: &Entry| -> Vec<u32> {
-            e.verbs.iter().chain(&e.wide_verbs).filter(|(_, r)| *r <= COMMON_SENSE_RANK).map(|(s, _)| *s).collect()
+        let common = |e: &Entry| -> Vec<(u32, u8)> {
+            e.verbs.iter().chain(&e.wide_verbs).filter(|(_, r)| *r <= COMMON_SENSE_RANK).copied().collect()
         };
-        for sa in common(ea) {
+        for (sa, rank_a) in common(ea) {
             let Some(syn_a) = self.synsets.get(sa as usize) else { continue };
-            for sb in common(eb) {
+            for (sb, _) in common(eb) {
                 let Some(syn_b) = self.synsets.get(sb as usize) else { continue };
+                // `b` one hop below one of the main senses of `a` ("open" said for `unlatch`);
+                // not `a` below `b` ("unlock" asks more than a skill that only opens does), nor
+                // below a rarer sense of `a` ("fill up" a hole is not filling a sink).
+                let below = syn_b.parents.contains(&sa) && rank_a <= MAIN_SENSE_RANK;
                 if sa == sb {
                     best = best.max(0.85);
-                } else if syn_a.links.contains(&sb)
-                    || syn_b.links.contains(&sa)
-                    || syn_a.parents.contains(&sb)
-                    || syn_b.parents.contains(&sa)
-                {
-                    // The same verb group, or one hop of hypernymy.
+                } else if syn_a.links.contains(&sb) || syn_b.links.contains(&sa) || below {
+                    // The same verb group, or `b` just below `a`.
                     best = best.max(0.75);
                 }
             }

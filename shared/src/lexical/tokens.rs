@@ -160,6 +160,16 @@ fn expand(w: &str) -> Vec<String> {
         ("couldnt", &["could", "not"]),
         ("wouldnt", &["would", "not"]),
         ("shouldnt", &["should", "not"]),
+        ("arent", &["are", "not"]),
+        ("wasnt", &["was", "not"]),
+        ("havent", &["have", "not"]),
+        ("hasnt", &["has", "not"]),
+        // "the candle thats lit", "whats wrong": `'s` of a pronoun written without its
+        // apostrophe.
+        ("thats", &["that", "is"]),
+        ("whats", &["what", "is"]),
+        ("theres", &["there", "is"]),
+        ("wheres", &["where", "is"]),
         ("i'm", &["i", "am"]),
         ("let's", &["let", "us"]),
     ];
