@@ -137,33 +137,53 @@ impl<'g> RelaxedBound<'g> {
             }
             let mut added: HashSet<AtomKey> = HashSet::new();
             let mut newly_applicable = false;
-            for (index, ((schema, fixed), distance)) in relevance.actions.iter().enumerate() {
-                // An action `distance` steps from the target matters only where that many
-                // steps are still left.
-                if *distance > cap - k {
-                    continue;
-                }
-                let effects = &grounder.schemas[*schema].effects;
-                let slots = grounder.schemas[*schema].var_names.len();
-                let mut any = false;
-                let required = &self.required[*schema];
-                Join::new(grounder, &layer, *schema, required, Order::Selective).run(fixed, &mut |args| {
-                    any = true;
-                    binding.clear();
-                    binding.extend_from_slice(args);
-                    binding.resize(slots.max(args.len()), 0);
-                    for effect in effects {
-                        relaxed_adds(grounder, effect, &mut binding, &mut |key| {
-                            if relevance.wants(&key) && !layer.contains(&key) {
-                                added.insert(key);
-                            }
-                        });
+            // The actions one step from the target first: only they give a goal atom or take
+            // one away, so when they reach every goal, the next layer's goals are known and the
+            // farther actions (often one per object of a type: "grasp any graspable") need not
+            // be grounded at all.
+            for near in [true, false] {
+                for (index, ((schema, fixed), distance)) in relevance.actions.iter().enumerate() {
+                    // An action `distance` steps from the target matters only where that many
+                    // steps are still left.
+                    if (*distance == 1) != near || *distance > cap - k {
+                        continue;
                     }
-                    true
-                });
-                if any && applicable_at[index].is_none() {
-                    applicable_at[index] = Some(k);
-                    newly_applicable = true;
+                    let effects = &grounder.schemas[*schema].effects;
+                    let slots = grounder.schemas[*schema].var_names.len();
+                    let mut any = false;
+                    let required = &self.required[*schema];
+                    Join::new(grounder, &layer, *schema, required, Order::Selective).run(fixed, &mut |args| {
+                        any = true;
+                        binding.clear();
+                        binding.extend_from_slice(args);
+                        binding.resize(slots.max(args.len()), 0);
+                        for effect in effects {
+                            relaxed_adds(grounder, effect, &mut binding, &mut |key| {
+                                if relevance.wants(&key) && !layer.contains(&key) {
+                                    added.insert(key);
+                                }
+                            });
+                        }
+                        true
+                    });
+                    if any && applicable_at[index].is_none() {
+                        applicable_at[index] = Some(k);
+                        newly_applicable = true;
+                    }
+                }
+                if near {
+                    let holds = |key: &AtomKey| layer.contains(key) || added.contains(key);
+                    let next: Option<Vec<usize>> = relevance
+                        .goals
+                        .iter()
+                        .zip(&reached)
+                        .map(|(goal, reached)| {
+                            reached.or_else(|| goal_reached_with(goal, k + 1, &holds, &applicable_at))
+                        })
+                        .collect();
+                    if let Some(next) = next {
+                        return next.into_iter().max().unwrap_or(0).min(cap + 1);
+                    }
                 }
             }
             if added.is_empty() && !newly_applicable {
@@ -183,10 +203,20 @@ impl<'g> RelaxedBound<'g> {
 /// every layer in turn), an atom to make false one more than the first layer in which an
 /// action that can delete it is applicable.
 fn goal_reached(goal: &Goal, k: usize, layer: &State, applicable_at: &[Option<usize>]) -> Option<usize> {
+    goal_reached_with(goal, k, &|key| layer.contains(key), applicable_at)
+}
+
+/// [`goal_reached`] with the layer's atoms given by `holds`.
+fn goal_reached_with(
+    goal: &Goal,
+    k: usize,
+    holds: &dyn Fn(&AtomKey) -> bool,
+    applicable_at: &[Option<usize>],
+) -> Option<usize> {
     match goal {
-        Goal::Holds(key) => layer.contains(key).then_some(k),
+        Goal::Holds(key) => holds(key).then_some(k),
         Goal::Falsified(actions) => actions.iter().filter_map(|&a| applicable_at[a]).min().map(|k| k + 1),
-        Goal::Any(parts) => parts.iter().filter_map(|p| goal_reached(p, k, layer, applicable_at)).min(),
+        Goal::Any(parts) => parts.iter().filter_map(|p| goal_reached_with(p, k, holds, applicable_at)).min(),
         Goal::Changed => Some(1),
     }
 }
