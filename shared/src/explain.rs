@@ -190,6 +190,8 @@ struct Pipeline<'a> {
     /// Phrases beside the object that name nothing known ("on standby", "to Grandma"): words of
     /// the action, offered with it to the skills.
     left_out: Vec<ObjectPhrase>,
+    /// The query's words, lower case.
+    query_words: Vec<String>,
 }
 
 /// A skill chosen with less confidence than this is a guess by meaning alone (no word of the
@@ -210,6 +212,7 @@ impl<'a> Pipeline<'a> {
             answers,
             taken: vec![false; answers.len()],
             left_out: Vec::new(),
+            query_words: Vec::new(),
         }
     }
 
@@ -314,6 +317,12 @@ impl<'a> Pipeline<'a> {
     /// (step 1), the skill the action phrase names, the available actions (step 2), the world
     /// model (step 3) and the blocked actions (step 4).
     fn run(mut self, query: &str) -> Result<Explanation, OracleError> {
+        self.query_words = query
+            .to_lowercase()
+            .split(|c: char| !c.is_alphanumeric())
+            .filter(|w| !w.is_empty())
+            .map(str::to_owned)
+            .collect();
         let (action_phrase, phrases) = self.read(query)?;
         let mut out = self.blank(action_phrase.clone(), phrases.first().map(|p| p.text.clone()));
         let objects = match self.object_database(&out, phrases)? {
@@ -625,6 +634,9 @@ impl<'a> Pipeline<'a> {
         {
             chosen.push(g);
         }
+        if let Some(own) = self.own_skill(&action_candidates, objects, action_phrase, &chosen) {
+            chosen = vec![own];
+        }
         // "Set the alarm clock for seven": a verb of putting said with no place and no particle
         // names no skill that puts the thing somewhere (one of two parameters or more).
         if self.place_unsaid(action_phrase, objects) {
@@ -650,6 +662,114 @@ impl<'a> Pipeline<'a> {
             out.action = Some(only.clone());
         }
         Ok(schemas)
+    }
+
+    /// "Switch the kiln off" for `kiln_down`, "lift the lid off the crate" for
+    /// `lift_crate_lid`: when no skill is named that takes the object, the one skill of the
+    /// object's own that the query's other words name (a word of its name or of what it makes
+    /// true or false), or whose effect leaves a state of the object as the phrase's particle on
+    /// or off says (made true, made false). Embedded matcher only.
+    fn own_skill(
+        &self,
+        candidates: &[Candidate],
+        objects: &[Object],
+        action_phrase: &str,
+        chosen: &[usize],
+    ) -> Option<usize> {
+        if !self.oracle.reads_word_by_word() {
+            return None;
+        }
+        let first = objects.first()?;
+        let Class::Known(class) = &first.class else { return None };
+        let primary = self.instances(class);
+        let grounder = &self.scene.grounder;
+        let takes = |i: usize| {
+            grounder
+                .schema(&candidates[i].symbol)
+                .is_some_and(|s| primary.iter().any(|&p| !grounder.parameters_accepting(s, p).is_empty()))
+        };
+        if primary.is_empty() || chosen.iter().any(|&i| takes(i)) {
+            return None;
+        }
+        let lexicon = crate::lexical::Lexicon::embedded();
+        let lemma = |w: &str| {
+            lexicon
+                .base_form(w, crate::lexical::Pos::Verb)
+                .or_else(|| lexicon.base_form(w, crate::lexical::Pos::Noun))
+                .unwrap_or_else(|| w.to_owned())
+        };
+        // The words that say the thing itself name no skill of it apart.
+        let mut object_words: Vec<String> =
+            first.phrase.text.split_whitespace().map(|w| lemma(&w.to_lowercase())).collect();
+        object_words.extend(crate::lexical::tokens(class).iter().map(|w| lemma(w)));
+        let said: Vec<String> = self
+            .query_words
+            .iter()
+            .map(|w| lemma(w))
+            .filter(|w| w.len() > 2 && lexicon.is_content_word(w) && !object_words.contains(w))
+            .collect();
+        // The particles of the phrasal verb said ("pop it *up*"), which name a skill whose own
+        // verb, if any, is near the verb said.
+        let verb = action_phrase.split_whitespace().next().map(&lemma).unwrap_or_default();
+        let particles: Vec<&str> = action_phrase.split_whitespace().skip(1).collect();
+        let particle = action_phrase.split_whitespace().skip(1).find(|w| matches!(*w, "on" | "off"));
+        let var_of = |t: &Term| matches!(t, Term::Var(_));
+        let mut scored: Vec<(usize, usize)> = Vec::new();
+        for i in (0..candidates.len()).filter(|&i| takes(i)) {
+            let Some(schema) = self.scene.domain.actions.iter().find(|a| a.name == candidates[i].symbol) else {
+                continue;
+            };
+            let mut words: Vec<String> = crate::lexical::tokens(&schema.name).iter().map(|w| lemma(w)).collect();
+            let (mut makes, mut ends) = (false, false);
+            // A switch: its one effect is a state of its object.
+            // A switch: its one effect is a state of its object, and its name no verb of its own
+            // beside the object's words (`kiln_up`, not `charge_radio`).
+            let own_verb = crate::lexical::tokens(&schema.name)
+                .iter()
+                .any(|w| !object_words.contains(&lemma(w)) && lexicon.is_content_word(w) && lexicon.is_verb(w));
+            let switch = !own_verb
+                && matches!(schema.effects.as_slice(), [EffectItem::Add(a) | EffectItem::Del(a)]
+                if a.args.len() == 1 && a.args.iter().all(var_of));
+            for e in &schema.effects {
+                let (atom, add) = match e {
+                    EffectItem::Add(a) => (a, true),
+                    EffectItem::Del(a) => (a, false),
+                    _ => continue,
+                };
+                // What it makes true or false of one of its objects, not the arm's own state.
+                if atom.args.len() == 1 && atom.args.iter().all(var_of) {
+                    words.extend(crate::lexical::tokens(&atom.predicate).iter().map(|w| lemma(w)));
+                    if add {
+                        makes = true;
+                    } else {
+                        ends = true;
+                    }
+                }
+            }
+            let mut score = said.iter().filter(|w| words.contains(w)).collect::<std::collections::HashSet<_>>().len();
+            let verbs: Vec<String> = crate::lexical::tokens(&schema.name)
+                .iter()
+                .filter(|w| !object_words.contains(&lemma(w)) && lexicon.is_content_word(w) && lexicon.is_verb(w))
+                .map(|w| lemma(w))
+                .collect();
+            if verbs.iter().all(|v| *v == verb || lexicon.verb_similarity(&verb, v) >= 0.5) {
+                score += particles.iter().filter(|p| words.iter().any(|w| w == *p)).count();
+            }
+            score += if !switch {
+                0
+            } else {
+                match particle {
+                    Some("on") => usize::from(makes && !ends),
+                    Some("off") => usize::from(ends && !makes),
+                    _ => 0,
+                }
+            };
+            scored.push((i, score));
+        }
+        let best = scored.iter().map(|&(_, s)| s).max().filter(|&s| s > 0)?;
+        let top: Vec<usize> = scored.iter().filter(|&&(_, s)| s == best).map(|&(i, _)| i).collect();
+        let [only] = top.as_slice() else { return None };
+        Some(*only)
     }
 
     /// Whether the action phrase is a lone verb of putting that needs a place (`placing` in the

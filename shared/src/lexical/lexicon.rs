@@ -742,6 +742,15 @@ impl Lexicon {
     }
 
     /// Whether the lexicon has `lemma` as a noun (household senses).
+    /// Whether `word` is a word of content (no article, pronoun, preposition, particle,
+    /// conjunction or other word of the query's frame).
+    pub(crate) fn is_content_word(&self, word: &str) -> bool {
+        use WordClass::*;
+        ![Copula, Filler, SelfRef, Frame, Det, Prep, Particle, Conj, Subordinate, Degree, Generic, Number, Position]
+            .iter()
+            .any(|c| self.has_class(word, *c))
+    }
+
     pub fn is_noun(&self, lemma: &str) -> bool {
         self.entries.get(lemma).is_some_and(|e| !e.nouns.is_empty())
     }

@@ -388,7 +388,7 @@ fn view(lex: &Lexicon, kind: MatchKind, c: &Candidate) -> View {
             sym = vec![reversed];
         }
     }
-    read_object_words(lex, &mut v, &sym, 1.0, 0.8);
+    read_name_words(lex, &mut v, &sym, 1.0, 0.8, true);
     // "the Duskbeam" for a `duskbeam_torch`: a brand's run-together name said alone names
     // the thing, as a noun before the head would.
     for whole in &run_together {
@@ -448,10 +448,24 @@ fn noun_modifiers(lex: &Lexicon, ws: &[String]) -> Vec<String> {
 }
 
 fn read_object_words(lex: &Lexicon, v: &mut View, ws: &[String], head_w: f32, other_w: f32) {
+    read_name_words(lex, v, ws, head_w, other_w, false);
+}
+
+fn read_name_words(lex: &Lexicon, v: &mut View, ws: &[String], head_w: f32, other_w: f32, symbol: bool) {
     let nouns: Vec<&String> =
         ws.iter().filter(|w| !is_modifier_only(lex, w) && !lex.has_class(w, WordClass::Position)).collect();
     let non_mod: Vec<&String> = nouns.iter().copied().filter(|w| lex.modifier(w).is_none()).collect();
-    let head = non_mod.last().copied().or(nouns.last().copied()).or(ws.last());
+    // `bench_light`: the last word of a symbol is its head when it is a household noun as well
+    // as a modifier (not a colour, which symbols put last: `mug_blue`). Descriptions keep the
+    // modifier reading, which ties "the light" between a "ceiling light" and a "reading lamp".
+    let noun_last = ws.last().filter(|w| {
+        symbol
+            && ws.len() > 1
+            && nouns.contains(w)
+            && lex.is_noun(&lex.lemma(w))
+            && lex.modifier(w).is_some_and(|m| !lex.is_colour_dimension(m.dimension))
+    });
+    let head = noun_last.or(non_mod.last().copied()).or(nouns.last().copied()).or(ws.last());
     let lone = non_mod.len() <= 1;
     for w in ws {
         let is_head = Some(w) == head;
