@@ -190,7 +190,7 @@ struct Pipeline<'a> {
     /// Phrases beside the object that name nothing known ("on standby", "to Grandma"): words of
     /// the action, offered with it to the skills.
     left_out: Vec<ObjectPhrase>,
-    /// The query's words, lower case.
+    /// The query's words as the sentence reader sees them.
     query_words: Vec<String>,
 }
 
@@ -317,12 +317,7 @@ impl<'a> Pipeline<'a> {
     /// (step 1), the skill the action phrase names, the available actions (step 2), the world
     /// model (step 3) and the blocked actions (step 4).
     fn run(mut self, query: &str) -> Result<Explanation, OracleError> {
-        self.query_words = query
-            .to_lowercase()
-            .split(|c: char| !c.is_alphanumeric())
-            .filter(|w| !w.is_empty())
-            .map(str::to_owned)
-            .collect();
+        self.query_words = crate::lexical::text_words(query);
         let (action_phrase, phrases) = self.read(query)?;
         let mut out = self.blank(action_phrase.clone(), phrases.first().map(|p| p.text.clone()));
         let objects = match self.object_database(&out, phrases)? {
@@ -712,22 +707,25 @@ impl<'a> Pipeline<'a> {
         // verb, if any, is near the verb said.
         let verb = action_phrase.split_whitespace().next().map(&lemma).unwrap_or_default();
         let particles: Vec<&str> = action_phrase.split_whitespace().skip(1).collect();
-        let particle = action_phrase.split_whitespace().skip(1).find(|w| matches!(*w, "on" | "off"));
+        let particle = particles.iter().copied().find(|w| matches!(*w, "on" | "off"));
         let var_of = |t: &Term| matches!(t, Term::Var(_));
         let mut scored: Vec<(usize, usize)> = Vec::new();
         for i in (0..candidates.len()).filter(|&i| takes(i)) {
             let Some(schema) = self.scene.domain.actions.iter().find(|a| a.name == candidates[i].symbol) else {
                 continue;
             };
-            let mut words: Vec<String> = crate::lexical::tokens(&schema.name).iter().map(|w| lemma(w)).collect();
-            let (mut makes, mut ends) = (false, false);
-            // A switch: its one effect is a state of its object.
-            // A switch: its one effect is a state of its object, and its name no verb of its own
-            // beside the object's words (`kiln_up`, not `charge_radio`).
-            let own_verb = crate::lexical::tokens(&schema.name)
+            let name = crate::lexical::tokens(&schema.name);
+            let mut words: Vec<String> = name.iter().map(|w| lemma(w)).collect();
+            // The verbs of its name beside the object's words (`charge` of `charge_radio`).
+            let verbs: Vec<String> = name
                 .iter()
-                .any(|w| !object_words.contains(&lemma(w)) && lexicon.is_content_word(w) && lexicon.is_verb(w));
-            let switch = !own_verb
+                .filter(|w| !object_words.contains(&lemma(w)) && lexicon.is_content_word(w) && lexicon.is_verb(w))
+                .map(|w| lemma(w))
+                .collect();
+            let (mut makes, mut ends) = (false, false);
+            // A switch: its one effect is a state of its object, and its name no verb of its own
+            // (`kiln_up`, not `charge_radio`).
+            let switch = verbs.is_empty()
                 && matches!(schema.effects.as_slice(), [EffectItem::Add(a) | EffectItem::Del(a)]
                 if a.args.len() == 1 && a.args.iter().all(var_of));
             for e in &schema.effects {
@@ -747,11 +745,6 @@ impl<'a> Pipeline<'a> {
                 }
             }
             let mut score = said.iter().filter(|w| words.contains(w)).collect::<std::collections::HashSet<_>>().len();
-            let verbs: Vec<String> = crate::lexical::tokens(&schema.name)
-                .iter()
-                .filter(|w| !object_words.contains(&lemma(w)) && lexicon.is_content_word(w) && lexicon.is_verb(w))
-                .map(|w| lemma(w))
-                .collect();
             if verbs.iter().all(|v| *v == verb || lexicon.verb_similarity(&verb, v) >= 0.5) {
                 score += particles.iter().filter(|p| words.iter().any(|w| w == *p)).count();
             }

@@ -1,6 +1,8 @@
 //! Helpers shared by the core's integration tests: loading scenes and fixtures from `assets/`.
 #![allow(dead_code, reason = "each test binary uses part of these helpers")]
 
+use reconcile_core::explain::{ExplainOptions, explain};
+use reconcile_core::lexical::LexicalOracle;
 use reconcile_core::recover::Recovered;
 use reconcile_core::scene::{Scene, SceneError, load_scene};
 use reconcile_core::wire::ChangeOp;
@@ -40,4 +42,16 @@ pub fn changes(r: &Recovered) -> Vec<String> {
         .iter()
         .map(|c| format!("{}{}", if c.op == ChangeOp::Add { "+" } else { "-" }, c.literal))
         .collect()
+}
+
+/// The divergence (`?` for a question back), the class and the skill of the embedded matcher's
+/// answer to `query` (`-` for none).
+pub fn explained(scene: &Scene, query: &str) -> (String, String, String) {
+    let e =
+        explain(scene, query, &mut LexicalOracle::new(), ExplainOptions::default()).unwrap_or_else(|e| panic!("{e}"));
+    (
+        e.divergence.map_or("?".to_owned(), |d| d.code().to_owned()),
+        e.object_class.unwrap_or("-".into()),
+        e.action.unwrap_or("-".into()),
+    )
 }

@@ -24,7 +24,6 @@
 
 mod common;
 
-use reconcile_core::explain::{ExplainOptions, explain};
 use reconcile_core::lexical::LexicalOracle;
 use reconcile_core::recover::{RecoverOptions, recover};
 use reconcile_core::scene::Scene;
@@ -115,12 +114,7 @@ fn scene() -> Scene {
 
 /// The divergence, the class and the skill of the answer (`-` for none).
 fn explained(query: &str) -> (String, String, String) {
-    let e = explain(&scene(), query, &mut LexicalOracle::new(), ExplainOptions::default()).unwrap();
-    (
-        e.divergence.map_or("?".to_owned(), |d| d.code().to_owned()),
-        e.object_class.clone().unwrap_or("-".into()),
-        e.action.clone().unwrap_or("-".into()),
-    )
+    common::explained(&scene(), query)
 }
 
 /// The recovery's state changes as `+literal` / `-literal`.

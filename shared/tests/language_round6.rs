@@ -22,12 +22,9 @@
 //!   lamps) names that class;
 //! - `thats`, `whats`, `theres`, `wheres` (and `arent`, `wasnt`, `havent`, `hasnt`) written
 //!   without the apostrophe read like the contractions.
-#![expect(clippy::unwrap_used, reason = "tests fail loudly")]
 
 mod common;
 
-use reconcile_core::explain::{ExplainOptions, explain};
-use reconcile_core::lexical::LexicalOracle;
 use reconcile_core::scene::Scene;
 
 const DOMAIN: &str = r#"(define (domain music_room)
@@ -123,12 +120,7 @@ fn scene() -> Scene {
 
 /// The divergence, the class and the skill of the answer (`-` for none).
 fn explained(query: &str) -> (String, String, String) {
-    let e = explain(&scene(), query, &mut LexicalOracle::new(), ExplainOptions::default()).unwrap();
-    (
-        e.divergence.map_or("?".to_owned(), |d| d.code().to_owned()),
-        e.object_class.clone().unwrap_or("-".into()),
-        e.action.clone().unwrap_or("-".into()),
-    )
+    common::explained(&scene(), query)
 }
 
 #[test]

@@ -13,12 +13,9 @@
 //!   leaves out), goes before a skill named by the verb that cannot take the object;
 //! - the last word of a two-word symbol that is a household noun as well as a modifier is the
 //!   symbol's head (`bench_light` is a light, not a bench), unless it is a colour.
-#![expect(clippy::unwrap_used, reason = "tests fail loudly")]
 
 mod common;
 
-use reconcile_core::explain::{ExplainOptions, explain};
-use reconcile_core::lexical::LexicalOracle;
 use reconcile_core::scene::Scene;
 
 const DOMAIN: &str = r#"(define (domain potting_shed)
@@ -116,12 +113,7 @@ fn scene() -> Scene {
 
 /// The divergence, the class and the skill of the answer (`-` for none).
 fn explained(query: &str) -> (String, String, String) {
-    let e = explain(&scene(), query, &mut LexicalOracle::new(), ExplainOptions::default()).unwrap();
-    (
-        e.divergence.map_or("?".to_owned(), |d| d.code().to_owned()),
-        e.object_class.clone().unwrap_or("-".into()),
-        e.action.clone().unwrap_or("-".into()),
-    )
+    common::explained(&scene(), query)
 }
 
 #[test]

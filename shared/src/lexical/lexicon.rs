@@ -741,7 +741,6 @@ impl Lexicon {
         self.has_class(lemma, WordClass::Placing)
     }
 
-    /// Whether the lexicon has `lemma` as a noun (household senses).
     /// Whether `word` is a word of content (no article, pronoun, preposition, particle,
     /// conjunction or other word of the query's frame).
     pub(crate) fn is_content_word(&self, word: &str) -> bool {
@@ -751,6 +750,7 @@ impl Lexicon {
             .any(|c| self.has_class(word, *c))
     }
 
+    /// Whether the lexicon has `lemma` as a noun (household senses).
     pub fn is_noun(&self, lemma: &str) -> bool {
         self.entries.get(lemma).is_some_and(|e| !e.nouns.is_empty())
     }

@@ -32,6 +32,18 @@ pub use lexicon::{Lexicon, Modifier, Pos};
 pub use place::{Place, place_of};
 pub use tokens::tokens;
 
+/// The words of English text as the sentence reader sees them: lower case, contractions
+/// expanded, at most [`tokens::MAX_WORDS`], punctuation left out.
+pub(crate) fn text_words(text: &str) -> Vec<String> {
+    tokens::words(text)
+        .into_iter()
+        .filter_map(|piece| match piece {
+            tokens::Piece::Word(w) => Some(w),
+            _ => None,
+        })
+        .collect()
+}
+
 use crate::oracle::{Candidate, Choice, MatchKind, Oracle, OracleError, QueryParts, RebuttalParts};
 use crate::pddl::{ActionSchema, EffectItem, Term};
 
