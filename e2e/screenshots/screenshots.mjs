@@ -288,7 +288,10 @@ async function timeToAnswerable(baseUrl) {
     // The mark must agree with what a person sees: the box found by its role and name.
     await until(() => askBox(page).isEnabled(), 'the question box');
     checkErrors(page, 'measured load');
-    return await page.evaluate(() => window.__answerableAt);
+    return await page.evaluate(() => ({
+      answerable: window.__answerableAt,
+      lexicon: Number(document.body.dataset.lexiconMs ?? NaN),
+    }));
   } finally {
     await browser.close();
   }
@@ -307,14 +310,20 @@ async function measure(options) {
     console.log(`${file}: ${mb(raw)} raw, ${mb(gzip)} gzip -9, ${mb(brotli)} brotli -11`);
   }
   const times = [];
+  const lexicon = [];
   for (let run = 0; run < options.runs; run += 1) {
-    const ms = await timeToAnswerable(options.baseUrl);
+    const { answerable: ms, lexicon: lexiconMs } = await timeToAnswerable(options.baseUrl);
     times.push(ms);
-    console.log(`  load ${run + 1}: ${ms.toFixed(0)} ms`);
+    lexicon.push(lexiconMs);
+    console.log(`  load ${run + 1}: ${ms.toFixed(0)} ms (the lexicon's parse ${lexiconMs.toFixed(0)} ms of it)`);
   }
   console.log(
     `time from navigation to the first answerable page: median ${median(times).toFixed(0)} ms of ${times.length} cold loads ` +
       `(min ${Math.min(...times).toFixed(0)}, max ${Math.max(...times).toFixed(0)}) in headless Chromium (${CHROMIUM}), served from loopback`,
+  );
+  console.log(
+    `parsing the embedded lexicon in the page (body[data-lexicon-ms]): median ${median(lexicon).toFixed(0)} ms ` +
+      `(min ${Math.min(...lexicon).toFixed(0)}, max ${Math.max(...lexicon).toFixed(0)})`,
   );
 }
 

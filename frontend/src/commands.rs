@@ -35,6 +35,20 @@ pub fn start(ctx: Ctx) {
             live::connect(ctx);
         }
     });
+    // Queued after the load, so it runs while the scene is being fetched.
+    spawn_local(async { prepare_lexicon() });
+}
+
+/// Parses the embedded lexicon (once per page; the matcher and the names of things need it)
+/// and marks the milliseconds it took on `body[data-lexicon-ms]`, which `cargo xtask
+/// measure-web` reports.
+fn prepare_lexicon() {
+    let now = || web_sys::window().and_then(|w| w.performance()).map(|p| p.now());
+    let start = now();
+    let _ = reconcile_core::lexical::Lexicon::embedded();
+    if let (Some(start), Some(end), Some(body)) = (start, now(), document().body()) {
+        let _ = body.set_attribute("data-lexicon-ms", &format!("{:.0}", end - start));
+    }
 }
 
 /// Loads everything again (after a reconnection, a missed event, "Try again").
