@@ -161,7 +161,19 @@ fn read_clause(lex: &Lexicon, ws: &[String], parts: &mut RebuttalParts) {
             push_claim(lex, parts, Claim { subject: None, state, negated, other: None, robot: false });
             return;
         }
-        if let Some(o) = noun_phrase(lex, &rest[..until]) {
+        let thing = noun_phrase(lex, &rest[..until]);
+        // "there are batteries in the remote": a thing in or on another that the person names
+        // is a state of that other, said by the thing's name and the preposition (a claim the
+        // recovery of a missed object does not read: it reads the phrase of the thing).
+        let place = rest
+            .get(until)
+            .filter(|w| lex.has_class(w, WordClass::Particle))
+            .and_then(|_| noun_phrase(lex, &rest[until + 1..]));
+        if let (Some(o), Some(place)) = (&thing, place) {
+            let state = format!("{} {}", o.text, rest[until]);
+            push_claim(lex, parts, Claim { subject: Some(place), state, negated, other: None, robot: false });
+        }
+        if let Some(o) = thing {
             parts.objects.push(o);
         }
         return;
@@ -181,6 +193,8 @@ fn read_clause(lex: &Lexicon, ws: &[String], parts: &mut RebuttalParts) {
         |i: usize| noun_phrase(lex, &rest[i + 1..]).map(|o| ObjectPhrase { role: Some(rest[i].clone()), ..o });
     let (state, other) = match prep_at {
         Some(0) => (rest[0].clone(), related(0)),
+        // "the pump is plugged in": a particle with nothing after it is the verb's.
+        Some(i) if i + 1 == rest.len() && lex.has_class(&rest[i], WordClass::Particle) => (rest.join(" "), None),
         Some(i) => (rest[..i].join(" "), related(i)),
         None => (rest.join(" "), None),
     };
@@ -193,14 +207,19 @@ fn read_clause(lex: &Lexicon, ws: &[String], parts: &mut RebuttalParts) {
 /// A clause without a linking verb: "you have the thermos", "you already grasped it", or
 /// "the microwave's open" (the possessive `'s` is dropped by the tokeniser).
 fn read_verb_clause(lex: &Lexicon, ws: &[String], negated: bool, parts: &mut RebuttalParts) {
-    let content: Vec<&String> = ws
-        .iter()
-        .filter(|w| {
-            !lex.has_class(w, WordClass::Filler)
-                && !NEGATIONS.contains(&w.as_str())
-                && !lex.has_class(w, WordClass::Det)
-        })
-        .collect();
+    let mut content: Vec<&String> = Vec::new();
+    // Whether a negation came right before each content word ("the combination's *not* set").
+    let mut denied: Vec<bool> = Vec::new();
+    let mut after_negation = false;
+    for w in ws {
+        if NEGATIONS.contains(&w.as_str()) {
+            after_negation = true;
+        } else if !lex.has_class(w, WordClass::Filler) && !lex.has_class(w, WordClass::Det) {
+            content.push(w);
+            denied.push(after_negation);
+            after_negation = false;
+        }
+    }
     let Some(first) = content.first() else { return };
     if lex.has_class(first, WordClass::SelfRef) || matches!(first.as_str(), "i" | "we") {
         // The first verb after the pronoun, past auxiliaries ("I have plugged it in"), then its
@@ -272,8 +291,16 @@ fn read_verb_clause(lex: &Lexicon, ws: &[String], negated: bool, parts: &mut Reb
     let state_at = (1..content.len()).find(|&i| {
         let w = content[i].as_str();
         let prev = content[i - 1].as_str();
-        (lex.is_modifier(w) || lex.has_class(w, WordClass::Particle) || lex.base_form(w, Pos::Adjective).is_some())
-            && (lex.base_form(prev, Pos::Noun).is_some() || lex.wide_base_form(prev, Pos::Noun).is_some())
+        // A word that a negation denies is said of the noun before it ("the combination's not
+        // set"), a verb's form too.
+        let denied_verb = denied[i] && lex.base_form(w, Pos::Verb).is_some() && lex.is_known_word(prev);
+        (lex.is_modifier(w)
+            || lex.has_class(w, WordClass::Particle)
+            || lex.base_form(w, Pos::Adjective).is_some()
+            || denied_verb)
+            && (denied_verb
+                || lex.base_form(prev, Pos::Noun).is_some()
+                || lex.wide_base_form(prev, Pos::Noun).is_some())
             && !lex.has_class(prev, WordClass::Generic)
             && content.get(i + 1).is_none_or(|next| lex.has_class(next, WordClass::Prep))
     });

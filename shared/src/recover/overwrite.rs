@@ -36,8 +36,10 @@ pub(crate) fn overwrite(
     let mut problems: Vec<String> = Vec::new();
     for claim in parts.claims.iter().take(MAX_CLAIMS) {
         match ground_claim(scene, &context, claim, oracle, options, &namer)? {
+            // A later clause that says the opposite of an earlier one about the same state
+            // ("it isn't bolted, I slid the bolt back") is not read as a second claim.
             Ok(literal) => {
-                if !asserted.contains(&literal) {
+                if !asserted.iter().any(|(atom, _)| *atom == literal.0) {
                     asserted.push(literal);
                 }
             }
@@ -46,6 +48,12 @@ pub(crate) fn overwrite(
     }
     if asserted.is_empty() {
         return Ok(Outcome::refused(case, format!("I left my model as it was: {}", join_and(&problems))));
+    }
+    // A rebuttal answers the explanation: when a claim says that a precondition the robot just
+    // named as unmet holds, the other clauses are the person's evidence for it ("the light on
+    // it is lit", "I undid it earlier") and add no states of their own.
+    if asserted.iter().any(|literal| context.unmet.contains(literal)) {
+        asserted.retain(|(atom, _)| context.mentions(atom));
     }
 
     let exclusions = Exclusions::new(&scene.domain, &scene.grounder, &scene.state);
@@ -176,6 +184,66 @@ fn names_part(predicate: &str, phrase: &str) -> bool {
     })
 }
 
+/// [`names_part`], or a word of the name said by the noun it is made from (`padlocked` for "the
+/// padlock"), or a name's word that is a clipped form of the phrase's word (`combo` for "the
+/// combination", `temp` for "the temperature").
+fn names_state(predicate: &str, phrase: &str) -> bool {
+    if names_part(predicate, phrase) {
+        return true;
+    }
+    let words = crate::lexical::tokens(predicate);
+    let lexicon = crate::lexical::Lexicon::embedded();
+    let bases: Vec<String> = words.iter().filter_map(|p| lexicon.base_form(p, crate::lexical::Pos::Verb)).collect();
+    phrase.split_whitespace().any(|w| {
+        let lemma = lexicon.lemma(w);
+        bases.contains(&lemma) || words.iter().any(|p| clipped(p, &lemma))
+    })
+}
+
+/// Whether `short` is a clipped form of `word`: its beginning, or its beginning and a final
+/// `-o` or `-y` ("combo" of "combination", "telly" is not: the stem must begin the word).
+fn clipped(short: &str, word: &str) -> bool {
+    let stem = short.strip_suffix(['o', 'y']).filter(|s| s.len() >= 3).unwrap_or(short);
+    stem.len() >= 4 && word.len() >= stem.len() + 3 && word.starts_with(stem)
+}
+
+/// Particles of position that say whether a state named by its thing holds: "the child lock is
+/// on", "the batteries are in", "I've taken the padlock off". A closed class of English.
+const HOLDING: &[&str] = &["on", "in", "up"];
+const NOT_HOLDING: &[&str] = &["off", "out", "down", "away"];
+
+/// A state named by a noun: the claim's thing names a word of a predicate ("the child lock" of
+/// `child_lock`, "the socket" of `socket_live`) and its state only says whether it holds: a
+/// particle of position ("on", "off", "plugged in", "taken off") or the predicate's other word
+/// ("the combination's not set" of `combo_set`). The literal among `literals` whose predicate
+/// the phrase names, an unmet precondition first; `None` when the state says no such thing or
+/// the phrase names no one literal.
+fn named_state(context: &Context, phrase: &str, claim: &Claim, literals: &[Atom]) -> Option<(Atom, bool)> {
+    let lexicon = crate::lexical::Lexicon::embedded();
+    let last = claim.state.split_whitespace().last()?;
+    let said = |predicate: &str| {
+        if HOLDING.contains(&last) {
+            Some(true)
+        } else if NOT_HOLDING.contains(&last) {
+            Some(false)
+        } else {
+            let lemma = lexicon.lemma(last);
+            crate::lexical::tokens(predicate).iter().any(|p| *p == last || *p == lemma).then_some(true)
+        }
+    };
+    let named: Vec<(&Atom, bool)> = literals
+        .iter()
+        .filter(|a| names_state(&a.predicate, phrase))
+        .filter_map(|a| said(&a.predicate).map(|holds| (a, holds)))
+        .collect();
+    let unmet: Vec<(&Atom, bool)> = named.iter().copied().filter(|(a, _)| context.mentions(a)).collect();
+    let (atom, holds) = match (unmet.as_slice(), named.as_slice()) {
+        ([one], _) | ([], [one]) => *one,
+        _ => return None,
+    };
+    Some((atom.clone(), holds != claim.negated))
+}
+
 /// A claim grounded against only the `unmet` states given (none: no literal), kept when it is
 /// one of them: how a claim about a thing the robot does not know can still answer the
 /// explanation.
@@ -198,8 +266,42 @@ fn ground_on(
     })
 }
 
-/// One claim as a literal over the scene's predicates and ids, or why it cannot be.
+/// One claim as a literal over the scene's predicates and ids, or why it cannot be. A state of
+/// a dimension whose two values deny each other is read as said (the reader says it by the
+/// positive value: "the lid's off" is "not on"), else, when only that answers the explanation, by
+/// the other value, of a predicate named by it: "off" of `lid_off`.
 fn ground_claim(
+    scene: &Scene,
+    context: &Context,
+    claim: &Claim,
+    oracle: &mut dyn Oracle,
+    options: &RecoverOptions,
+    namer: &Namer<'_>,
+) -> Result<Result<(Atom, bool), String>, OracleError> {
+    let found = ground_said(scene, context, claim, oracle, options, namer)?;
+    if matches!(&found, Ok(literal) if context.unmet.contains(literal)) {
+        return Ok(found);
+    }
+    let Some(contrary) = contrary_claim(claim) else { return Ok(found) };
+    let named_by = |atom: &Atom| crate::lexical::tokens(&atom.predicate).contains(&contrary.state);
+    Ok(match ground_said(scene, context, &contrary, oracle, options, namer)? {
+        Ok(literal) if context.unmet.contains(&literal) && named_by(&literal.0) => Ok(literal),
+        _ => found,
+    })
+}
+
+/// The claim said by the other value of its state's two ("not on" as "off"), or `None`.
+fn contrary_claim(claim: &Claim) -> Option<Claim> {
+    if claim.other.is_some() {
+        return None;
+    }
+    let lexicon = crate::lexical::Lexicon::embedded();
+    let other = lexicon.opposite_value(lexicon.modifier(&claim.state)?)?;
+    Some(Claim { state: other.to_owned(), negated: !claim.negated, ..claim.clone() })
+}
+
+/// [`ground_claim`] for the state as said.
+fn ground_said(
     scene: &Scene,
     context: &Context,
     claim: &Claim,
@@ -219,6 +321,16 @@ fn ground_claim(
                         context.unmet.iter().filter(|(a, _)| a.args.is_empty()).cloned().collect();
                     let general = Claim { subject: None, ..claim.clone() };
                     if let Some(found) = ground_on(scene, world, Vec::new(), &general, oracle, options, namer)? {
+                        return Ok(Ok(found));
+                    }
+                    // "The socket's on" for an unmet `(socket_live)`: the thing names the state.
+                    let unmet: Vec<Atom> = context
+                        .unmet
+                        .iter()
+                        .map(|(a, _)| a.clone())
+                        .filter(|a| a.args.iter().all(|x| context.blocked_args.contains(x)))
+                        .collect();
+                    if let Some(found) = named_state(context, &phrase.text, claim, &unmet) {
                         return Ok(Ok(found));
                     }
                     // "The spare cell is in" for an unmet `(cell_in ...)` of the blocked action: a
@@ -301,6 +413,12 @@ fn ground_claim(
     }
     let offered: Vec<Candidate> = candidates.iter().map(|(c, _, _)| c.clone()).collect();
     let chosen = choose_checked(oracle, MatchKind::State, &claim.state, &offered)?;
+    if chosen.is_empty()
+        && let Some(phrase) = &claim.subject
+        && let Some(found) = named_state(context, &phrase.text, claim, &literals)
+    {
+        return Ok(Ok(found));
+    }
     if chosen.is_empty() {
         return Ok(Err(format!("I know no state \"{}\" for {about}", claim.state)));
     }
