@@ -192,6 +192,12 @@ struct Pipeline<'a> {
     left_out: Vec<ObjectPhrase>,
     /// The query's words as the sentence reader sees them.
     query_words: Vec<String>,
+    /// The skills of the object that name a part or content of it the person named ("the pins"
+    /// for `unpin`): the action is one of them.
+    part_skills: Vec<String>,
+    /// That part's head, and whether the query takes it out or puts it in.
+    part_word: String,
+    part_removed: Option<bool>,
 }
 
 /// A skill chosen with less confidence than this is a guess by meaning alone (no word of the
@@ -213,6 +219,9 @@ impl<'a> Pipeline<'a> {
             taken: vec![false; answers.len()],
             left_out: Vec::new(),
             query_words: Vec::new(),
+            part_skills: Vec::new(),
+            part_word: String::new(),
+            part_removed: None,
         }
     }
 
@@ -421,6 +430,8 @@ impl<'a> Pipeline<'a> {
             objects.push(Object { phrase, class });
         }
         if self.oracle.reads_word_by_word() {
+            self.contents_named(&mut objects, &class_candidates)?;
+            self.part_owner(&mut objects, &class_candidates, out.query_action.clone())?;
             self.aspect_owner(&mut objects, &class_candidates)?;
         }
         // Another phrase than the one the question is about that names no object the robot knows
@@ -432,6 +443,10 @@ impl<'a> Pipeline<'a> {
             p.text.split_whitespace().next_back().is_none_or(|w| !lexicon.is_noun(&lexicon.lemma(w)))
         };
         if self.oracle.reads_word_by_word() && objects.first().is_some_and(|o| !matches!(o.class, Class::Unknown)) {
+            let primary_class = match objects.first().map(|o| &o.class) {
+                Some(Class::Known(c)) => c.clone(),
+                _ => String::new(),
+            };
             let mut kept = Vec::new();
             for (i, o) in objects.into_iter().enumerate() {
                 // "fetch the stool *for the bathroom*": whom or what an action is for is no
@@ -440,7 +455,15 @@ impl<'a> Pipeline<'a> {
                 // "lift the bailer *off the shelf*": where a known thing is taken from only
                 // says where it is; a place the robot does not know leaves the thing known.
                 let source = o.phrase.role.as_deref().is_some_and(|r| SOURCE_ROLES.contains(&r));
-                if i > 0 && matches!(o.class, Class::Unknown) && (purpose || source || no_thing(&o.phrase)) {
+                // "hang the jacket on *its peg*" for `hang_on_peg`: a thing a skill of the object
+                // names is a word of the action.
+                let named = || {
+                    let head = o.phrase.text.split_whitespace().next_back().unwrap_or("").to_lowercase();
+                    let head =
+                        lexicon.base_form(&head, crate::lexical::Pos::Noun).unwrap_or_else(|| lexicon.lemma(&head));
+                    head.len() >= 3 && !self.skills_naming(&primary_class, &head).is_empty()
+                };
+                if i > 0 && matches!(o.class, Class::Unknown) && (purpose || source || no_thing(&o.phrase) || named()) {
                     self.note(1, "object_database", format!("\"{}\" is no object I know: left out", o.phrase.text));
                     self.left_out.push(o.phrase);
                 } else {
@@ -477,6 +500,158 @@ impl<'a> Pipeline<'a> {
             return Ok(ControlFlow::Break(self.finish(answer)));
         }
         Ok(ControlFlow::Continue(objects))
+    }
+
+    /// "The tin *of sardines*", "the pot *of basil*": a first phrase that fits several classes
+    /// alike, followed by a phrase introduced by "of" that names one of them, means that one.
+    fn contents_named(&mut self, objects: &mut Vec<Object>, candidates: &[Candidate]) -> Result<(), OracleError> {
+        let [first, second, ..] = objects.as_slice() else { return Ok(()) };
+        let Class::Known(named) = second.class.clone() else { return Ok(()) };
+        if second.phrase.role.as_deref() != Some("of") || matches!(first.class, Class::Unknown) {
+            return Ok(());
+        }
+        let text = first.phrase.text.clone();
+        let fits = self.choose(MatchKind::ObjectClass, &text, candidates)?;
+        if fits.len() < 2 || !fits.iter().any(|&i| candidates[i].symbol == named) {
+            return Ok(());
+        }
+        let mut contents = objects.remove(1);
+        self.note(1, "object_database", format!("\"{text} of {}\" is {named}", contents.phrase.text));
+        contents.phrase =
+            ObjectPhrase { text: format!("{text} of {}", contents.phrase.text), role: objects[0].phrase.role.take() };
+        objects[0] = contents;
+        Ok(())
+    }
+
+    /// The skills that take an instance of `class` and whose name has `word` among its words,
+    /// alone or after a prefix of two letters (`unpin` for "pin", `raise_cot_side` for
+    /// "side").
+    fn skills_naming(&self, class: &str, word: &str) -> Vec<String> {
+        let grounder = &self.scene.grounder;
+        let instances = self.instances(class);
+        self.scene
+            .domain
+            .actions
+            .iter()
+            .filter(|a| {
+                crate::lexical::tokens(&a.name).iter().any(|t| names_word(t, word))
+                    && grounder
+                        .schema(&a.name)
+                        .is_some_and(|s| instances.iter().any(|&i| !grounder.parameters_accepting(s, i).is_empty()))
+            })
+            .map(|a| a.name.clone())
+            .collect()
+    }
+
+    /// Whether the action phrase or the role of the thing says the part is taken out (`Some(true)`)
+    /// or put in (`Some(false)`).
+    fn part_direction(action_phrase: Option<&str>, role: Option<&str>) -> Option<bool> {
+        let lexicon = crate::lexical::Lexicon::embedded();
+        let words: Vec<&str> = action_phrase.unwrap_or("").split_whitespace().collect();
+        let particles = words.get(1..).unwrap_or(&[]);
+        // "*Un*do the lock", "*un*fasten the strap": a verb that reverses another verb.
+        let reversing = words.first().and_then(|v| v.strip_prefix("un")).is_some_and(|v| {
+            v.len() >= 2
+                && lexicon.is_any_verb(&lexicon.base_form(v, crate::lexical::Pos::Verb).unwrap_or_else(|| v.to_owned()))
+        });
+        if reversing
+            || role.is_some_and(|r| SOURCE_ROLES.contains(&r))
+            || particles.iter().any(|p| matches!(*p, "out" | "off"))
+        {
+            Some(true)
+        } else if role.is_some_and(|r| matches!(r, "in" | "into" | "inside" | "onto")) {
+            Some(false)
+        } else {
+            None
+        }
+    }
+
+    /// "Take the *pins* out of the cotton", "open the *drawer* on the sewing chest", "put the *cot
+    /// side* back up": a first phrase that names no class, attached to a known thing (a later
+    /// phrase, or the noun before its head), when a skill of that thing names the phrase's head
+    /// (`unpin`, `open_drawer`, `raise_cot_side`): the thing is the object, and the part or
+    /// content goes with the action, which is one of those skills. Embedded matcher only.
+    fn part_owner(
+        &mut self,
+        objects: &mut Vec<Object>,
+        candidates: &[Candidate],
+        action: Option<String>,
+    ) -> Result<(), OracleError> {
+        let lexicon = crate::lexical::Lexicon::embedded();
+        let Some(first) = objects.first() else { return Ok(()) };
+        let words: Vec<String> = first.phrase.text.split_whitespace().map(str::to_lowercase).collect();
+        let Some((head, before)) = words.split_last() else { return Ok(()) };
+        let head = lexicon.base_form(head, crate::lexical::Pos::Noun).unwrap_or_else(|| lexicon.lemma(head));
+        if head.len() < 3 {
+            return Ok(());
+        }
+        // A known class only by what it has ("the padlock" of a "bench with a padlock") or by
+        // a relation of its head alone ("bolt" for a roll of bags): no word of its own names it.
+        let named_by_relation = |class: &str| {
+            candidates.iter().find(|c| c.symbol == class).is_some_and(|c| {
+                let own = crate::lexical::tokens(class).into_iter().chain(
+                    c.descriptions.iter().flat_map(|d| d.split_whitespace().map(str::to_lowercase).collect::<Vec<_>>()),
+                );
+                !own.map(|w| lexicon.base_form(&w, crate::lexical::Pos::Noun).unwrap_or_else(|| lexicon.lemma(&w)))
+                    .any(|w| w == head)
+            })
+        };
+        let loose = match &first.class {
+            Class::Unknown => None,
+            Class::Known(c) => Some(c.clone()),
+            Class::Ambiguous { .. } => return Ok(()),
+        };
+        let owner = objects.iter().enumerate().skip(1).find_map(|(k, o)| match &o.class {
+            Class::Known(c)
+                if o.phrase.role.as_deref().is_none_or(|r| ATTACHED_ROLES.contains(&r))
+                    && loose.as_deref().is_none_or(|l| l == c || named_by_relation(l)) =>
+            {
+                let skills = self.skills_naming(c, &head);
+                // "The glass doors on the bookcase": a part (`part` in the lexicon) that names no
+                // class stands for the thing it is on, whether or not a skill names it.
+                let part = loose.is_none() && o.phrase.role.is_some() && lexicon.is_part(&head);
+                (!skills.is_empty() || part).then_some((k, skills))
+            }
+            _ => None,
+        });
+        let (owner, skills) = match owner {
+            Some((k, skills)) => {
+                let mut owner = objects.remove(k);
+                self.part_removed = Self::part_direction(action.as_deref(), owner.phrase.role.as_deref());
+                owner.phrase.role = None;
+                (owner, skills)
+            }
+            None => {
+                // "the cot side": the noun before the head names the thing.
+                if before.is_empty() || loose.is_some() {
+                    return Ok(());
+                }
+                let phrase = ObjectPhrase { text: before.join(" "), role: first.phrase.role.clone() };
+                let Class::Known(c) = self.match_class(&phrase, candidates)? else { return Ok(()) };
+                let skills = self.skills_naming(&c, &head);
+                if skills.is_empty() {
+                    return Ok(());
+                }
+                self.part_removed = Self::part_direction(action.as_deref(), None);
+                (Object { phrase, class: Class::Known(c) }, skills)
+            }
+        };
+        self.part_word = head;
+        let part = objects.remove(0);
+        let named =
+            if skills.is_empty() { String::new() } else { format!(" that my skill {} names", skills.join(" or ")) };
+        self.note(
+            1,
+            "object_database",
+            format!(
+                "\"{}\" is a part or content of \"{}\"{named}: the question is about it",
+                part.phrase.text, owner.phrase.text
+            ),
+        );
+        self.left_out.push(ObjectPhrase { text: part.phrase.text, role: None });
+        self.part_skills = skills;
+        objects.insert(0, owner);
+        Ok(())
     }
 
     /// "Change the *channel* on the TV", "turn the *treadmill speed* up", "read a *chapter* of the
@@ -576,7 +751,8 @@ impl<'a> Pipeline<'a> {
         objects: &[Object],
     ) -> Result<Vec<usize>, OracleError> {
         let action_candidates = self.action_candidates();
-        let mut with_roles = self.switching(action_phrase, objects).unwrap_or_else(|| action_phrase.to_owned());
+        let switched = self.switching(action_phrase, objects);
+        let mut with_roles = switched.clone().unwrap_or_else(|| action_phrase.to_owned());
         for role in objects.iter().filter_map(|o| o.phrase.role.as_deref()) {
             if !with_roles.split_whitespace().any(|w| w == role) {
                 with_roles.push(' ');
@@ -629,8 +805,12 @@ impl<'a> Pipeline<'a> {
         {
             chosen.push(g);
         }
-        if let Some(own) = self.own_skill(&action_candidates, objects, action_phrase, &chosen) {
+        let said = switched.as_deref().unwrap_or(action_phrase);
+        if let Some(own) = self.own_skill(&action_candidates, objects, said, &chosen) {
             chosen = vec![own];
+        }
+        if !self.part_skills.is_empty() {
+            chosen = self.part_skill(&action_candidates, action_phrase, chosen)?;
         }
         // "Set the alarm clock for seven": a verb of putting said with no place and no particle
         // names no skill that puts the thing somewhere (one of two parameters or more).
@@ -745,8 +925,13 @@ impl<'a> Pipeline<'a> {
                 }
             }
             let mut score = said.iter().filter(|w| words.contains(w)).collect::<std::collections::HashSet<_>>().len();
-            if verbs.iter().all(|v| *v == verb || lexicon.verb_similarity(&verb, v) >= 0.5) {
+            // "Pop the lid up": a particle that the skill's effects contradict (it makes "lid
+            // up" false) does not name it.
+            let agrees = particle_agrees(schema, &particles);
+            if agrees != Some(false) && verbs.iter().all(|v| *v == verb || lexicon.verb_similarity(&verb, v) >= 0.5) {
                 score += particles.iter().filter(|p| words.iter().any(|w| w == *p)).count();
+            } else if agrees == Some(true) {
+                score += 1;
             }
             score += if !switch {
                 0
@@ -765,6 +950,68 @@ impl<'a> Pipeline<'a> {
         Some(*only)
     }
 
+    /// The skills among those that name the part or content said, narrowed by the direction
+    /// the query says (out or in): the one the action phrase's verb names among them, else all;
+    /// those that leave the state as a particle says, if any.
+    fn part_skill(
+        &mut self,
+        candidates: &[Candidate],
+        phrase: &str,
+        chosen: Vec<usize>,
+    ) -> Result<Vec<usize>, OracleError> {
+        let mut naming: Vec<usize> =
+            (0..candidates.len()).filter(|&i| self.part_skills.contains(&candidates[i].symbol)).collect();
+        // "Take the pins *out of* the cotton", "pop batteries *in*": taking the part out is a
+        // skill that makes a state of it false (`unpin` deletes `(pinned ?f)`), putting it in one
+        // that makes one true.
+        if let Some(removed) = self.part_removed {
+            let part = self.part_word.clone();
+            let directed: Vec<usize> = naming
+                .iter()
+                .copied()
+                .filter(|&i| {
+                    self.scene.domain.actions.iter().find(|a| a.name == candidates[i].symbol).is_some_and(|a| {
+                        let (adds, dels) = part_effects(a, &part);
+                        if removed { dels && !adds } else { adds && !dels }
+                    })
+                })
+                .collect();
+            if !directed.is_empty() {
+                naming = directed;
+            }
+        }
+        // The verb among those skills alone: the part's own word would name the skill that makes
+        // its state true ("undo the laces" is not `lace_up`).
+        let offered: Vec<Candidate> = naming.iter().map(|&i| candidates[i].clone()).collect();
+        let mut picked: Vec<usize> =
+            self.choose(MatchKind::Action, phrase, &offered)?.into_iter().map(|i| naming[i]).collect();
+        // A verb that names none of them ("slide the bolt back"): any of them, as the world
+        // model allows.
+        if picked.is_empty() {
+            picked.clone_from(&naming);
+        }
+        // "Put the cot side back *up*": the particle says the state the skill leaves.
+        let particles: Vec<&str> = phrase.split_whitespace().skip(1).collect();
+        if picked.len() > 1 {
+            let agreeing: Vec<usize> = picked
+                .iter()
+                .copied()
+                .filter(|&i| {
+                    self.scene
+                        .domain
+                        .actions
+                        .iter()
+                        .find(|a| a.name == candidates[i].symbol)
+                        .is_some_and(|a| particle_agrees(a, &particles) == Some(true))
+                })
+                .collect();
+            if !agreeing.is_empty() {
+                picked = agreeing;
+            }
+        }
+        Ok(if picked.is_empty() { chosen } else { picked })
+    }
+
     /// Whether the action phrase is a lone verb of putting that needs a place (`placing` in the
     /// lexicon), with one object and no other phrase: "set the alarm clock". Embedded matcher
     /// only.
@@ -780,7 +1027,8 @@ impl<'a> Pipeline<'a> {
 
     /// "Put the heater on", "set the fan off": a verb of putting with a particle of on or off and
     /// no place to put the thing (no object introduced by the particle) switches the thing, as
-    /// "turn ... on" does; the phrase offered to the skills says so. Embedded matcher only.
+    /// "turn ... on" does; so does a verb that is a way of switching on or off ("kill the
+    /// light"); the phrase offered to the skills says so. Embedded matcher only.
     fn switching(&self, action_phrase: &str, objects: &[Object]) -> Option<String> {
         if !self.oracle.reads_word_by_word() {
             return None;
@@ -789,6 +1037,17 @@ impl<'a> Pipeline<'a> {
         let words: Vec<&str> = action_phrase.split_whitespace().collect();
         let (verb, rest) = words.split_first()?;
         let verb = lexicon.base_form(verb, crate::lexical::Pos::Verb).unwrap_or_else(|| (*verb).to_owned());
+        // "Kill the light": a verb with no particle, one of whose senses is a way of switching
+        // off (or on) and of no other.
+        if !rest.iter().any(|w| matches!(*w, "on" | "off")) {
+            let below = |p: &str| lexicon.is_troponym_of(&verb, &format!("switch_{p}"));
+            return match (below("on"), below("off")) {
+                (true, false) => Some("turn on"),
+                (false, true) => Some("turn off"),
+                _ => None,
+            }
+            .map(|turn| std::iter::once(turn).chain(rest.iter().copied()).collect::<Vec<_>>().join(" "));
+        }
         let putting = lexicon.concepts(&verb).iter().any(|(c, w)| *c == "place" && *w >= 1.0);
         let particle = rest.iter().copied().find(|w| matches!(*w, "on" | "off"))?;
         let placed =
@@ -1468,6 +1727,86 @@ const TRANSFER_ROLES: &[&str] = &["in", "into", "inside", "on", "onto", "out of"
 
 /// Prepositions that name where a thing is taken from ("out of the crate", "off the shelf").
 const SOURCE_ROLES: &[&str] = &["from", "out of", "out", "off", "off of"];
+
+/// Prepositions that attach a part or a content to its thing ("the pins *out of* the cotton", "the
+/// drawer *on* the chest", "the side *of* the cot").
+const ATTACHED_ROLES: &[&str] = &["of", "on", "in", "into", "inside", "out of", "off", "off of", "from"];
+
+/// Particles of direction that deny each other, as a state's last word (`lid_up`, `blind_down`).
+const PARTICLE_OPPOSITES: &[(&str, &str)] = &[("up", "down"), ("in", "out")];
+
+/// A skill's word names a part with a prefix of this many letters before it (`unpin`, `relace`;
+/// not the one letter that makes "clamp" of "lamp").
+const PREFIX: usize = 2;
+
+/// Whether a word of a symbol is `word` or `word` after a prefix of [`PREFIX`] letters, as it
+/// is or by its noun or verb base form (`unpin`, `pinned` for "pin").
+fn names_word(symbol_word: &str, word: &str) -> bool {
+    let lexicon = crate::lexical::Lexicon::embedded();
+    let verb = lexicon.base_form(symbol_word, crate::lexical::Pos::Verb);
+    [Some(symbol_word.to_owned()), Some(lexicon.lemma(symbol_word)), verb]
+        .into_iter()
+        .flatten()
+        .any(|t| t.ends_with(word) && (t.len() == word.len() || t.len() == word.len() + PREFIX))
+}
+
+/// Whether a skill leaves its object as a particle says ("up": it makes a state of "up" true or
+/// one of "down" false: `Some(true)`), the other way (`Some(false)`), or neither.
+fn particle_agrees(schema: &crate::pddl::ActionSchema, particles: &[&str]) -> Option<bool> {
+    let lexicon = crate::lexical::Lexicon::embedded();
+    let mut verdict = None;
+    for p in particles {
+        let opposite = lexicon.modifier(p).and_then(|m| lexicon.opposite_value(m)).map(str::to_owned).or_else(|| {
+            PARTICLE_OPPOSITES
+                .iter()
+                .find_map(|&(a, b)| if a == *p { Some(b.to_owned()) } else { (b == *p).then(|| a.to_owned()) })
+        });
+        for e in &schema.effects {
+            let (atom, add) = match e {
+                EffectItem::Add(a) => (a, true),
+                EffectItem::Del(a) => (a, false),
+                _ => continue,
+            };
+            // A state of one thing (`(lid_up ?f)`), not a relation (`(sits_on ?p ?s)`).
+            if !matches!(atom.args.as_slice(), [Term::Var(_)]) {
+                continue;
+            }
+            // The state's value is its last word (`lid_up`, `side_down`; not the `on` of
+            // `on_charge`).
+            let words = crate::lexical::tokens(&atom.predicate);
+            let Some(value) = words.last().filter(|_| words.len() > 1) else { continue };
+            if value == p {
+                verdict = Some(add);
+            } else if opposite.as_deref() == Some(value.as_str()) {
+                verdict = Some(!add);
+            }
+        }
+    }
+    verdict
+}
+
+/// Whether a skill's effects add, and whether they delete, a state of one of its objects whose
+/// name says `word`.
+fn part_effects(schema: &crate::pddl::ActionSchema, word: &str) -> (bool, bool) {
+    let (mut adds, mut dels) = (false, false);
+    for e in &schema.effects {
+        let (atom, add) = match e {
+            EffectItem::Add(a) => (a, true),
+            EffectItem::Del(a) => (a, false),
+            _ => continue,
+        };
+        if atom.args.iter().any(|t| matches!(t, Term::Var(_)))
+            && crate::lexical::tokens(&atom.predicate).iter().any(|t| names_word(t, word))
+        {
+            if add {
+                adds = true;
+            } else {
+                dels = true;
+            }
+        }
+    }
+    (adds, dels)
+}
 
 /// The action schemas as candidates for an oracle, each with its dictionary entry (unless left
 /// out).

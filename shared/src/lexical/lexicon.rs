@@ -735,6 +735,11 @@ impl Lexicon {
         self.has_class(word, WordClass::Aspect) || self.has_class(&self.lemma(word), WordClass::Aspect)
     }
 
+    /// Whether `word` names a part a person names for the whole ("lid", "door").
+    pub fn is_part(&self, word: &str) -> bool {
+        self.has_class(word, WordClass::Part) || self.has_class(&self.lemma(word), WordClass::Part)
+    }
+
     /// Whether `lemma` is a verb of putting that needs a place said with it ("put", "set"):
     /// without a place or a particle it means something else ("set the alarm for seven").
     pub fn needs_place(&self, lemma: &str) -> bool {
@@ -875,6 +880,19 @@ impl Lexicon {
             }
         }
         best
+    }
+
+    /// Whether a sense of the verb `a` is directly below a sense of the verb `b` ("kill" the
+    /// light is a way to switch it off).
+    pub fn is_troponym_of(&self, a: &str, b: &str) -> bool {
+        let (Some(ea), Some(eb)) = (self.entries.get(a), self.entries.get(b)) else {
+            return false;
+        };
+        ea.verbs.iter().chain(&ea.wide_verbs).any(|(sa, _)| {
+            self.synsets
+                .get(*sa as usize)
+                .is_some_and(|syn| eb.verbs.iter().chain(&eb.wide_verbs).any(|(sb, _)| syn.parents.contains(sb)))
+        })
     }
 
     /// Similarity of two verb lemmas: action concept (0.92 times the memberships), same

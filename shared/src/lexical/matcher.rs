@@ -26,6 +26,9 @@ const PART_OF_NAME: f32 = 0.8;
 /// A phrase's head that a candidate's name has among its words, when it names the candidate only
 /// as a kind of its head (a hardcover is a book): enough to tell it from another book.
 const SAID_IN_NAME: f32 = 0.06;
+/// A bare noun fits a class this surely or more (its own head, a synonym, or its kind one step
+/// down) names it as surely as any other such class.
+const BARE_FIT: f32 = 0.9;
 /// Weight of a verb that says what a skill changes (its PDDL effect), below its own name.
 const RESULT_HEAD_WEIGHT: f32 = 0.95;
 /// At most this many effects of a skill are read.
@@ -712,6 +715,13 @@ fn score_object(lex: &Lexicon, p: &ObjectPhrase, v: &View) -> f32 {
             let mut own_best = 0.0f32;
             let mut best = 0.0f32;
             let mut best_content = 0.0f32;
+            // The phrase's noun is the very head of a name, a description or the type (the
+            // scene says the thing is one), not a more general type that rescues it.
+            let mut said_kind = 0.0f32;
+            // "a tin", "the scissors": a bare noun names alike every class whose name, a
+            // description or the type it heads, or that is a kind of it one step down
+            // (wellington boots for "boots"), wherever the word came from.
+            let bare = p.modifiers.is_empty();
             for t in &v.heads {
                 let s = word_score(lex, h, t, Pos::Noun);
                 let s = if t.before_head && s < 0.85 { 0.0 } else { s };
@@ -719,17 +729,26 @@ fn score_object(lex: &Lexicon, p: &ObjectPhrase, v: &View) -> f32 {
                     own_known |= t.lone && lex.is_noun(&t.lemma);
                     own_best = own_best.max(s);
                 }
+                let head_fit = !t.content && !t.before_head;
+                // A kind one step down only when its noun has that one sense (`shears`,
+                // `wellington_boot`; a `cage` may be a hockey net).
+                let one_sense = || lex.entry(&t.lemma).is_some_and(|e| e.nouns.len() + e.wide_nouns.len() == 1);
+                let fits = s >= 0.95 || (s >= BARE_FIT && one_sense());
+                let weighted = if bare && head_fit && fits { 1.0 } else { s * t.weight };
                 if t.content {
-                    best_content = best_content.max(s * t.weight);
+                    best_content = best_content.max(weighted);
                 } else {
-                    best = best.max(s * t.weight);
+                    best = best.max(weighted);
+                }
+                if head_fit && s >= 0.95 {
+                    said_kind = said_kind.max(weighted);
                 }
                 if t.primary && s * t.weight > head_exact {
                     head_exact = s * t.weight;
                 }
             }
             // What the thing holds or has ("drawers") is specific: no general type rescued it.
-            let named = if own_known && own_best < THRESHOLD { 0.0 } else { best };
+            let named = if own_known && own_best < THRESHOLD { said_kind } else { best };
             // "the hardcover" of a "blue hardcover book" beside a "red paperback book": a subkind
             // of the head said in the very words of one candidate's name names that one.
             let said = named < 0.95

@@ -33,15 +33,10 @@ pub use place::{Place, place_of};
 pub use tokens::tokens;
 
 /// The words of English text as the sentence reader sees them: lower case, contractions
-/// expanded, at most [`tokens::MAX_WORDS`], punctuation left out.
+/// expanded, at most [`tokens::MAX_WORDS`], punctuation left out; a subordinate clause after
+/// other words of its sentence ("... *when I ask*") is left out too.
 pub(crate) fn text_words(text: &str) -> Vec<String> {
-    tokens::words(text)
-        .into_iter()
-        .filter_map(|piece| match piece {
-            tokens::Piece::Word(w) => Some(w),
-            _ => None,
-        })
-        .collect()
+    query::main_clause_words(Lexicon::embedded(), text)
 }
 
 use crate::oracle::{Candidate, Choice, MatchKind, Oracle, OracleError, QueryParts, RebuttalParts};

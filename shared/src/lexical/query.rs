@@ -244,6 +244,35 @@ fn measure_noun(w: &str) -> bool {
 /// Object pronouns, which follow a verb.
 const OBJECT_PRONOUNS: &[&str] = &["it", "them", "him", "her", "me", "us"];
 
+/// The words of `text` as the sentence reader sees them, without those of a clause opened by a
+/// subordinating word and a subject after other words of its sentence ("wash the lining *before I
+/// cut it*"): what the person asks is in the main clause.
+pub(crate) fn main_clause_words(lex: &Lexicon, text: &str) -> Vec<String> {
+    let pieces = words(text);
+    let mut out = Vec::new();
+    let (mut in_sentence, mut skipping) = (false, false);
+    for (i, piece) in pieces.iter().enumerate() {
+        let Piece::Word(w) = piece else {
+            if *piece == Piece::End {
+                (in_sentence, skipping) = (false, false);
+            }
+            continue;
+        };
+        let subject_next = matches!(pieces.get(i + 1), Some(Piece::Word(n)) if CLAUSE_SUBJECTS.contains(&n.as_str()));
+        if in_sentence && subject_next && lex.has_class(w, WordClass::Subordinate) {
+            skipping = true;
+        }
+        in_sentence = true;
+        if !skipping {
+            out.push(w.clone());
+        }
+    }
+    out
+}
+
+/// Subjects that open a subordinate clause ("when *I* ask", "before *it* gets dark").
+const CLAUSE_SUBJECTS: &[&str] = &["i", "we", "you", "u", "he", "she", "they", "it"];
+
 /// Subject pronouns that open a relative clause after a noun.
 const RELATIVE_SUBJECTS: &[&str] = &["i", "we", "you", "u", "he", "she", "they"];
 
@@ -283,6 +312,31 @@ fn read_sentence(lex: &Lexicon, toks: &[Tok]) -> Reader {
         let just_after_action = r.action_at.is_some_and(|a| a + 1 == idx);
         let clause_ends =
             next.is_none_or(|n| matches!(n.cls, Cls::Break | Cls::Conj)) || !starts_np(lex, toks, idx + 1);
+        // "wash the lining *before I cut it*", "it won't come on *when I ask*": a clause opened by
+        // a subordinating word and a subject says when or why, not what is asked; it gives
+        // neither the action nor the object, unless the main clause has no action.
+        if r.action.is_some()
+            && lex.has_class(&t.text, WordClass::Subordinate)
+            && next.is_some_and(|n| CLAUSE_SUBJECTS.contains(&n.text.as_str()))
+        {
+            break;
+        }
+        // "why won't the projector *come on*": a frame word that is a verb ("how come") with a
+        // particle it makes a phrasal verb with, after another frame word, is the action.
+        if t.cls == Cls::Frame
+            && r.action.is_none()
+            && (if r.in_np { r.np_has_noun } else { prev == Cls::Frame })
+            && idx > 0
+            && toks[idx - 1].text != "how"
+            && next.is_some_and(|n| (n.cls == Cls::Particle || n.particle) && phrasal(lex, &t.text, &n.text, false))
+        {
+            r.flush(lex);
+            r.action = Some(t.text.clone());
+            r.action_verb = t.text.clone();
+            r.action_at = Some(idx);
+            prev = Cls::Content;
+            continue;
+        }
         match t.cls {
             Cls::Break | Cls::Conj => {
                 r.flush(lex);
@@ -297,6 +351,13 @@ fn read_sentence(lex: &Lexicon, toks: &[Tok]) -> Reader {
                 r.in_np = true;
                 r.np_indefinite = matches!(t.text.as_str(), "a" | "an");
                 r.np_determined = true;
+            }
+            // "the *back* door", "the *down* pipe": a particle right after a determiner, before
+            // a noun, is a word of the phrase.
+            Cls::Particle
+                if r.in_np && r.np_determined && r.np.is_empty() && next.is_some_and(|n| n.cls == Cls::Content) =>
+            {
+                r.np.push(t.text.clone());
             }
             Cls::Particle | Cls::Prep => {
                 // "what is stopping you from grabbing it": the verb before "you from" is the
@@ -541,7 +602,18 @@ pub(crate) fn read(lex: &Lexicon, query: &str) -> QueryParts {
             })
         };
         if objects.iter().any(|p| !is_stuff(p)) {
-            objects.retain(|p| !is_stuff(p));
+            // "the bottle *of water*": the stuff a thing holds still says which thing it is.
+            let mut kept: Vec<ObjectPhrase> = Vec::new();
+            for p in objects {
+                match kept.last_mut() {
+                    Some(prev) if is_stuff(&p) && p.role.as_deref() == Some("of") && !is_stuff(prev) => {
+                        prev.text = format!("{} of {}", prev.text, p.text);
+                    }
+                    _ if is_stuff(&p) => {}
+                    _ => kept.push(p),
+                }
+            }
+            objects = kept;
         }
     }
     QueryParts { action, objects }
@@ -565,7 +637,17 @@ fn clauses<'a>(lex: &Lexicon, toks: &'a [Tok]) -> Vec<&'a [Tok]> {
         let statement = segment.len() >= 2
             && STATEMENT_SUBJECTS.contains(&segment[0].text.as_str())
             && matches!(segment[1].cls, Cls::Frame | Cls::Content);
-        if part > start && i > part + 1 && (statement || read_sentence(lex, segment).action.is_some()) {
+        // "..., the fish need a rest": a phrase, a verb and another phrase, read as two
+        // phrases side by side with no preposition, are a clause, not another name of the thing.
+        let reading = (part > start && i > part + 1).then(|| read_sentence(lex, segment));
+        let statement = statement
+            || reading.as_ref().is_some_and(|r| {
+                segment.first().is_some_and(|t| t.cls == Cls::Det)
+                    && r.action.is_none()
+                    && r.objects.len() >= 2
+                    && r.objects.iter().all(|o| o.role.is_none())
+            });
+        if reading.as_ref().is_some_and(|r| statement || r.action.is_some()) {
             out.push(&toks[start..part]);
             start = part + 1;
         }
