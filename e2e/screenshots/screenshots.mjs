@@ -21,6 +21,7 @@ const LAUNCH = {
     '--no-sandbox',
     '--headless=new',
     '--disable-gpu',
+    '--enable-unsafe-swiftshader',
     '--disable-background-networking',
     '--disable-component-update',
     '--no-first-run',
