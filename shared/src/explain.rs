@@ -601,16 +601,32 @@ impl<'a> Pipeline<'a> {
             Class::Known(c) => Some(c.clone()),
             Class::Ambiguous { .. } => return Ok(()),
         };
+        // "Oil the chain on the bike" with a spare chain in the database but none in the world:
+        // a class with no instance gives way to a present thing whose skill names the part.
+        let absent = loose.as_deref().is_some_and(|l| !self.has_instances(l));
+        // "Wipe the paint off the knife", "wash the mud off the bike": a verb of cleaning acts on
+        // the thing what it removes is taken from (Levin's "wipe" verbs), so that thing is the
+        // object.
+        let verb = action.as_deref().and_then(|a| a.split_whitespace().next()).unwrap_or("");
+        let verb = lexicon.base_form(verb, crate::lexical::Pos::Verb).unwrap_or_else(|| verb.to_owned());
+        let cleaning = lexicon.concepts(&verb).iter().any(|(c, w)| *c == CLEANING && *w >= 1.0);
         let owner = objects.iter().enumerate().skip(1).find_map(|(k, o)| match &o.class {
             Class::Known(c)
                 if o.phrase.role.as_deref().is_none_or(|r| ATTACHED_ROLES.contains(&r))
-                    && loose.as_deref().is_none_or(|l| l == c || named_by_relation(l)) =>
+                    && loose.as_deref().is_none_or(|l| l == c || named_by_relation(l) || absent) =>
             {
                 let skills = self.skills_naming(c, &head);
+                if absent && skills.is_empty() {
+                    return None;
+                }
                 // "The glass doors on the bookcase": a part (`part` in the lexicon) that names no
                 // class stands for the thing it is on, whether or not a skill names it.
                 let part = loose.is_none() && o.phrase.role.is_some() && lexicon.is_part(&head);
-                (!skills.is_empty() || part).then_some((k, skills))
+                let wiped = loose.is_none()
+                    && cleaning
+                    && o.phrase.role.as_deref().is_some_and(|r| SOURCE_ROLES.contains(&r))
+                    && self.has_instances(c);
+                (!skills.is_empty() || part || wiped).then_some((k, skills))
             }
             _ => None,
         });
@@ -623,13 +639,15 @@ impl<'a> Pipeline<'a> {
             }
             None => {
                 // "the cot side": the noun before the head names the thing.
-                if before.is_empty() || loose.is_some() {
+                if before.is_empty() || (loose.is_some() && !absent) {
                     return Ok(());
                 }
                 let phrase = ObjectPhrase { text: before.join(" "), role: first.phrase.role.clone() };
                 let Class::Known(c) = self.match_class(&phrase, candidates)? else { return Ok(()) };
                 let skills = self.skills_naming(&c, &head);
-                if skills.is_empty() {
+                // "the kiln door": a part the lexicon knows stands for the thing before it.
+                let part = loose.is_none() && lexicon.is_part(&head) && self.has_instances(&c);
+                if skills.is_empty() && !part {
                     return Ok(());
                 }
                 self.part_removed = Self::part_direction(action.as_deref(), None);
@@ -1727,6 +1745,10 @@ const TRANSFER_ROLES: &[&str] = &["in", "into", "inside", "on", "onto", "out of"
 
 /// Prepositions that name where a thing is taken from ("out of the crate", "off the shelf").
 const SOURCE_ROLES: &[&str] = &["from", "out of", "out", "off", "off of"];
+
+/// The action concept of cleaning (`wipe` in the lexicon): its verbs act on the thing what they
+/// remove is taken from.
+const CLEANING: &str = "wipe";
 
 /// Prepositions that attach a part or a content to its thing ("the pins *out of* the cotton", "the
 /// drawer *on* the chest", "the side *of* the cot").

@@ -760,6 +760,17 @@ impl Lexicon {
         self.entries.get(lemma).is_some_and(|e| !e.nouns.is_empty())
     }
 
+    /// Whether the lexicon has `lemma` as a noun of either layer (`ukulele` is only in the wide
+    /// vocabulary).
+    pub fn is_any_noun(&self, lemma: &str) -> bool {
+        self.entries.get(lemma).is_some_and(|e| !e.nouns.is_empty() || !e.wide_nouns.is_empty())
+    }
+
+    /// Whether the lexicon has `lemma` as an adjective ("good", "proper").
+    pub fn is_adjective(&self, lemma: &str) -> bool {
+        self.entries.get(lemma).is_some_and(|e| !e.adjectives.is_empty())
+    }
+
     /// Whether the lexicon has `lemma` as a verb of either layer (`blow_up` is only in the wide
     /// vocabulary).
     pub fn is_any_verb(&self, lemma: &str) -> bool {

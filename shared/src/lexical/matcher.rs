@@ -726,7 +726,9 @@ fn score_object(lex: &Lexicon, p: &ObjectPhrase, v: &View) -> f32 {
                 let s = word_score(lex, h, t, Pos::Noun);
                 let s = if t.before_head && s < 0.85 { 0.0 } else { s };
                 if t.primary {
-                    own_known |= t.lone && lex.is_noun(&t.lemma);
+                    // The head of its own name, a noun of either layer ("guitar" of "acoustic
+                    // guitar", "ukulele"): a tambourine is an instrument but not this one.
+                    own_known |= (t.lone || !t.before_head) && lex.is_any_noun(&t.lemma);
                     own_best = own_best.max(s);
                 }
                 let head_fit = !t.content && !t.before_head;
@@ -784,10 +786,12 @@ fn score_object(lex: &Lexicon, p: &ObjectPhrase, v: &View) -> f32 {
             let best = v.words.iter().map(|t| word_score(lex, m, t, Pos::Noun)).fold(0.0, f32::max);
             // "the toilet brush" is not the hair brush nor the toothbrush: a noun that makes
             // the phrase a subkind, when the candidate is another subkind of the same head.
+            // An adjective as well ("spare", "crystal") may only say how the thing is.
             let subkind = i < p.before_head
                 && p.head.is_some()
                 && best < 0.5
                 && lex.is_noun(&m.lemma)
+                && !lex.is_adjective(&m.text)
                 && lex.modifier(&m.text).is_none();
             if subkind && (head_exact < 0.95 || !v.noun_modifiers.is_empty()) {
                 return 0.0;

@@ -153,7 +153,9 @@ impl Reader {
             || self.np.iter().all(|w| lex.has_class(w, WordClass::Number) || w.chars().all(|c| c.is_ascii_digit()));
         // "put the drill on charge": a bare verb after a preposition, no thing of its own, goes
         // with the action.
-        if let ([word], Some(_), false, Some(_)) = (self.np.as_slice(), &self.role, self.np_determined, &self.action)
+        // "hang it out *to air*" is a purpose, not the action's word.
+        if let ([word], Some(role), false, Some(_)) = (self.np.as_slice(), &self.role, self.np_determined, &self.action)
+            && role != "to"
             && lex.base_form(word, Pos::Verb).is_some()
             && !lex.is_noun(&lex.lemma(word))
         {
@@ -424,6 +426,7 @@ fn read_sentence(lex: &Lexicon, toks: &[Tok]) -> Reader {
                 // "what's wrong with the apple": a preposition of the frame is no role.
                 r.role = if prev == Cls::Frame && r.action.is_none() { None } else { Some(t.text.clone()) };
             }
+            Cls::Frame if participle_complement(lex, &mut r, toks, idx) => {}
             Cls::Frame => {
                 // "the glass I left by the kettle", "the mug you put behind the bread bin": a
                 // relative clause of a pronoun and a verb says who put the thing where; the
@@ -446,6 +449,29 @@ fn read_sentence(lex: &Lexicon, toks: &[Tok]) -> Reader {
                 r.flush(lex);
             }
             Cls::Content => {
+                // "take hold of the shaker", "get hold of it": a verb, a noun and a preposition
+                // that make one verb of the lexicon are the action.
+                if just_after_action
+                    && let Some(n) = next
+                    && n.cls == Cls::Prep
+                    && lex.is_any_verb(&format!(
+                        "{}_{}_{}",
+                        verb_lemma(lex, &r.action_verb),
+                        t.text,
+                        n.text.replace(' ', "_")
+                    ))
+                {
+                    r.add_to_action(&t.text);
+                    r.add_to_action(&n.text);
+                    r.action_at = Some(idx + 1);
+                    skip_to = idx + 2;
+                    prev = Cls::Content;
+                    continue;
+                }
+                if participle_complement(lex, &mut r, toks, idx) {
+                    prev = Cls::Frame;
+                    continue;
+                }
                 let verb_pos = !r.in_np && matches!(prev, Cls::Break | Cls::Frame | Cls::Conj);
                 let noun = lex.base_form(&t.text, Pos::Noun).is_some();
                 let verb = lex.base_form(&t.text, Pos::Verb).is_some();
@@ -454,8 +480,23 @@ fn read_sentence(lex: &Lexicon, toks: &[Tok]) -> Reader {
                 // makes it the verb.
                 let next_particle =
                     next.is_some_and(|n| n.cls == Cls::Particle || OBJECT_PRONOUNS.contains(&n.text.as_str()));
+                // "pick the bike up *and prop it* by the door": a verb after "and", with an object of
+                // its own, asks for a second thing; the first request is the one answered.
+                if r.action.is_some()
+                    && prev == Cls::Conj
+                    && verb
+                    && r.objects.first().is_some_and(|o| o.role.is_none())
+                    && next.is_some_and(|n| n.cls == Cls::Det || OBJECT_PRONOUNS.contains(&n.text.as_str()))
+                {
+                    break;
+                }
+                // "me mouth organ": a word that makes a compound noun with the next is no verb.
+                let compound = next.is_some_and(|n| {
+                    n.cls == Cls::Content && lex.is_any_noun(&format!("{}_{}", t.text, lex.lemma(&n.text)))
+                });
                 let take_verb = r.action.is_none()
                     && verb_pos
+                    && !compound
                     && (if noun {
                         verb && (prev != Cls::Break || next_starts_np || next_particle)
                     } else {
@@ -483,7 +524,9 @@ fn read_sentence(lex: &Lexicon, toks: &[Tok]) -> Reader {
                         && !noun
                         && lex.base_form(&t.text, Pos::Verb).is_some_and(|b| b != t.text)
                         && !t.text.ends_with('s');
-                    if r.np_has_noun && (modifier_only || past) {
+                    // "my guitar *sounds* awful": a verb linking its subject to how it seems.
+                    let linking = LINKING.contains(&t.text.as_str());
+                    if r.np_has_noun && (modifier_only || past || linking) {
                         // "why is the drawer open", "where has my cup got to": a predicate
                         // ends the phrase.
                         r.flush(lex);
@@ -499,7 +542,10 @@ fn read_sentence(lex: &Lexicon, toks: &[Tok]) -> Reader {
         prev = t.cls;
     }
     r.flush(lex);
-    light_verb(lex, &mut r);
+    // "give it a polish": a thing (not a person) right after the light verb is given the action.
+    let thing_after =
+        r.action_at.and_then(|a| toks.get(a + 1)).is_some_and(|t| THING_PRONOUNS.contains(&t.text.as_str()));
+    light_verb(lex, &mut r, thing_after);
     cover_removed(lex, &mut r);
     r
 }
@@ -530,16 +576,22 @@ const OPEN: &str = "open";
 /// "give the table a wipe", "have a look at the cup": a light verb whose indefinite object is
 /// a verb of an action concept, or one the lexicon has no household noun for; that verb is the
 /// action.
-fn light_verb(lex: &Lexicon, r: &mut Reader) {
+fn light_verb(lex: &Lexicon, r: &mut Reader, thing_after: bool) {
     let Some(verb) = &r.action else { return };
     if !lex.has_class(&verb_lemma(lex, verb), WordClass::Light) {
         return;
     }
     let found = r.objects.iter().zip(&r.indefinite).position(|(o, &indefinite)| {
-        let mut ws = o.text.split_whitespace();
-        let (Some(w), None) = (ws.next(), ws.next()) else { return false };
-        let verb = lex.base_form(w, Pos::Verb);
-        let action_noun = verb.as_deref().is_some_and(|v| lex.is_action_word(v)) || !lex.is_noun(&lex.lemma(w));
+        // "a good scrub", "a quick wipe": adjectives before the noun say how.
+        let ws: Vec<&str> = o.text.split_whitespace().collect();
+        let Some((&w, how)) = ws.split_last() else { return false };
+        if !how.iter().all(|a| lex.is_adjective(a) || lex.is_modifier(a)) {
+            return false;
+        }
+        let verb = lex.base_form(w, Pos::Verb).or_else(|| lex.wide_base_form(w, Pos::Verb));
+        // A thing given it ("give *it* a polish") is given an action, whatever else the noun names.
+        let action_noun =
+            thing_after || verb.as_deref().is_some_and(|v| lex.is_action_word(v)) || !lex.is_noun(&lex.lemma(w));
         indefinite && o.role.is_none() && verb.is_some() && action_noun
     });
     // "give the rug a hoover": a thing given something is no recipient, so the second,
@@ -555,9 +607,51 @@ fn light_verb(lex: &Lexicon, r: &mut Reader) {
     if let Some(i) = found {
         let o = r.objects.remove(i);
         r.indefinite.remove(i);
-        r.action = Some(o.text.clone());
-        r.action_verb = o.text;
+        let w = o.text.split_whitespace().last().unwrap_or_default().to_string();
+        r.action = Some(w.clone());
+        r.action_verb = w;
     }
+}
+
+/// Pronouns for a thing, not a person.
+const THING_PRONOUNS: &[&str] = &["it", "them"];
+
+/// Verbs of causing whose object's participle says what the thing is to do ("get the fan
+/// *going*", "set the wheel *spinning*").
+const CAUSATIVES: &[&str] = &["get", "set"];
+
+/// Verbs of a machine's working: to get it doing so is to turn it on.
+const OPERATING: &[&str] = &["go", "run", "work"];
+
+/// The action of setting a machine working.
+const TURN_ON: &str = "turn on";
+
+/// "get the fan going", "start the metronome ticking": a present participle at the end of a
+/// clause, after the object of the action, says what the thing is to do, not which thing it is.
+/// After a verb of causing it is the action ("going" is starting); after another verb it only
+/// ends the object's phrase. Whether the word at `idx` was read so.
+fn participle_complement(lex: &Lexicon, r: &mut Reader, toks: &[Tok], idx: usize) -> bool {
+    let Some(t) = toks.get(idx) else { return false };
+    if r.action.is_none() || !t.text.ends_with("ing") {
+        return false;
+    }
+    let base = lex.base_form(&t.text, Pos::Verb).or_else(|| lex.wide_base_form(&t.text, Pos::Verb));
+    let Some(base) = base.filter(|b| *b != t.text) else { return false };
+    let ends = toks.get(idx + 1).is_none_or(|n| matches!(n.cls, Cls::Break | Cls::Conj | Cls::Prep));
+    let after_pronoun = idx > 0 && THING_PRONOUNS.contains(&toks[idx - 1].text.as_str());
+    let after_object = (r.in_np && r.np_has_noun) || after_pronoun;
+    if !ends || !after_object || r.action_at.is_some_and(|a| a + 1 >= idx) {
+        return false;
+    }
+    r.flush(lex);
+    if CAUSATIVES.contains(&verb_lemma(lex, &r.action_verb).as_str()) {
+        // "get it going", "get the pump running": to set it working is to turn it on.
+        let verb = if OPERATING.contains(&base.as_str()) { TURN_ON.to_string() } else { base };
+        r.action = Some(verb.clone());
+        r.action_verb = verb;
+        r.after.clear();
+    }
+    true
 }
 
 /// Reads the action and object phrases of `query`: the sentence that names the action gives
@@ -566,10 +660,19 @@ fn light_verb(lex: &Lexicon, r: &mut Reader) {
 pub(crate) fn read(lex: &Lexicon, query: &str) -> QueryParts {
     let mut sentences: Vec<Reader> = Vec::new();
     let mut ranks: Vec<u8> = Vec::new();
+    // Clauses opened by a subordinating word and a subject ("so I don't spill the milk"), and
+    // questions of where a thing is ("where's the torch got to").
+    let mut subordinate: Vec<bool> = Vec::new();
+    let mut where_asked: Vec<bool> = Vec::new();
     for s in classify(lex, &words(query)) {
         for clause in clauses(lex, &s) {
             let r = read_sentence(lex, clause);
             ranks.push(request_rank(lex, clause, &r));
+            subordinate.push(
+                clause.first().is_some_and(|t| lex.has_class(&t.text, WordClass::Subordinate))
+                    && clause.get(1).is_some_and(|t| CLAUSE_SUBJECTS.contains(&t.text.as_str())),
+            );
+            where_asked.push(clause.first().is_some_and(|t| t.text.starts_with("where")));
             sentences.push(r);
         }
     }
@@ -581,13 +684,21 @@ pub(crate) fn read(lex: &Lexicon, query: &str) -> QueryParts {
             let mut objects = sentences[main].objects.clone();
             if objects.is_empty() {
                 // The nearest sentence with objects, earlier ones first.
-                let other =
-                    (0..main).rev().chain(main + 1..sentences.len()).find(|&i| !sentences[i].objects.is_empty());
+                // A subordinate clause says why or when, not what "it" is.
+                let other = (0..main)
+                    .rev()
+                    .chain(main + 1..sentences.len())
+                    .find(|&i| !sentences[i].objects.is_empty() && !subordinate[i]);
                 if let Some(i) = other {
                     objects = sentences[i].objects.clone();
                 }
             }
             (sentences[main].action_phrase(), objects)
+        }
+        // "The cassette's filthy. Where's the degreaser?": with no request, the question where a
+        // thing is names the object; the statements beside it do not.
+        None if where_asked.iter().zip(&sentences).any(|(&w, r)| w && !r.objects.is_empty()) => {
+            (None, sentences.into_iter().zip(where_asked).filter(|(_, w)| *w).flat_map(|(r, _)| r.objects).collect())
         }
         None => (None, sentences.into_iter().flat_map(|r| r.objects).collect()),
     };
@@ -668,6 +779,12 @@ fn is_verb_word(lex: &Lexicon, w: &str) -> bool {
 /// Forms of "be", after which a verb describes its subject.
 const COPULAS: &[&str] = &["is", "are", "was", "were", "am", "be", "been", "being"];
 
+/// Verbs that link a subject to how it seems ("it *looks* dirty", "it *sounds* awful").
+const LINKING: &[&str] = &["looks", "sounds", "smells", "feels", "seems", "tastes", "looked", "sounded", "seemed"];
+
+/// Forms of verbs of becoming, after which a word says what the subject becomes.
+const BECOMING: &[&str] = &["going", "getting", "gone", "goes", "gets"];
+
 /// Subjects that open a clause of their own after a comma or a dash.
 const STATEMENT_SUBJECTS: &[&str] = &["there", "it", "i", "we", "he", "she", "they"];
 
@@ -688,7 +805,9 @@ fn request_rank(lex: &Lexicon, toks: &[Tok], r: &Reader) -> u8 {
     let before = toks.get(..at).unwrap_or(&[]);
     let subject = before.iter().rev().find(|t| matches!(t.text.as_str(), "i" | "we" | "you" | "u"));
     // "the lamp is *blinding*": a verb after "is" with no person says how a thing is.
-    let described = before.last().is_some_and(|t| COPULAS.contains(&t.text.as_str()));
+    // So does a verb after one of becoming ("the milk's *going* warm").
+    let described =
+        before.last().is_some_and(|t| COPULAS.contains(&t.text.as_str()) || BECOMING.contains(&t.text.as_str()));
     match subject.map(|t| t.text.as_str()) {
         Some("i" | "we") => 2,
         None if described => 1,
