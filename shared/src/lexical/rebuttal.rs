@@ -113,8 +113,14 @@ fn push_claim(lex: &Lexicon, parts: &mut RebuttalParts, mut claim: Claim) {
 /// the explanation was about, so it is no phrase of its own.
 fn subject_phrase(lex: &Lexicon, ws: &[String]) -> Option<ObjectPhrase> {
     let phrase = noun_phrase(lex, ws)?;
-    let head = phrase.text.split_whitespace().last()?;
-    if lex.has_class(head, WordClass::Part) { None } else { Some(phrase) }
+    let words: Vec<&str> = phrase.text.split_whitespace().collect();
+    let last = words.last()?;
+    // "the strip light over the door": the head is the word before the first preposition.
+    let head = match (1..words.len()).find(|&i| lex.has_class(words[i], WordClass::Prep)) {
+        Some(at) => words[at - 1],
+        None => last,
+    };
+    if lex.has_class(last, WordClass::Part) && lex.has_class(head, WordClass::Part) { None } else { Some(phrase) }
 }
 
 fn read_clause(lex: &Lexicon, ws: &[String], parts: &mut RebuttalParts) {
@@ -165,9 +171,11 @@ fn read_clause(lex: &Lexicon, ws: &[String], parts: &mut RebuttalParts) {
         // "there are batteries in the remote": a thing in or on another that the person names
         // is a state of that other, said by the thing's name and the preposition (a claim the
         // recovery of a missed object does not read: it reads the phrase of the thing).
+        // "there's power to the bar": any preposition but one that only says where a thing is
+        // ("there's a cup behind the fridge").
         let place = rest
             .get(until)
-            .filter(|w| lex.has_class(w, WordClass::Particle))
+            .filter(|w| lex.has_class(w, WordClass::Particle) || !lex.has_class(w, WordClass::Locative))
             .and_then(|_| noun_phrase(lex, &rest[until + 1..]));
         if let (Some(o), Some(place)) = (&thing, place) {
             let state = format!("{} {}", o.text, rest[until]);
@@ -242,7 +250,12 @@ fn read_verb_clause(lex: &Lexicon, ws: &[String], negated: bool, parts: &mut Reb
         let last = rest.len().saturating_sub(1);
         let at_particle = |i: usize| {
             let w = &rest[i];
-            lex.has_class(w, WordClass::Particle) && (i == last || !lex.has_class(w, WordClass::Prep))
+            // ... or when a preposition follows it, so it has no phrase of its own ("flipped the
+            // breaker on at the board").
+            lex.has_class(w, WordClass::Particle)
+                && (i == last
+                    || !lex.has_class(w, WordClass::Prep)
+                    || rest.get(i + 1).is_some_and(|next| lex.has_class(next, WordClass::Prep)))
         };
         let lemma = lex.base_form(&verb, Pos::Verb).unwrap_or_else(|| verb.clone());
         let particles: Vec<&String> = (0..rest.len()).filter(|&i| at_particle(i)).map(|i| &rest[i]).collect();
@@ -288,6 +301,9 @@ fn read_verb_clause(lex: &Lexicon, ws: &[String], negated: bool, parts: &mut Reb
     // "the cover's off at the hinge", "the strap's loose" (`'s` dropped): a noun phrase, then
     // a state word or particle that is not the head of a place ("the cup in the sink" stays a
     // relation), then at most where it is.
+    // "The power's on": the one word between an opening article and the state is a noun (its
+    // `'s` was dropped), a word the household vocabulary lacks too.
+    let opens_with_article = ws.first().is_some_and(|w| lex.has_class(w, WordClass::Det));
     let state_at = (1..content.len()).find(|&i| {
         let w = content[i].as_str();
         let prev = content[i - 1].as_str();
@@ -300,7 +316,8 @@ fn read_verb_clause(lex: &Lexicon, ws: &[String], negated: bool, parts: &mut Reb
             || denied_verb)
             && (denied_verb
                 || lex.base_form(prev, Pos::Noun).is_some()
-                || lex.wide_base_form(prev, Pos::Noun).is_some())
+                || lex.wide_base_form(prev, Pos::Noun).is_some()
+                || (opens_with_article && i == 1 && lex.is_known_word(prev)))
             && !lex.has_class(prev, WordClass::Generic)
             && content.get(i + 1).is_none_or(|next| lex.has_class(next, WordClass::Prep))
     });

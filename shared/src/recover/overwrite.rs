@@ -127,6 +127,8 @@ struct Context {
     unmet: Vec<(Atom, bool)>,
     /// The arguments of the blocked action.
     blocked_args: Vec<String>,
+    /// Only the unmet states are candidates (a claim about a thing the robot does not know).
+    only_unmet: bool,
 }
 
 impl Context {
@@ -143,7 +145,7 @@ impl Context {
             .as_deref()
             .map(|b| b.trim_matches(['(', ')']).split_whitespace().skip(1).map(str::to_owned).collect())
             .unwrap_or_default();
-        Context { unmet, blocked_args }
+        Context { unmet, blocked_args, only_unmet: false }
     }
 
     fn mentions(&self, atom: &Atom) -> bool {
@@ -227,8 +229,17 @@ fn named_state(context: &Context, phrase: &str, claim: &Claim, literals: &[Atom]
         } else if NOT_HOLDING.contains(&last) {
             Some(false)
         } else {
-            let lemma = lexicon.lemma(last);
-            crate::lexical::tokens(predicate).iter().any(|p| *p == last || *p == lemma).then_some(true)
+            // The predicate's other word ("set" of `combo_set`), or the thing that is in or at
+            // the claim's thing ("there's power to the bar" of `bar_power`).
+            let words = crate::lexical::tokens(predicate);
+            claim
+                .state
+                .split_whitespace()
+                .any(|w| {
+                    let lemma = lexicon.lemma(w);
+                    words.iter().any(|p| p == w || *p == lemma)
+                })
+                .then_some(true)
         }
     };
     let named: Vec<(&Atom, bool)> = literals
@@ -259,7 +270,7 @@ fn ground_on(
     if unmet.is_empty() {
         return Ok(None);
     }
-    let context = Context { unmet, blocked_args };
+    let context = Context { unmet, blocked_args, only_unmet: true };
     Ok(match ground_claim(scene, &context, claim, oracle, options, namer)? {
         Ok(found) if context.mentions(&found.0) => Some(found),
         _ => None,
@@ -283,7 +294,15 @@ fn ground_claim(
         return Ok(found);
     }
     let Some(contrary) = contrary_claim(claim) else { return Ok(found) };
-    let named_by = |atom: &Atom| crate::lexical::tokens(&atom.predicate).contains(&contrary.state);
+    // A predicate named by the other value or by a word of the same value ("shut" of
+    // `kiln_shut` for "closed").
+    let lexicon = crate::lexical::Lexicon::embedded();
+    let value = lexicon.modifier(&contrary.state).map(|m| lexicon.modifier_name(m));
+    let named_by = |atom: &Atom| {
+        crate::lexical::tokens(&atom.predicate).iter().any(|t| {
+            *t == contrary.state || (value.is_some() && lexicon.modifier(t).map(|m| lexicon.modifier_name(m)) == value)
+        })
+    };
     Ok(match ground_said(scene, context, &contrary, oracle, options, namer)? {
         Ok(literal) if context.unmet.contains(&literal) && named_by(&literal.0) => Ok(literal),
         _ => found,
@@ -356,9 +375,18 @@ fn ground_said(
         },
         None => Vec::new(),
     };
+    // "It's full to the line", "the power's on at the wall": a state said before a phrase that
+    // relates it to nothing (no subject, or a thing the robot does not know) is a state of its
+    // own; the phrase only says how or where.
+    let own_state = claim.other.as_ref().and_then(|p| p.role.as_deref()).is_some_and(|role| claim.state != role);
+    let own = Claim { other: None, ..claim.clone() };
+    if own_state && claim.subject.is_none() {
+        return ground_said(scene, context, &own, oracle, options, namer);
+    }
     let others = match &claim.other {
         Some(phrase) => match instances(scene, phrase, oracle, options)? {
             Ok(ids) => ids,
+            Err(_) if own_state => return ground_said(scene, context, &own, oracle, options, namer),
             Err(problem) => return Ok(Err(problem)),
         },
         None => Vec::new(),
@@ -391,6 +419,9 @@ fn ground_said(
             _ => {}
         }
     }
+    if context.only_unmet {
+        literals.retain(|a| context.mentions(a));
+    }
     let about = claim.subject.as_ref().map_or("it".to_owned(), |p| format!("the {}", p.text));
     if literals.is_empty() {
         return Ok(Err(format!("nothing I know of can be \"{}\" about {about}", claim.state)));
@@ -413,6 +444,23 @@ fn ground_said(
     }
     let offered: Vec<Candidate> = candidates.iter().map(|(c, _, _)| c.clone()).collect();
     let chosen = choose_checked(oracle, MatchKind::State, &claim.state, &offered)?;
+    // A rebuttal answers the explanation: a thing that names an unmet precondition's predicate
+    // ("the hasp" of `hasp_fastened`, "the gas" of a world state `gas_on` when the gas hob is a
+    // known thing), with a state that only says whether it holds ("isn't done up", "is on"),
+    // means that precondition, before a state of the thing's own that the words also fit.
+    let answering = |literal: &(Atom, bool)| context.mentions(&literal.0);
+    let unmet_named: Vec<Atom> =
+        context.unmet.iter().map(|(a, _)| a.clone()).filter(|a| a.args.is_empty() || literals.contains(a)).collect();
+    let named = claim.subject.as_ref().and_then(|phrase| named_state(context, &phrase.text, claim, &unmet_named));
+    if let Some(found) = named.filter(answering) {
+        let chosen_answers = chosen.iter().any(|&i| {
+            let (_, predicate, truth) = &candidates[i];
+            literals.iter().any(|a| a.predicate == *predicate && answering(&(a.clone(), *truth)))
+        });
+        if !chosen_answers {
+            return Ok(Ok(found));
+        }
+    }
     if chosen.is_empty()
         && let Some(phrase) = &claim.subject
         && let Some(found) = named_state(context, &phrase.text, claim, &literals)
