@@ -495,6 +495,20 @@ impl Lexicon {
         self.entries.get(lemma)
     }
 
+    /// The lexicon's compound for a hyphenated word: the word as written ("clip-on", "t-shirt"),
+    /// with its parts joined as compounds are ("tee_shirt"), or, when every part is itself a
+    /// known word, run together ("blow-up" is "blowup"; "co-op" is not "coop"). None when the
+    /// lexicon has none of them: the word is read as its parts.
+    pub(crate) fn hyphen_compound(&self, word: &str) -> Option<String> {
+        let known = |w: &str| self.lemma(w) != w || self.entries.contains_key(w);
+        let parts_known = word.split('-').all(|p| p.len() > 1 && self.is_known_word(p));
+        let mut forms = vec![word.to_string(), word.replace('-', "_")];
+        if parts_known {
+            forms.push(word.replace('-', ""));
+        }
+        forms.into_iter().find(|f| known(f))
+    }
+
     pub(crate) fn has_class(&self, word: &str, class: WordClass) -> bool {
         self.classes.get(word).is_some_and(|c| c.contains(&class))
     }

@@ -5,7 +5,7 @@ use std::collections::HashMap;
 
 use super::RESULT_PREFIX;
 use super::lexicon::{Lexicon, Modifier, Pos, WordClass, max_typos};
-use super::tokens::{Piece, edit_distance, tokens, words};
+use super::tokens::{Piece, edit_distance, tokens, words_joining};
 use crate::oracle::{Candidate, Choice, MatchKind};
 
 /// Scores below this are no match.
@@ -270,7 +270,7 @@ fn closed_compound(lex: &Lexicon, closed: &str, last: &str) -> bool {
 fn chunks(lex: &Lexicon, text: &str) -> Vec<Vec<String>> {
     let mut out: Vec<Vec<String>> = vec![Vec::new()];
     let mut count = 0;
-    let pieces = words(text);
+    let pieces = words_joining(text, &|w| lex.hyphen_compound(w));
     let mut i = 0;
     while i < pieces.len() {
         if count >= MAX_PHRASE_WORDS {

@@ -5,7 +5,7 @@
 //! partitives that are no objects ("a bit", "for seven", "a pair of").
 
 use super::lexicon::{Lexicon, Pos, WordClass};
-use super::tokens::{Piece, edit_distance, words};
+use super::tokens::{Piece, edit_distance, words_joining};
 use crate::oracle::{ObjectPhrase, QueryParts};
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -250,7 +250,7 @@ const OBJECT_PRONOUNS: &[&str] = &["it", "them", "him", "her", "me", "us"];
 /// subordinating word and a subject after other words of its sentence ("wash the lining *before I
 /// cut it*"): what the person asks is in the main clause.
 pub(crate) fn main_clause_words(lex: &Lexicon, text: &str) -> Vec<String> {
-    let pieces = words(text);
+    let pieces = words_joining(text, &|w| lex.hyphen_compound(w));
     let mut out = Vec::new();
     let (mut in_sentence, mut skipping) = (false, false);
     for (i, piece) in pieces.iter().enumerate() {
@@ -337,6 +337,16 @@ fn read_sentence(lex: &Lexicon, toks: &[Tok]) -> Reader {
             r.action_verb = t.text.clone();
             r.action_at = Some(idx);
             prev = Cls::Content;
+            continue;
+        }
+        if not_working(lex, &r, toks, idx) {
+            // "why isn't the pump running", "the tap's not working", "why's the heater not on":
+            // to say a thing is not in its working state is to ask for what brings it about.
+            r.flush(lex);
+            r.action = Some(TURN_ON.to_string());
+            r.action_verb = TURN_ON.to_string();
+            r.action_at = Some(idx);
+            prev = Cls::Particle;
             continue;
         }
         match t.cls {
@@ -626,6 +636,34 @@ const OPERATING: &[&str] = &["go", "run", "work"];
 /// The action of setting a machine working.
 const TURN_ON: &str = "turn on";
 
+/// Words that deny what follows them ("the pump is*n't* running", "it's *not* on"; the tokenizer
+/// has made "won't" "will not").
+const NEGATIONS: &[&str] = &["not", "never"];
+
+/// A complaint that a thing is not working: with no action read yet, after a negation and a
+/// phrase naming the thing, the clause ends in a participle of a verb of a machine's working
+/// ("running", "going", "working") or in "on" ("why's the fan not on"). The bare verb after
+/// a negation is the same ("the pump won't go"). Whether the word at `idx` ends such a clause.
+fn not_working(lex: &Lexicon, r: &Reader, toks: &[Tok], idx: usize) -> bool {
+    let t = &toks[idx];
+    let ends = toks.get(idx + 1).is_none_or(|n| matches!(n.cls, Cls::Break | Cls::Conj));
+    let thing = (r.in_np && r.np_has_noun) || (!r.in_np && r.objects.iter().any(|o| o.role.is_none()));
+    if r.action.is_some() || !ends || !thing || idx == 0 {
+        return false;
+    }
+    let negated = toks[..idx].iter().any(|w| NEGATIONS.contains(&w.text.as_str()));
+    let bare_after_wont = NEGATIONS.contains(&toks[idx - 1].text.as_str());
+    let working = if t.text == "on" {
+        true
+    } else if t.text.ends_with("ing") || bare_after_wont {
+        let base = lex.base_form(&t.text, Pos::Verb).or_else(|| lex.wide_base_form(&t.text, Pos::Verb));
+        base.is_some_and(|b| OPERATING.contains(&b.as_str()))
+    } else {
+        false
+    };
+    negated && working
+}
+
 /// "get the fan going", "start the metronome ticking": a present participle at the end of a
 /// clause, after the object of the action, says what the thing is to do, not which thing it is.
 /// After a verb of causing it is the action ("going" is starting); after another verb it only
@@ -664,7 +702,7 @@ pub(crate) fn read(lex: &Lexicon, query: &str) -> QueryParts {
     // questions of where a thing is ("where's the torch got to").
     let mut subordinate: Vec<bool> = Vec::new();
     let mut where_asked: Vec<bool> = Vec::new();
-    for s in classify(lex, &words(query)) {
+    for s in classify(lex, &words_joining(query, &|w| lex.hyphen_compound(w))) {
         for clause in clauses(lex, &s) {
             let r = read_sentence(lex, clause);
             ranks.push(request_rank(lex, clause, &r));

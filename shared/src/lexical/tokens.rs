@@ -92,6 +92,12 @@ impl Piece {
 /// Splits text into lower-case words and breaks, expanding contractions (`can't` -> `can not`,
 /// `what's` -> `what is`, possessive `'s` dropped). Reads at most [`MAX_WORDS`] words.
 pub(crate) fn words(text: &str) -> Vec<Piece> {
+    words_joining(text, &|_| None)
+}
+
+/// [`words`], reading a hyphenated word ("clip-on", "blow-up") as the one word `compound` gives
+/// for it (the lexicon's compound), and as its parts when it gives none.
+pub(crate) fn words_joining(text: &str, compound: &dyn Fn(&str) -> Option<String>) -> Vec<Piece> {
     let mut out: Vec<Piece> = Vec::new();
     let mut count = 0usize;
     let mut cur = String::new();
@@ -104,7 +110,8 @@ pub(crate) fn words(text: &str) -> Vec<Piece> {
             }
         } else if !cur.is_empty() && *cur_len <= MAX_WORD_LEN {
             let w = cur.trim_matches(|c| c == '\'' || c == '-' || c == '_');
-            for part in expand(w) {
+            let joined = w.contains('-').then(|| compound(w)).flatten();
+            for part in joined.map_or_else(|| expand(w), |j| vec![j]) {
                 out.push(Piece::Word(part));
                 *count += 1;
             }
