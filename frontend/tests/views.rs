@@ -500,8 +500,10 @@ async fn the_camera_panel_shows_the_robots_picture_with_the_outlines() {
     assert!(img.get_attribute("src").unwrap_or_default().starts_with("blob:"));
     // The outlines over it, in the picture's own pixels, named in words.
     until("the outlines", || !all(&root, "[data-view=camera] svg.outlines g.outline").is_empty()).await;
+    // The picture's size comes from its load event, which can run after `complete()` is true.
     let svg = root.query_selector("[data-view=camera] svg.outlines").unwrap().unwrap();
-    assert_eq!(svg.get_attribute("viewBox").as_deref(), Some("0 0 64 48"));
+    until("the outlines in the picture's own pixels", || svg.get_attribute("viewBox").as_deref() == Some("0 0 64 48"))
+        .await;
     // Their labels at the page's label size over the picture, inside it, none covering another.
     until("the outlines' labels", || !all(&root, "[data-view=camera] .picture-box .view-label").is_empty()).await;
     let outlined = texts(&root, "[data-view=camera] .picture-box .view-label");
