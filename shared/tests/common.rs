@@ -3,7 +3,7 @@
 
 use reconcile_core::explain::{ExplainOptions, explain};
 use reconcile_core::lexical::LexicalOracle;
-use reconcile_core::recover::Recovered;
+use reconcile_core::recover::{RecoverOptions, Recovered, recover};
 use reconcile_core::scene::{Scene, SceneError, load_scene};
 use reconcile_core::wire::ChangeOp;
 use std::path::{Path, PathBuf};
@@ -54,4 +54,41 @@ pub fn explained(scene: &Scene, query: &str) -> (String, String, String) {
         e.object_class.unwrap_or("-".into()),
         e.action.unwrap_or("-".into()),
     )
+}
+
+/// An expected answer of [`explained`].
+pub fn triple(d: &str, c: &str, a: &str) -> (String, String, String) {
+    (d.into(), c.into(), a.into())
+}
+
+/// The sorted candidates of the question the embedded matcher asks back for `query`.
+pub fn asked(scene: &Scene, query: &str) -> Vec<String> {
+    let e =
+        explain(scene, query, &mut LexicalOracle::new(), ExplainOptions::default()).unwrap_or_else(|e| panic!("{e}"));
+    assert!(e.divergence.is_none(), "{query}: {:?}", e.divergence);
+    let mut c = e.candidates;
+    c.sort();
+    c
+}
+
+/// The embedded matcher's recovery from `rebuttal` to `query`.
+pub fn recovered(scene: &Scene, query: &str, rebuttal: &str) -> Recovered {
+    recover(scene, query, rebuttal, &mut LexicalOracle::new(), &RecoverOptions::default())
+        .unwrap_or_else(|e| panic!("{query} / {rebuttal}: {e}"))
+}
+
+/// Each row: query, rebuttal, the state changes wanted; every row that differs is reported.
+pub fn check_changes(scene: &Scene, rows: &[(&str, &str, &[&str])]) {
+    let mut failures = Vec::new();
+    for (query, rebuttal, want) in rows {
+        let r = recovered(scene, query, rebuttal);
+        let got = changes(&r);
+        if got != *want {
+            failures.push(format!(
+                "{query:?} / {rebuttal:?}: got {got:?}, want {want:?} ({})",
+                r.report.recovery.explanation
+            ));
+        }
+    }
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
 }

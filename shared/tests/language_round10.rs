@@ -97,7 +97,7 @@ fn explained(query: &str) -> (String, String, String) {
 }
 
 fn triple(d: &str, c: &str, a: &str) -> (String, String, String) {
-    (d.into(), c.into(), a.into())
+    common::triple(d, c, a)
 }
 
 #[test]

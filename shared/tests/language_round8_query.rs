@@ -21,8 +21,6 @@
 
 mod common;
 
-use reconcile_core::explain::{ExplainOptions, explain};
-use reconcile_core::lexical::LexicalOracle;
 use reconcile_core::scene::Scene;
 
 const DOMAIN: &str = r#"(define (domain bike_shed)
@@ -141,12 +139,7 @@ fn explained(query: &str) -> (String, String, String) {
 
 /// The candidates of a question back.
 fn asked(query: &str) -> Vec<String> {
-    let e = explain(&scene(), query, &mut LexicalOracle::new(), ExplainOptions::default())
-        .unwrap_or_else(|e| panic!("{e}"));
-    assert!(e.divergence.is_none(), "{query}: {:?}", e.divergence);
-    let mut c = e.candidates;
-    c.sort();
-    c
+    common::asked(&scene(), query)
 }
 
 #[test]

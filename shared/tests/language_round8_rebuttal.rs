@@ -21,8 +21,7 @@
 
 mod common;
 
-use reconcile_core::lexical::LexicalOracle;
-use reconcile_core::recover::{RecoverOptions, Recovered, recover};
+use reconcile_core::recover::Recovered;
 use reconcile_core::scene::Scene;
 
 const DOMAIN: &str = r#"(define (domain workshop)
@@ -106,24 +105,12 @@ fn scene() -> Scene {
 }
 
 fn recovered(query: &str, rebuttal: &str) -> Recovered {
-    recover(&scene(), query, rebuttal, &mut LexicalOracle::new(), &RecoverOptions::default())
-        .unwrap_or_else(|e| panic!("{query} / {rebuttal}: {e}"))
+    common::recovered(&scene(), query, rebuttal)
 }
 
 /// Each row: query, rebuttal, the state changes wanted.
 fn check(rows: &[(&str, &str, &[&str])]) {
-    let mut failures = Vec::new();
-    for (query, rebuttal, want) in rows {
-        let r = recovered(query, rebuttal);
-        let got = common::changes(&r);
-        if got != *want {
-            failures.push(format!(
-                "{query:?} / {rebuttal:?}: got {got:?}, want {want:?} ({})",
-                r.report.recovery.explanation
-            ));
-        }
-    }
-    assert!(failures.is_empty(), "{}", failures.join("\n"));
+    common::check_changes(&scene(), rows);
 }
 
 const SAW: &str = "Why can't you start the bandsaw?";

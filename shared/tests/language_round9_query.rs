@@ -26,8 +26,6 @@
 
 mod common;
 
-use reconcile_core::explain::{ExplainOptions, explain};
-use reconcile_core::lexical::LexicalOracle;
 use reconcile_core::scene::Scene;
 
 const DOMAIN: &str = r#"(define (domain garden_cabin)
@@ -135,17 +133,12 @@ fn explained(query: &str) -> (String, String, String) {
 }
 
 fn triple(d: &str, c: &str, a: &str) -> (String, String, String) {
-    (d.into(), c.into(), a.into())
+    common::triple(d, c, a)
 }
 
 /// The candidates of a question back.
 fn asked(query: &str) -> Vec<String> {
-    let e = explain(&scene(), query, &mut LexicalOracle::new(), ExplainOptions::default())
-        .unwrap_or_else(|e| panic!("{e}"));
-    assert!(e.divergence.is_none(), "{query}: {:?}", e.divergence);
-    let mut c = e.candidates;
-    c.sort();
-    c
+    common::asked(&scene(), query)
 }
 
 #[test]

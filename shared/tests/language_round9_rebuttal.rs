@@ -29,7 +29,6 @@ mod common;
 
 use reconcile_core::lexical::LexicalOracle;
 use reconcile_core::oracle::Oracle;
-use reconcile_core::recover::{RecoverOptions, Recovered, recover};
 use reconcile_core::scene::Scene;
 
 const DOMAIN: &str = r#"(define (domain potting_shed)
@@ -112,25 +111,9 @@ fn scene() -> Scene {
     common::inline_scene("potting_shed.json", SCENE_JSON, "potting_shed.pddl", DOMAIN)
 }
 
-fn recovered(query: &str, rebuttal: &str) -> Recovered {
-    recover(&scene(), query, rebuttal, &mut LexicalOracle::new(), &RecoverOptions::default())
-        .unwrap_or_else(|e| panic!("{query} / {rebuttal}: {e}"))
-}
-
 /// Each row: query, rebuttal, the state changes wanted.
 fn check(rows: &[(&str, &str, &[&str])]) {
-    let mut failures = Vec::new();
-    for (query, rebuttal, want) in rows {
-        let r = recovered(query, rebuttal);
-        let got = common::changes(&r);
-        if got != *want {
-            failures.push(format!(
-                "{query:?} / {rebuttal:?}: got {got:?}, want {want:?} ({})",
-                r.report.recovery.explanation
-            ));
-        }
-    }
-    assert!(failures.is_empty(), "{}", failures.join("\n"));
+    common::check_changes(&scene(), rows);
 }
 
 /// The claims the reader finds, as `subject|state|negated`.
