@@ -14,6 +14,7 @@ use reconcile_core::eval::{
     naive_prompt, parse_episode_file, parse_judge, parse_naive, units_csv,
 };
 use reconcile_core::explain::{ExplainOptions, explain};
+use reconcile_core::llm::FallbackCause;
 use reconcile_core::recover::{RecoverOptions, recover};
 use reconcile_core::scene::Scene;
 use std::collections::BTreeMap;
@@ -144,6 +145,9 @@ pub fn run(args: EvalArgs) -> Result<()> {
                 differences,
                 judge_label,
                 degraded: answer.degraded,
+                fallback: answer.degraded.then(|| {
+                    answer.degraded_reason.as_deref().map_or("unknown", |r| FallbackCause::of(r).name()).to_owned()
+                }),
                 reply: answer.text,
             });
             progress.inc(1);
@@ -296,6 +300,36 @@ impl ChatClient {
     }
 }
 
+/// The fallbacks of a run by cause, per unit: which of the deadline, an unreachable server, an
+/// answer that named what it was not offered or read what the person did not write, or an answer
+/// that was not the schema's JSON, made the embedded matcher answer.
+fn print_fallbacks(out: &mut impl Write, report: &EvalReport) -> Result<()> {
+    let mut causes: Vec<String> = FallbackCause::ALL.iter().map(|c| c.name().to_owned()).collect();
+    for s in report.units.values() {
+        causes.extend(s.fallbacks.keys().filter(|k| !causes.contains(k)).cloned().collect::<Vec<_>>());
+    }
+    writeln!(out, "\nFell back, by cause:")?;
+    write!(out, "{:<22}", "unit")?;
+    for c in &causes {
+        write!(out, " {c:>11}")?;
+    }
+    writeln!(out)?;
+    let overall = ("overall".to_owned(), report.overall.clone());
+    for (unit, s) in report.units.iter().map(|(u, s)| (u.clone(), s.clone())).chain(std::iter::once(overall)) {
+        write!(out, "{unit:<22}")?;
+        for c in &causes {
+            write!(out, " {:>11}", s.fallbacks.get(c).copied().unwrap_or(0))?;
+        }
+        writeln!(out)?;
+    }
+    writeln!(
+        out,
+        "(deadline: the answer's deadline passed; unreachable: no server, no connection or an HTTP error; \
+         ungrounded: a phrase not in the person's text or a symbol not offered; invalid: not the schema's JSON)"
+    )?;
+    Ok(())
+}
+
 fn print_table(report: &EvalReport) -> Result<()> {
     let mut out = std::io::stdout().lock();
     writeln!(
@@ -342,6 +376,7 @@ fn print_table(report: &EvalReport) -> Result<()> {
     }
     if fell_back {
         writeln!(out, "(\"embedded\": answers the embedded matcher gave because the configured oracle failed)")?;
+        print_fallbacks(&mut out, report)?;
     }
     if let Some(j) = &report.judge {
         let kappa = j.kappa.map_or("undefined".to_owned(), |k| format!("{k:.2}"));

@@ -194,4 +194,18 @@ fn answers_that_fell_back_are_counted_per_unit_and_name_the_run() {
     assert!(system.contains("every answer fell back to the embedded matcher"), "{system}");
     // The embedded matcher answered them, and right.
     assert_eq!(report["units"]["mixed"]["correct"], 3, "{report}");
+    // Why: nothing listens at that address.
+    assert_eq!(report["units"]["mixed"]["fallbacks"], serde_json::json!({"unreachable": 3}), "{report}");
+    assert_eq!(report["overall"]["fallbacks"], serde_json::json!({"unreachable": 3}));
+    // The table says it per cause too.
+    let table = Command::new(env!("CARGO_BIN_EXE_reconcile"))
+        .args(["eval", "--episodes", dir.to_str().unwrap(), "--runs", "1", "--oracle", "llm"])
+        .env("RECONCILE_LLM_URL", format!("http://{address}/v1"))
+        .output()
+        .unwrap();
+    let text = String::from_utf8_lossy(&table.stdout);
+    let by_cause = text.split("Fell back, by cause:").nth(1).unwrap_or_else(|| panic!("{text}"));
+    let rows: Vec<Vec<&str>> = by_cause.lines().map(|l| l.split_whitespace().collect()).collect();
+    assert!(rows.contains(&vec!["unit", "deadline", "unreachable", "ungrounded", "invalid"]), "{text}");
+    assert!(rows.contains(&vec!["overall", "0", "3", "0", "0"]), "{text}");
 }

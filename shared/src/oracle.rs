@@ -193,7 +193,11 @@ pub fn choose_checked(
 /// a caller that looks at the choice itself first (its confidence).
 pub fn checked(choice: Choice, offered: usize) -> Result<Vec<usize>, OracleError> {
     let valid = |i: usize| {
-        if i < offered { Ok(i) } else { Err(OracleError::InvalidAnswer(format!("chose candidate {i} of {offered}"))) }
+        if i < offered {
+            Ok(i)
+        } else {
+            Err(OracleError::InvalidAnswer(format!("{} {i} of {offered}", crate::llm::CHOSE_CANDIDATE)))
+        }
     };
     Ok(match choice {
         Choice::One { index, .. } => vec![valid(index)?],

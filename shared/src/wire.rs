@@ -530,6 +530,10 @@ pub struct RunRecord {
     /// The configured oracle did not answer and the embedded matcher did (`degraded`).
     #[serde(default)]
     pub degraded: bool,
+    /// Why, when it did not: the fallback's cause (`deadline`, `unreachable`, `ungrounded`,
+    /// `invalid`; [`crate::llm::FallbackCause`]).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub fallback: Option<String>,
 }
 
 /// Accuracy of one unit. `n` counts judged answers: the unit's episodes times the runs.
@@ -547,6 +551,10 @@ pub struct UnitScore {
     /// failed (`degraded`); always 0 for the embedded matcher itself.
     #[serde(default)]
     pub degraded: usize,
+    /// The `degraded` answers by cause (`deadline`, `unreachable`, `ungrounded`, `invalid`),
+    /// only the causes that occurred.
+    #[serde(default, skip_serializing_if = "BTreeMap::is_empty")]
+    pub fallbacks: BTreeMap<String, usize>,
 }
 
 /// One wrong answer.

@@ -24,6 +24,8 @@ pub struct Answer {
     pub names_symbols: bool,
     /// The configured oracle failed and the embedded matcher gave this answer.
     pub degraded: bool,
+    /// Why it failed, when it did.
+    pub degraded_reason: Option<String>,
 }
 
 /// The recovery part of an answer.
@@ -55,6 +57,7 @@ impl Answer {
             text,
             names_symbols: true,
             degraded: explanation.degraded,
+            degraded_reason: explanation.degraded_reason.clone(),
         }
     }
 }

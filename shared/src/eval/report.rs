@@ -30,6 +30,10 @@ pub fn aggregate(episodes: usize, runs: usize, records: &[RunRecord], setup: &Ru
             episodes: n.checked_div(runs).unwrap_or(0),
             judge_accuracy: (!labels.is_empty()).then(|| ratio(labels.iter().filter(|l| **l).count(), labels.len())),
             degraded: records.iter().filter(|r| r.degraded).count(),
+            fallbacks: records.iter().filter(|r| r.degraded).fold(BTreeMap::new(), |mut by, r| {
+                *by.entry(r.fallback.clone().unwrap_or_else(|| "unknown".to_owned())).or_default() += 1;
+                by
+            }),
         }
     };
     let failures = records

@@ -3,6 +3,7 @@
 
 use super::*;
 use crate::wire::{ChangeOp, Divergence, RecoveryCase};
+use std::collections::BTreeMap;
 
 fn expected(json: &str) -> Expected {
     serde_json::from_str(json).unwrap()
@@ -177,6 +178,7 @@ fn record(unit: &str, episode: &str, run: usize, correct: bool, judge_label: Opt
         judge_label,
         reply: "reply".into(),
         degraded: false,
+        fallback: None,
     }
 }
 
@@ -199,6 +201,31 @@ fn aggregation_counts_the_answers_that_fell_back_and_names_the_run_by_them() {
     let none: Vec<RunRecord> = records.iter().map(|r| RunRecord { degraded: false, ..r.clone() }).collect();
     let report = aggregate(3, 1, &none, &setup());
     assert_eq!((report.system.as_str(), report.overall.degraded), ("test", 0));
+}
+
+#[test]
+fn aggregation_counts_the_fallbacks_by_cause_per_unit() {
+    let fell_back = |mut r: RunRecord, cause: Option<&str>| {
+        r.degraded = true;
+        r.fallback = cause.map(str::to_owned);
+        r
+    };
+    let records = [
+        fell_back(record("a", "a1", 1, true, None), Some("deadline")),
+        fell_back(record("a", "a2", 1, false, None), Some("deadline")),
+        fell_back(record("a", "a3", 1, false, None), Some("ungrounded")),
+        record("b", "b1", 1, true, None),
+        fell_back(record("b", "b2", 1, true, None), None),
+    ];
+    let report = aggregate(5, 1, &records, &setup());
+    let by = |pairs: &[(&str, usize)]| pairs.iter().map(|(c, n)| ((*c).to_owned(), *n)).collect::<BTreeMap<_, _>>();
+    assert_eq!(report.units["a"].fallbacks, by(&[("deadline", 2), ("ungrounded", 1)]));
+    assert_eq!(report.units["b"].fallbacks, by(&[("unknown", 1)]));
+    assert_eq!(report.overall.fallbacks, by(&[("deadline", 2), ("ungrounded", 1), ("unknown", 1)]));
+    // A unit none of whose answers fell back says nothing of causes, in JSON too.
+    let clean = aggregate(1, 1, &[record("c", "c1", 1, true, None)], &setup());
+    assert!(clean.overall.fallbacks.is_empty());
+    assert!(!serde_json::to_string(&clean).unwrap().contains("fallbacks"));
 }
 
 fn setup() -> RunSetup {

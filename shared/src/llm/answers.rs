@@ -345,7 +345,11 @@ pub fn conforms(value: &Value, schema: &Value) -> Result<(), Rejection> {
         return if symbols.contains(value) {
             Ok(())
         } else {
-            Err(Rejection::retry(format!("the answer named a symbol that is not among the {} offered", symbols.len())))
+            Err(Rejection::retry(format!(
+                "the answer named a symbol that is {} {} offered",
+                super::NOT_OFFERED,
+                symbols.len()
+            )))
         };
     }
     for key in ["anyOf", "oneOf"] {
@@ -484,7 +488,7 @@ fn phrase(answer: &PhraseAnswer) -> Option<ObjectPhrase> {
 /// The rejection of an answer that read words the person did not write. The phrase is not
 /// repeated: it may be anything the model made up.
 fn not_in_text() -> Rejection {
-    Rejection::retry("the answer read a phrase that is not in the person's text")
+    Rejection::retry(format!("the answer read a phrase that is {}", super::NOT_IN_TEXT))
 }
 
 /// `raw` cleaned ([`clean_phrase`]), when the person's text has it (as written, before the cut).
@@ -532,7 +536,11 @@ pub fn symbol_indices(symbols: &[String], candidates: &[&str]) -> Result<Vec<usi
     let mut out = Vec::new();
     for symbol in symbols {
         let index = candidate_index(symbol, candidates).ok_or_else(|| {
-            Rejection::retry(format!("the answer named a symbol that is not among the {} offered", candidates.len()))
+            Rejection::retry(format!(
+                "the answer named a symbol that is {} {} offered",
+                super::NOT_OFFERED,
+                candidates.len()
+            ))
         })?;
         if !out.contains(&index) {
             out.push(index);
@@ -617,7 +625,7 @@ pub fn fused_reading(
         parts.objects.push(p);
     }
     if parts.action.is_none() && !skill_symbols.is_empty() {
-        return Err(Rejection::retry("the answer chose a skill without an action phrase"));
+        return Err(Rejection::retry(format!("the answer chose {}", super::NO_ACTION_PHRASE)));
     }
     Ok(FusedReading { parts, skills: skill_symbols, classes: matched })
 }

@@ -57,6 +57,71 @@ pub enum Strategy {
 /// The words of a reason that says the answer's deadline passed ([`TransportError::Deadline`]).
 pub const DEADLINE_PASSED: &str = "the answer's deadline";
 
+/// The words of a reason that says the model read a phrase the person did not write.
+pub const NOT_IN_TEXT: &str = "not in the person's text";
+
+/// The words of a reason that says the model named a symbol it was not offered.
+pub const NOT_OFFERED: &str = "not among the";
+
+/// Why an answer fell back to the embedded matcher, read from its `degraded_reason`: the cause
+/// of the last attempt (the one that gave up), for `reconcile eval`'s count per cause.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub enum FallbackCause {
+    /// The answer's deadline passed ([`TransportError::Deadline`]).
+    Deadline,
+    /// No answer came: no server configured, no connection, a timeout of one call, an HTTP error.
+    Unreachable,
+    /// An answer came but read a phrase the person did not write or named a symbol (a class, an
+    /// instance, a skill) it was not offered, or chose a skill with no action phrase.
+    Ungrounded,
+    /// An answer came but was not the schema's bare JSON: prose, cut off, too long, refused.
+    Invalid,
+}
+
+impl FallbackCause {
+    pub const ALL: [FallbackCause; 4] =
+        [FallbackCause::Deadline, FallbackCause::Unreachable, FallbackCause::Ungrounded, FallbackCause::Invalid];
+
+    /// The cause of a fallback whose reason is `reason` (an [`OracleError`]'s text, with its
+    /// attempts): a reason this does not recognise counts as [`FallbackCause::Unreachable`] when
+    /// the model was not reached and as [`FallbackCause::Invalid`] otherwise.
+    pub fn of(reason: &str) -> FallbackCause {
+        // "<last> (2 attempts; before: <earlier>)": the last attempt decides.
+        let last = reason.split("; before: ").next().unwrap_or(reason);
+        let unreached = OracleError::Unavailable(String::new()).to_string();
+        if last.contains(DEADLINE_PASSED) {
+            FallbackCause::Deadline
+        } else if last.starts_with(unreached.trim_end_matches([':', ' '])) {
+            FallbackCause::Unreachable
+        } else if last.contains(NOT_IN_TEXT)
+            || last.contains(NOT_OFFERED)
+            || last.contains(CHOSE_CANDIDATE)
+            || last.contains(NO_ACTION_PHRASE)
+        {
+            FallbackCause::Ungrounded
+        } else {
+            FallbackCause::Invalid
+        }
+    }
+
+    /// The cause's name in `reconcile eval`'s report: `deadline`, `unreachable`, `ungrounded`,
+    /// `invalid`.
+    pub fn name(self) -> &'static str {
+        match self {
+            FallbackCause::Deadline => "deadline",
+            FallbackCause::Unreachable => "unreachable",
+            FallbackCause::Ungrounded => "ungrounded",
+            FallbackCause::Invalid => "invalid",
+        }
+    }
+}
+
+/// The words of a reason that says the model chose a candidate index beyond those offered.
+pub const CHOSE_CANDIDATE: &str = "chose candidate";
+
+/// The words of a reason that says the model chose a skill but read no action phrase.
+pub const NO_ACTION_PHRASE: &str = "a skill without an action phrase";
+
 /// Whether an explanation is the embedded matcher's because the language model missed the
 /// answer's deadline (rather than failing or answering nonsense), so that a later answer of the
 /// model's may still come.

@@ -682,6 +682,33 @@ fn a_reading_of_words_the_person_did_not_write_does_not_count() {
 }
 
 #[test]
+fn a_fallback_is_counted_by_the_cause_of_its_last_attempt() {
+    let query = "Why can you not grasp the purple mug?";
+    let ungrounded_phrase = fused_reply("grasp", &["grasp"], "greenish cup", &["mug_green"]);
+    let unoffered = fused_reply("grasp", &["grasp"], "purple mug", &["unicorn"]);
+    let deadline = || Err(TransportError::Deadline { seconds: 3.0 });
+    let cases: Vec<(Vec<Result<String, TransportError>>, FallbackCause)> = vec![
+        (vec![deadline()], FallbackCause::Deadline),
+        (vec![ungrounded_phrase.clone(), deadline()], FallbackCause::Deadline),
+        (vec![Err(TransportError::Status(503)), Err(TransportError::Status(502))], FallbackCause::Unreachable),
+        (vec![Err(TransportError::Connection("refused".into()))], FallbackCause::Unreachable),
+        (vec![ungrounded_phrase.clone(), ungrounded_phrase.clone()], FallbackCause::Ungrounded),
+        (vec![reply("Sure."), unoffered.clone()], FallbackCause::Ungrounded),
+        (vec![ungrounded_phrase, reply("Sure, the purple mug.")], FallbackCause::Invalid),
+        (vec![unoffered, reply("{\"reasoning\": \"r\"")], FallbackCause::Invalid),
+    ];
+    for (replies, cause) in cases {
+        let (e, _) = explain_fused(replies.clone(), query);
+        let reason = e.degraded_reason.as_deref().unwrap_or_default();
+        assert_eq!((e.degraded, FallbackCause::of(reason)), (true, cause), "{reason}");
+    }
+    let unset = OracleError::Unavailable("RECONCILE_LLM_URL is not set".into()).to_string();
+    assert_eq!(FallbackCause::of(&unset), FallbackCause::Unreachable);
+    let names: Vec<&str> = FallbackCause::ALL.iter().map(|c| c.name()).collect();
+    assert_eq!(names, ["deadline", "unreachable", "ungrounded", "invalid"]);
+}
+
+#[test]
 fn a_failure_names_every_attempt() {
     check_retries(
         vec![Err(TransportError::Status(503)), match_reply(&["unicorn$1"])],
