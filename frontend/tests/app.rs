@@ -244,6 +244,40 @@ async fn a_viewer_gets_no_rebuttal_box_and_no_undo_but_an_operator_does() {
 }
 
 #[wasm_bindgen_test]
+async fn only_the_newest_answer_holds_a_rebuttal_box_open() {
+    let fakes = Fakes::new(kitchen_report("operator", true));
+    let (root, ctx) = mount_with(fakes.services(), || view! { <Shell /> });
+    commands::start(ctx);
+    settle().await;
+    let boxes = |root: &web_sys::HtmlElement| all(root, "form.rebut").len();
+    ask(&root, "Why can't you pour into the green mug?").await;
+    assert_eq!((boxes(&root), button(&root, "Correct this answer").is_some()), (1, false));
+    ask(&root, "Why can't you grasp the thermos?").await;
+    assert_eq!(texts(&root, ".badge").len(), 2, "two answers");
+    // One open box, under the newest answer; the earlier answer offers its own.
+    assert_eq!(boxes(&root), 1);
+    let turns = all(&root, "li.turn");
+    assert_eq!(all(&turns[1], "form.rebut").len(), 1, "the newest answer's box");
+    button(&turns[0], "Correct this answer").expect("the earlier answer offers a box").click();
+    settle().await;
+    assert_eq!((boxes(&root), all(&turns[0], "form.rebut").len()), (2, 1));
+    assert!(button(&root, "Correct this answer").is_none());
+    // A box the person typed in stays, with their words, when another answer comes.
+    let newest = all(&turns[1], "textarea").pop().unwrap();
+    type_into(&newest, "But you are holding");
+    settle().await;
+    ask(&root, "Why can't you open the microwave?").await;
+    let turns = all(&root, "li.turn");
+    assert_eq!(turns.len(), 3);
+    let kept = all(&turns[1], "textarea").pop().expect("the typed-in box stays open");
+    assert_eq!(
+        wasm_bindgen::JsCast::unchecked_into::<web_sys::HtmlTextAreaElement>(kept).value(),
+        "But you are holding"
+    );
+    assert_eq!(boxes(&root), 3, "the opened, the typed-in and the newest");
+}
+
+#[wasm_bindgen_test]
 async fn a_rebuttal_is_previewed_on_the_tablet_then_sent() {
     let fakes = Fakes::new(kitchen_report("operator", true));
     let (root, ctx) = mount_with(fakes.services(), || view! { <Shell /> });

@@ -132,6 +132,13 @@ pub fn TurnView(#[prop(into)] turn: Field<Turn>) -> impl IntoView {
     // Operators may say what is wrong with an explanation (not with a question back).
     let rebuttable =
         move || reply.with(|r| r.explanation().is_some_and(|e| e.divergence.is_some())) && ctx.may_change_model();
+    // Only the newest answer holds its box open, so the transcript never shows two and no one
+    // wonders which answer a box corrects; an earlier one opens it on request. A box the person
+    // has typed in stays open whatever comes after, so a new turn never takes their words.
+    let newest = Memo::new(move |_| ctx.store.conversation().with(|turns| turns.last().map(|t| t.id) == Some(id)));
+    let opened = RwSignal::new(false);
+    let box_open = move || rebuttable() && (newest.get() || opened.get());
+    let offer_box = move || rebuttable() && !box_open();
     let reply = move || match reply.get() {
         Reply::Pending => view! {
             <p class="robot pending" aria-busy="true">
@@ -176,8 +183,13 @@ pub fn TurnView(#[prop(into)] turn: Field<Turn>) -> impl IntoView {
             {reply}
             {later}
             <Rebuttals turn />
-            <Show when=rebuttable>
-                <RebuttalBox turn_id=id />
+            <Show when=box_open>
+                <RebuttalBox turn_id=id touched=opened />
+            </Show>
+            <Show when=offer_box>
+                <button type="button" class="secondary correct-earlier" on:click=move |_| opened.set(true)>
+                    "Correct this answer"
+                </button>
             </Show>
         </li>
     }
@@ -520,7 +532,12 @@ impl Debounce {
 /// The box under an explanation for saying what the robot got wrong (operators only), with a
 /// preview of what it would change, computed on this tablet and applied nowhere.
 #[component]
-pub fn RebuttalBox(turn_id: u64) -> impl IntoView {
+pub fn RebuttalBox(
+    turn_id: u64,
+    /// Set once the person has typed here: the turn then keeps the box open.
+    #[prop(optional)]
+    touched: Option<RwSignal<bool>>,
+) -> impl IntoView {
     let ctx = Ctx::used();
     let text = RwSignal::new(String::new());
     let preview = RwSignal::new(None::<Result<RecoverReport, String>>);
@@ -547,7 +564,11 @@ pub fn RebuttalBox(turn_id: u64) -> impl IntoView {
     let on_input = {
         let debounce = debounce.clone();
         move |ev: leptos::ev::Event| {
-            text.set(event_target_value(&ev));
+            let typed = event_target_value(&ev);
+            if let Some(touched) = touched.filter(|_| !typed.trim().is_empty()) {
+                touched.set(true);
+            }
+            text.set(typed);
             problem.set(None);
             debounce.run(ctx, DEBOUNCE_MS, update_preview);
         }
