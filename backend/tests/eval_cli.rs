@@ -23,16 +23,22 @@ fn json(output: &Output) -> serde_json::Value {
     serde_json::from_slice(&output.stdout).unwrap()
 }
 
-/// A fresh folder for one test.
-fn folder(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("reconcile-eval-{}-{name}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
+/// A fresh folder for one test, removed with everything in it when the test ends.
+struct Scratch(tempfile::TempDir);
+
+impl std::ops::Deref for Scratch {
+    type Target = Path;
+    fn deref(&self) -> &Path {
+        self.0.path()
+    }
+}
+
+fn folder(name: &str) -> Scratch {
+    Scratch(tempfile::Builder::new().prefix(&format!("reconcile-eval-{name}-")).tempdir().unwrap())
 }
 
 /// Two units over the kitchen: a right ground truth, a deliberately wrong one, and a recovery.
-fn fixture(name: &str) -> PathBuf {
+fn fixture(name: &str) -> Scratch {
     let dir = folder(name);
     let kitchen = assets().join("scenes/kitchen.json");
     let kitchen = kitchen.to_str().unwrap();

@@ -54,10 +54,22 @@ fn assets() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../assets").canonicalize().unwrap()
 }
 
-fn fixture(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("reconcile-eval-llm-{}-{name}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
+/// A fresh folder for one test, removed with everything in it when the test ends.
+struct Scratch(tempfile::TempDir);
+
+impl std::ops::Deref for Scratch {
+    type Target = Path;
+    fn deref(&self) -> &Path {
+        self.0.path()
+    }
+}
+
+fn folder(name: &str) -> Scratch {
+    Scratch(tempfile::Builder::new().prefix(&format!("reconcile-eval-llm-{name}-")).tempdir().unwrap())
+}
+
+fn fixture(name: &str) -> Scratch {
+    let dir = folder(name);
     let kitchen = assets().join("scenes/kitchen.json");
     let kitchen = kitchen.to_str().unwrap();
     std::fs::write(

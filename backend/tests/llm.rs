@@ -643,8 +643,8 @@ fn the_server_answers_through_the_model_and_keeps_to_one_oracle() {
         let microwave = question(body) == "explanation_reading" && person_text(body).contains("microwave");
         if microwave || question(body) == "rebuttal_reading" { misreading_rebuttals(body) } else { kitchen_model(body) }
     });
-    let db = std::env::temp_dir().join(format!("reconcile-llm-serve-{}.db", std::process::id()));
-    let _ = std::fs::remove_file(&db);
+    let scratch = tempfile::tempdir().unwrap();
+    let db = scratch.path().join("reconcile.db");
     let scene = server_support::scene("kitchen.json");
     let url = model.base_url();
     let server = server_support::Server::start(
@@ -679,21 +679,21 @@ fn the_server_answers_through_the_model_and_keeps_to_one_oracle() {
         "{recovered}"
     );
     assert_eq!(recovered["recovery"]["accepted"], true, "{recovered}");
-    let _ = std::fs::remove_file(&db);
 }
 
 /// Starts `reconcile serve` on the kitchen with a language model at `model` whose answers are due
-/// within half a second; returns the server and its database (removed by the caller).
-fn serve_with_deadline(model: &ScriptedServer, name: &str) -> (server_support::Server, PathBuf) {
-    let db = std::env::temp_dir().join(format!("reconcile-{name}-{}.db", std::process::id()));
-    let _ = std::fs::remove_file(&db);
+/// within half a second; returns the server and the folder of its database (removed when the
+/// caller drops it).
+fn serve_with_deadline(model: &ScriptedServer, name: &str) -> (server_support::Server, tempfile::TempDir) {
+    let scratch = tempfile::Builder::new().prefix(&format!("reconcile-{name}-")).tempdir().unwrap();
+    let db = scratch.path().join("reconcile.db");
     let scene = server_support::scene("kitchen.json");
     let url = model.base_url();
     let server = server_support::Server::start(
         &["--scene", scene.to_str().unwrap(), "--db", db.to_str().unwrap()],
         &[("RECONCILE_LLM_URL", url.as_str()), ("RECONCILE_LLM_DEADLINE_S", "0.5"), ("RECONCILE_LLM_TIMEOUT_S", "10")],
     );
-    (server, db)
+    (server, scratch)
 }
 
 /// The conversation turns that follow another (the model's later answers), once the server has
@@ -733,7 +733,7 @@ fn a_model_that_misses_the_deadline_answers_later_in_a_turn_that_follows() {
         };
         if n == 0 { Reply::Delayed(Duration::from_secs(2), Box::new(reply)) } else { reply }
     });
-    let (server, db) = serve_with_deadline(&model, "late");
+    let (server, _db) = serve_with_deadline(&model, "late");
     let query = "Why can't you pour into the green mug?";
     let quick = explain_over_http(&server, query);
     assert_eq!((quick["oracle"].as_str(), quick["degraded"].as_bool()), (Some("lexical"), Some(true)), "{quick}");
@@ -751,7 +751,6 @@ fn a_model_that_misses_the_deadline_answers_later_in_a_turn_that_follows() {
     let history: Value = reqwest::blocking::get(server.url("/api/history")).unwrap().json().unwrap();
     let first = history["turns"].as_array().unwrap().iter().find(|t| t["follows"].is_null()).unwrap().clone();
     assert_eq!(turn["follows"], first["id"]);
-    let _ = std::fs::remove_file(&db);
 }
 
 #[test]
@@ -760,10 +759,9 @@ fn a_late_answer_that_agrees_is_not_sent() {
     let model = ScriptedServer::start(|body, n| {
         if n == 0 { Reply::Delayed(Duration::from_secs(2), Box::new(kitchen_model(body))) } else { kitchen_model(body) }
     });
-    let (server, db) = serve_with_deadline(&model, "late-same");
+    let (server, _db) = serve_with_deadline(&model, "late-same");
     let quick = explain_over_http(&server, "Why can't you pour into the green mug?");
     assert_eq!(quick["degraded"], true, "{quick}");
     assert_eq!(later_turns(&server), Vec::<Value>::new());
     assert!(server.log.lock().unwrap().iter().any(|l| l.contains("agrees with the quick one")));
-    let _ = std::fs::remove_file(&db);
 }

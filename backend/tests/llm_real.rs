@@ -221,8 +221,8 @@ fn the_cli_and_the_server_answer_through_the_real_model() {
         let e: Explanation = serde_json::from_slice(&out.stdout).unwrap();
         check_answer(&scene, KITCHEN[1], &e);
     }
-    let db = std::env::temp_dir().join(format!("reconcile-llm-real-{}.db", std::process::id()));
-    let _ = std::fs::remove_file(&db);
+    let scratch = tempfile::tempdir().unwrap();
+    let db = scratch.path().join("reconcile.db");
     let scene_file = server_support::scene("kitchen.json");
     let env: Vec<(&str, &str)> = env.iter().map(|(k, v)| (*k, v.as_str())).collect();
     let served =
@@ -235,5 +235,4 @@ fn the_cli_and_the_server_answer_through_the_real_model() {
         let e: Explanation = serde_json::from_value(body).unwrap();
         check_answer(&scene, query, &e);
     }
-    let _ = std::fs::remove_file(&db);
 }
