@@ -473,16 +473,9 @@ impl<'a> Pipeline<'a> {
             objects = kept;
         }
         if let Some(unknown) = objects.iter().find(|o| matches!(o.class, Class::Unknown)) {
-            let doing = match &out.query_action {
-                Some(a) => format!(", so I cannot {a} it"),
-                None => String::new(),
-            };
             let mut answer = out.clone();
             answer.divergence = Some(Divergence::GeneralObject);
-            answer.explanation = format!(
-                "I don't know what {} is: it is not among the objects I have learned{doing}.",
-                with_indefinite_article(&unknown.phrase.text)
-            );
+            answer.explanation = unknown_object_words(&unknown.phrase.text, out.query_action.as_deref());
             return Ok(ControlFlow::Break(self.finish(answer)));
         }
         // Only the object the question is about is asked about; another phrase that fits several
@@ -1870,6 +1863,50 @@ pub fn class_candidates(scene: &Scene, use_dictionary: bool) -> Vec<Candidate> {
 }
 
 /// "a mug", "an apple".
+/// The words that the robot knows no such thing, in the person's words and in grammar: "I don't
+/// know what a rug is: ..., so I cannot hoover it", "what boarding passes are: they ..., so I
+/// cannot send them" (a plural agrees; a verb the person inflected is in its base form), "so I
+/// cannot empty it out" (a particle after the pronoun, as one says it).
+fn unknown_object_words(phrase: &str, action: Option<&str>) -> String {
+    use crate::lexical::{Lexicon, Pos};
+    let lexicon = Lexicon::embedded();
+    let phrase = phrase.trim();
+    let head = phrase.split_whitespace().next_back().unwrap_or("").to_lowercase();
+    let known = lexicon.base_form(&head, Pos::Noun);
+    let plural = head.len() > 3
+        && head.ends_with('s')
+        && match known.as_deref() {
+            // "trainers", "passes", "glasses": a known noun's plural (also one that is a lemma of
+            // its own); a word the lexicon does not know, by its ending.
+            Some(base) if base != head => true,
+            Some(_) => {
+                lexicon.regular_singulars(&head).iter().any(|s| lexicon.base_form(s, Pos::Noun).as_deref() == Some(s))
+            }
+            None => !["ss", "us", "is"].iter().any(|e| head.ends_with(e)),
+        };
+    let (what, it, they_are) = if plural {
+        (format!("{phrase} are"), "them", "they are")
+    } else {
+        (format!("{} is", with_indefinite_article(phrase)), "it", "it is")
+    };
+    let doing = action.map(|a| {
+        const PARTICLES: &[&str] =
+            &["out", "up", "down", "off", "on", "away", "back", "over", "in", "round", "around", "apart", "together"];
+        let mut words = a.split_whitespace();
+        let verb = words.next().unwrap_or("").to_lowercase();
+        let verb = lexicon.base_form(&verb, Pos::Verb).unwrap_or(verb);
+        let rest: Vec<&str> = words.collect();
+        if !rest.is_empty() && rest.iter().all(|w| PARTICLES.contains(&w.to_lowercase().as_str())) {
+            format!(", so I cannot {verb} {it} {}", rest.join(" "))
+        } else if rest.is_empty() {
+            format!(", so I cannot {verb} {it}")
+        } else {
+            format!(", so I cannot {verb} {} {it}", rest.join(" "))
+        }
+    });
+    format!("I don't know what {what}: {they_are} not among the objects I have learned{}.", doing.unwrap_or_default())
+}
+
 pub fn with_indefinite_article(noun_phrase: &str) -> String {
     let first = noun_phrase.trim().chars().next().map(|c| c.to_ascii_lowercase());
     let article = if matches!(first, Some('a' | 'e' | 'i' | 'o' | 'u')) { "an" } else { "a" };

@@ -8,7 +8,7 @@ mod common;
 use reconcile_core::explain::{ExplainOptions, explain};
 use reconcile_core::lexical::LexicalOracle;
 use reconcile_core::scene::Scene;
-use reconcile_core::wire::Explanation;
+use reconcile_core::wire::{Divergence, Explanation};
 
 fn ask(scene: &Scene, query: &str, options: ExplainOptions) -> Explanation {
     explain(scene, query, &mut LexicalOracle::new(), options).unwrap()
@@ -197,6 +197,22 @@ fn explanations_read_as_english() {
         says("Why can't you grasp the pineapple?"),
         "I don't know what a pineapple is: it is not among the objects I have learned, so I cannot grasp it."
     );
+    // A thing the robot does not know, in grammar: plurals agree, the verb is in its base form,
+    // a particle comes after the pronoun.
+    let unknown = [
+        ("Why can't you shred the boarding passes?", "what boarding passes are: they are", "shred them."),
+        ("why won't you polish my trainers", "what trainers are: they are", "polish them."),
+        ("Why didn't you bring the umbrella?", "what an umbrella is: it is", "bring it."),
+        ("Why can't you grasp the atlas?", "what an atlas is: it is", "grasp it."),
+        ("Why haven't you tidied the jigsaws?", "what jigsaws are", "tidy them."),
+        ("Why can't you turn the gramophone down?", "what a gramophone is", "turn it down."),
+        ("pick up the pineapples", "what pineapples are", "pick them up."),
+    ];
+    for (query, what, doing) in unknown {
+        let e = ask(&scene, query, ExplainOptions::default());
+        assert_eq!(e.divergence, Some(Divergence::GeneralObject), "{query}");
+        assert!(e.explanation.contains(what) && e.explanation.ends_with(doing), "{query}: {}", e.explanation);
+    }
     assert_eq!(
         says("Hey robot, I cannot open the drawer, what is the issue?"),
         "I can't open the drawer because I believe the drawer is open. As far as I know it is already done: the drawer is open."
