@@ -5,7 +5,7 @@
 //! partitives that are no objects ("a bit", "for seven", "a pair of").
 
 use super::lexicon::{Lexicon, Pos, WordClass};
-use super::tokens::{Piece, edit_distance, words_joining};
+use super::tokens::{CLITIC_S, Piece, edit_distance, words_joining, words_keeping_clitic};
 use crate::oracle::{ObjectPhrase, QueryParts};
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -25,6 +25,73 @@ struct Tok {
     cls: Cls,
     /// A preposition that is also a verb particle (`on` in "turn on").
     particle: bool,
+}
+
+/// A noun's `'s` read as "is" or "has" ("the shredder's jammed full", "the key's been in it", "the
+/// power's back on", "the battery's flat") or dropped as a possessive ("the dehumidifier's bucket",
+/// "grandad's old fiddle"): it is a verb when the word after it is a participle, a particle or
+/// preposition, "been", "not", or a word of a state that no noun follows.
+pub(crate) fn resolve_clitics(lex: &Lexicon, pieces: Vec<Piece>) -> Vec<Piece> {
+    let word = |i: usize| match pieces.get(i) {
+        Some(Piece::Word(w)) => Some(w.as_str()),
+        _ => None,
+    };
+    // A word that can only name a thing ("bucket", "glasses"), so a phrase goes on through it.
+    let noun_only = |w: &str| {
+        (lex.is_noun(&lex.lemma(w)) || lex.is_any_noun(&lex.lemma(w)))
+            && !lex.is_adjective(w)
+            && !lex.is_modifier(w)
+            && ![
+                WordClass::Prep,
+                WordClass::Particle,
+                WordClass::Filler,
+                WordClass::Frame,
+                WordClass::Conj,
+                WordClass::Det,
+            ]
+            .into_iter()
+            .any(|c| lex.has_class(w, c))
+    };
+    let mut out = Vec::with_capacity(pieces.len());
+    for (i, piece) in pieces.iter().enumerate() {
+        if !matches!(piece, Piece::Word(w) if w == CLITIC_S) {
+            out.push(piece.clone());
+            continue;
+        }
+        let Some(next) = word(i + 1) else {
+            // "... the kettle's." is a possessive with nothing after it; nothing to read.
+            continue;
+        };
+        let after_noun = word(i + 2).is_some_and(noun_only);
+        let verb = if matches!(next, "been" | "got" | "gone") {
+            Some("has")
+        } else if matches!(next, "not" | "never" | "no")
+            || lex.has_class(next, WordClass::Particle)
+            || lex.has_class(next, WordClass::Prep)
+            || lex.has_class(next, WordClass::Filler)
+        {
+            Some("is")
+        } else if !after_noun && lex.base_form(next, Pos::Verb).is_some_and(|b| b != next) && !next.ends_with('s') {
+            // "Dave's hooked the keg up": a participle with an object of its own is a perfect.
+            let object = word(i + 2).is_some_and(|w| lex.has_class(w, WordClass::Det));
+            Some(if object { "has" } else { "is" })
+        } else if !after_noun && (lex.is_adjective(next) || lex.is_modifier(next)) {
+            Some("is")
+        } else {
+            None
+        };
+        if let Some(verb) = verb {
+            out.push(Piece::Word(verb.to_string()));
+        } else if (lex.is_adjective(next) || lex.is_modifier(next))
+            && word(i + 2).is_some_and(|w| noun_only(w) && !lex.has_class(w, WordClass::Part))
+            && matches!(out.last(), Some(Piece::Word(w)) if !lex.has_class(w, WordClass::Det))
+        {
+            // "grandad's old fiddle": the owner before a described thing is not the thing, nor
+            // a subject the description is said of.
+            out.pop();
+        }
+    }
+    out
 }
 
 /// The query's words in sentences (split at `. ? !`), each word classified.
@@ -61,10 +128,20 @@ fn classify(lex: &Lexicon, pieces: &[Piece]) -> Vec<Vec<Tok>> {
                     _ => None,
                 })
                 .collect();
-            if let Some(parts) = parts
+            if let Some(parts) = &parts
                 && lex.has_class(&parts.join("_"), WordClass::Prep)
             {
                 out.push(Tok { text: parts.join(" "), cls: Cls::Prep, particle: false });
+                i += n;
+                matched = true;
+                break;
+            }
+            // "is the kit *on board*", "*of course*": an adverb of several words says where or
+            // how, and names no thing.
+            if let Some(parts) = parts
+                && lex.has_class(&parts.join("_"), WordClass::Filler)
+            {
+                out.push(Tok { text: parts.join(" "), cls: Cls::Frame, particle: false });
                 i += n;
                 matched = true;
                 break;
@@ -143,14 +220,23 @@ struct Reader {
     np_determined: bool,
     in_np: bool,
     role: Option<String>,
+    /// In a part that names the thing again by a word of no kind ("..., *the one* with the bank
+    /// stuff in"): its phrases describe the thing before.
+    apposition: bool,
 }
 
 impl Reader {
     fn flush(&mut self, lex: &Lexicon) {
         let all = |class| self.np.iter().all(|w| lex.has_class(w, class));
         // "a bit", "for seven": an amount or a time, not an object.
-        let amount = all(WordClass::Degree)
-            || self.np.iter().all(|w| lex.has_class(w, WordClass::Number) || w.chars().all(|c| c.is_ascii_digit()));
+        let number = |w: &String| lex.has_class(w, WordClass::Number) || w.chars().all(|c| c.is_ascii_digit());
+        // "ten minutes ago", "last week", "two hours": a count or an order before a time.
+        let time = self.np.last().is_some_and(|w| lex.has_class(w, WordClass::Degree))
+            && self
+                .np
+                .iter()
+                .all(|w| lex.has_class(w, WordClass::Degree) || number(w) || lex.has_class(w, WordClass::Position));
+        let amount = all(WordClass::Degree) || self.np.iter().all(number) || time;
         // "put the drill on charge": a bare verb after a preposition, no thing of its own, goes
         // with the action.
         // "hang it out *to air*" is a purpose, not the action's word.
@@ -170,7 +256,21 @@ impl Reader {
             let text = self.np.join(" ");
             let locative =
                 self.role.as_deref().is_some_and(|r| lex.has_class(&r.replace(' ', "_"), WordClass::Locative));
-            match (positional || locative, self.objects.last_mut(), &self.role) {
+            let generic = self.np.iter().all(|w| lex.has_class(w, WordClass::Generic));
+            if generic && self.role.is_none() && self.np_determined && !self.objects.is_empty() {
+                // "the envelope, *the one* with the bank stuff in": the same thing again.
+                self.apposition = true;
+                self.np.clear();
+            }
+            let describing = self.apposition && self.role.is_some();
+            // The thing named again is the one the action takes, not a place of it.
+            let described = self.objects.iter().rposition(|o| o.role.is_none()).filter(|_| describing);
+            let target = match described {
+                Some(i) => self.objects.get_mut(i),
+                None => self.objects.last_mut(),
+            };
+            match (positional || locative || described.is_some(), target, &self.role) {
+                _ if self.np.is_empty() => {}
                 // "the mug on the left", "the drawers under the sink": where it is belongs to
                 // the thing.
                 (true, Some(prev), Some(role)) => {
@@ -317,9 +417,13 @@ fn read_sentence(lex: &Lexicon, toks: &[Tok]) -> Reader {
         // "wash the lining *before I cut it*", "it won't come on *when I ask*": a clause opened by
         // a subordinating word and a subject says when or why, not what is asked; it gives
         // neither the action nor the object, unless the main clause has no action.
+        // "hand us the fixative *before this charcoal smudges*": so does one whose subject is a
+        // phrase, when the word is no preposition.
         if r.action.is_some()
             && lex.has_class(&t.text, WordClass::Subordinate)
-            && next.is_some_and(|n| CLAUSE_SUBJECTS.contains(&n.text.as_str()))
+            && next.is_some_and(|n| {
+                CLAUSE_SUBJECTS.contains(&n.text.as_str()) || (t.cls == Cls::Content && n.cls == Cls::Det)
+            })
         {
             break;
         }
@@ -349,10 +453,21 @@ fn read_sentence(lex: &Lexicon, toks: &[Tok]) -> Reader {
             prev = Cls::Particle;
             continue;
         }
+        if let Some(verb) = negated_verb(lex, &r, toks, idx) {
+            // "why won't the printer print", "why isn't the kettle boiling", "why isn't the tray
+            // warming up": the verb that the thing is said not to do is the action.
+            r.flush(lex);
+            r.action = Some(verb.clone());
+            r.action_verb = verb;
+            r.action_at = Some(idx);
+            prev = Cls::Content;
+            continue;
+        }
         match t.cls {
             Cls::Break | Cls::Conj => {
                 r.flush(lex);
                 r.role = None;
+                r.apposition = false;
                 // "you never hand me the laptop when I ask": the rest is the circumstances.
                 if r.action.is_some() && lex.has_class(&t.text, WordClass::Subordinate) {
                     break;
@@ -420,7 +535,12 @@ fn read_sentence(lex: &Lexicon, toks: &[Tok]) -> Reader {
                 }
                 // "pick the cup up", "turn the radio down a bit", "switch the lamp on": a
                 // particle after the object, with no object of its own, is the verb's.
-                if r.action.is_some() && (t.cls == Cls::Particle || t.particle) && clause_ends {
+                // "get the envelope out, the one with the bank stuff *in*": a preposition left at
+                // the end of a later part, after a phrase of its own, is that phrase's.
+                let stranded = r.action_at.is_some_and(|a| toks[a..idx].iter().any(|w| w.cls == Cls::Break))
+                    && r.in_np
+                    && r.role.is_some();
+                if r.action.is_some() && (t.cls == Cls::Particle || t.particle) && clause_ends && !stranded {
                     r.flush(lex);
                     r.add_to_action(&t.text);
                     r.role = None;
@@ -438,6 +558,21 @@ fn read_sentence(lex: &Lexicon, toks: &[Tok]) -> Reader {
             }
             Cls::Frame if participle_complement(lex, &mut r, toks, idx) => {}
             Cls::Frame => {
+                // "let the ladder down", "let the dog out": "let" before a thing (not "let me",
+                // "let us") is the verb of the request.
+                if LET_VERBS.contains(&t.text.as_str())
+                    && r.action.is_none()
+                    && !r.in_np
+                    && matches!(prev, Cls::Break | Cls::Frame | Cls::Conj)
+                    && next.is_some_and(|n| n.cls == Cls::Det)
+                {
+                    r.flush(lex);
+                    r.action = Some(t.text.clone());
+                    r.action_verb = t.text.clone();
+                    r.action_at = Some(idx);
+                    prev = Cls::Content;
+                    continue;
+                }
                 // "the glass I left by the kettle", "the mug you put behind the bread bin": a
                 // relative clause of a pronoun and a verb says who put the thing where; the
                 // place after it is the thing's.
@@ -508,7 +643,10 @@ fn read_sentence(lex: &Lexicon, toks: &[Tok]) -> Reader {
                     && verb_pos
                     && !compound
                     && (if noun {
-                        verb && (prev != Cls::Break || next_starts_np || next_particle)
+                        (verb && (prev != Cls::Break || next_starts_np || next_particle))
+                            // "shred the envelope": a noun that is also a verb of the wide layer,
+                            // before a determiner, is the verb of an imperative.
+                            || (next.is_some_and(|n| n.cls == Cls::Det) && lex.wide_base_form(&t.text, Pos::Verb).is_some())
                     } else {
                         // A verb, or a word the lexicon does not know, in verb position.
                         verb || !lex.is_modifier(&t.text) || next_starts_np || next_particle
@@ -535,13 +673,25 @@ fn read_sentence(lex: &Lexicon, toks: &[Tok]) -> Reader {
                         && lex.base_form(&t.text, Pos::Verb).is_some_and(|b| b != t.text)
                         && !t.text.ends_with('s');
                     // "my guitar *sounds* awful": a verb linking its subject to how it seems.
-                    let linking = LINKING.contains(&t.text.as_str());
+                    let linking = LINKING.contains(&t.text.as_str())
+                        || (LINKING_PLURAL.contains(&t.text.as_str())
+                            && r.np.last().is_some_and(|w| w.ends_with('s') && lex.lemma(w) != *w));
                     if r.np_has_noun && (modifier_only || past || linking) {
                         // "why is the drawer open", "where has my cup got to": a predicate
                         // ends the phrase.
                         r.flush(lex);
                         prev = Cls::Frame;
                         continue;
+                    }
+                    // "the passes *ten minutes ago*", "the kettle *yesterday*": a count or a time
+                    // after the thing's name is when, not more of the name.
+                    // A count is one only before a time ("grade three", "wd 40" are names).
+                    let time = |w: &str| lex.has_class(w, WordClass::Degree) && !lex.has_class(w, WordClass::Partitive);
+                    let count = lex.has_class(&t.text, WordClass::Number) || t.text.chars().all(|c| c.is_ascii_digit());
+                    let when = (count && next.is_some_and(|n| time(&n.text))) || time(&t.text);
+                    if r.np_has_noun && when {
+                        r.flush(lex);
+                        r.in_np = true;
                     }
                     r.np.push(t.text.clone());
                     r.in_np = true;
@@ -623,6 +773,9 @@ fn light_verb(lex: &Lexicon, r: &mut Reader, thing_after: bool) {
     }
 }
 
+/// Verbs of letting, frame words before a person ("let me") and verbs before a thing.
+const LET_VERBS: &[&str] = &["let"];
+
 /// Pronouns for a thing, not a person.
 const THING_PRONOUNS: &[&str] = &["it", "them"];
 
@@ -646,14 +799,17 @@ const NEGATIONS: &[&str] = &["not", "never"];
 /// a negation is the same ("the pump won't go"). Whether the word at `idx` ends such a clause.
 fn not_working(lex: &Lexicon, r: &Reader, toks: &[Tok], idx: usize) -> bool {
     let t = &toks[idx];
-    let ends = toks.get(idx + 1).is_none_or(|n| matches!(n.cls, Cls::Break | Cls::Conj));
+    // "why isn't the printer *doing anything*": to do nothing is not to work.
+    let nothing_done =
+        matches!(t.text.as_str(), "doing" | "do") && toks.get(idx + 1).is_some_and(|n| n.text == "anything");
+    let ends = toks.get(idx + 1 + usize::from(nothing_done)).is_none_or(|n| matches!(n.cls, Cls::Break | Cls::Conj));
     let thing = (r.in_np && r.np_has_noun) || (!r.in_np && r.objects.iter().any(|o| o.role.is_none()));
     if r.action.is_some() || !ends || !thing || idx == 0 {
         return false;
     }
     let negated = toks[..idx].iter().any(|w| NEGATIONS.contains(&w.text.as_str()));
     let bare_after_wont = NEGATIONS.contains(&toks[idx - 1].text.as_str());
-    let working = if t.text == "on" {
+    let working = if t.text == "on" || nothing_done {
         true
     } else if t.text.ends_with("ing") || bare_after_wont {
         let base = lex.base_form(&t.text, Pos::Verb).or_else(|| lex.wide_base_form(&t.text, Pos::Verb));
@@ -662,6 +818,38 @@ fn not_working(lex: &Lexicon, r: &Reader, toks: &[Tok], idx: usize) -> bool {
         false
     };
     negated && working
+}
+
+/// Modal and auxiliary verbs before "not" ("won't", "doesn't", "can't"), after which the bare
+/// verb is what the thing does not do.
+const MODALS: &[&str] = &["will", "would", "can", "could", "does", "do", "did"];
+
+/// "why won't the printer print", "why isn't the kettle boiling", "why isn't the car charging":
+/// with no action read yet, after a negated modal (a bare verb) or a negated "is" (a participle)
+/// and a phrase naming the thing, a verb that ends the clause (with its particles) is the action
+/// asked for. Its lemma, when the word at `idx` is one.
+fn negated_verb(lex: &Lexicon, r: &Reader, toks: &[Tok], idx: usize) -> Option<String> {
+    let t = &toks[idx];
+    if r.action.is_some() || !r.in_np || !r.np_has_noun || !matches!(t.cls, Cls::Content | Cls::Frame) {
+        return None;
+    }
+    let mut end = idx + 1;
+    while toks.get(end).is_some_and(|n| n.cls == Cls::Particle || n.particle) {
+        end += 1;
+    }
+    if !toks.get(end).is_none_or(|n| matches!(n.cls, Cls::Break | Cls::Conj)) {
+        return None;
+    }
+    let neg = toks[..idx].iter().rposition(|w| NEGATIONS.contains(&w.text.as_str()))?;
+    let phrase = toks.get(neg + 1..idx)?;
+    if phrase.is_empty() || !phrase.iter().all(|w| matches!(w.cls, Cls::Det | Cls::Content)) {
+        return None;
+    }
+    let before = toks.get(neg.checked_sub(1)?)?.text.as_str();
+    let base = lex.base_form(&t.text, Pos::Verb).or_else(|| lex.wide_base_form(&t.text, Pos::Verb))?;
+    let bare = MODALS.contains(&before) && base == t.text;
+    let participle = COPULAS.contains(&before) && t.text.ends_with("ing") && base != t.text;
+    (bare || participle).then_some(base)
 }
 
 /// "get the fan going", "start the metronome ticking": a present participle at the end of a
@@ -702,10 +890,13 @@ pub(crate) fn read(lex: &Lexicon, query: &str) -> QueryParts {
     // questions of where a thing is ("where's the torch got to").
     let mut subordinate: Vec<bool> = Vec::new();
     let mut where_asked: Vec<bool> = Vec::new();
-    for s in classify(lex, &words_joining(query, &|w| lex.hyphen_compound(w))) {
+    let mut presence: Vec<bool> = Vec::new();
+    let pieces = resolve_clitics(lex, words_keeping_clitic(query, &|w| lex.hyphen_compound(w)));
+    for s in classify(lex, &pieces) {
         for clause in clauses(lex, &s) {
             let r = read_sentence(lex, clause);
             ranks.push(request_rank(lex, clause, &r));
+            presence.push(presence_question(lex, clause, &r));
             subordinate.push(
                 clause.first().is_some_and(|t| lex.has_class(&t.text, WordClass::Subordinate))
                     && clause.get(1).is_some_and(|t| CLAUSE_SUBJECTS.contains(&t.text.as_str())),
@@ -717,6 +908,14 @@ pub(crate) fn read(lex: &Lexicon, query: &str) -> QueryParts {
     // The clause that asks the robot for something: the first of the best rank.
     let best = ranks.iter().copied().max().unwrap_or(0);
     let main = (best > 0).then(|| ranks.iter().position(|&k| k == best)).flatten();
+    // "Where's the punch gone? These sheets need to go in the binder.", "I've cut my thumb, is
+    // the kit on board?": a question of where a thing is outranks what the person wants or has
+    // done; a request put to the robot ("bring it here") outranks it.
+    let asked = presence.iter().position(|&p| p).filter(|_| best <= 2);
+    let main = if asked.is_some() { None } else { main };
+    if let Some(i) = asked {
+        where_asked = (0..sentences.len()).map(|k| k == i).collect();
+    }
     let (action, mut objects) = match main {
         Some(main) => {
             let mut objects = sentences[main].objects.clone();
@@ -786,6 +985,8 @@ fn clauses<'a>(lex: &Lexicon, toks: &'a [Tok]) -> Vec<&'a [Tok]> {
         let statement = segment.len() >= 2
             && STATEMENT_SUBJECTS.contains(&segment[0].text.as_str())
             && matches!(segment[1].cls, Cls::Frame | Cls::Content);
+        // "I've cut my thumb, *is the kit on board*": a question of its own.
+        let statement = statement || (part > start && asks_presence(lex, segment));
         // "..., the fish need a rest": a phrase, a verb and another phrase, read as two
         // phrases side by side with no preposition, are a clause, not another name of the thing.
         let reading = (part > start && i > part + 1).then(|| read_sentence(lex, segment));
@@ -820,6 +1021,9 @@ const COPULAS: &[&str] = &["is", "are", "was", "were", "am", "be", "been", "bein
 /// Verbs that link a subject to how it seems ("it *looks* dirty", "it *sounds* awful").
 const LINKING: &[&str] = &["looks", "sounds", "smells", "feels", "seems", "tastes", "looked", "sounded", "seemed"];
 
+/// The same verbs after a plural subject ("the tyres *look* soft").
+const LINKING_PLURAL: &[&str] = &["look", "sound", "smell", "feel", "seem", "taste"];
+
 /// Forms of verbs of becoming, after which a word says what the subject becomes.
 const BECOMING: &[&str] = &["going", "getting", "gone", "goes", "gets"];
 
@@ -827,8 +1031,9 @@ const BECOMING: &[&str] = &["going", "getting", "gone", "goes", "gets"];
 const STATEMENT_SUBJECTS: &[&str] = &["there", "it", "i", "we", "he", "she", "they"];
 
 /// How surely a clause asks the robot for an action: 0 without one; 1 when its "action" is no
-/// verb ("it's *gloomy* in here", "that can is so *heavy*") or describes a thing ("the lamp is
-/// *blinding*"); 2 when the person says what they
+/// verb ("it's *gloomy* in here", "that can is so *heavy*"), describes a thing ("the lamp is
+/// *blinding*", "the bay tree *needs* a trim") or says what the person has done ("I *sent* it");
+/// 2 when the person says what they
 /// themselves do ("*I'm looking for* the can", "*I want* to water the ferns"); 3 when it is put to the robot
 /// ("can't you grab it", "switch it off").
 fn request_rank(lex: &Lexicon, toks: &[Tok], r: &Reader) -> u8 {
@@ -846,11 +1051,43 @@ fn request_rank(lex: &Lexicon, toks: &[Tok], r: &Reader) -> u8 {
     // So does a verb after one of becoming ("the milk's *going* warm").
     let described =
         before.last().is_some_and(|t| COPULAS.contains(&t.text.as_str()) || BECOMING.contains(&t.text.as_str()));
+    // "*I sent* the passes an hour ago", "*I've cut* my thumb": what the person has done is
+    // evidence for a request, not one.
+    let done = before.last().is_some_and(|t| PERFECT.contains(&t.text.as_str()))
+        || lex.base_form(verb, Pos::Verb).is_some_and(|b| b != *verb && !verb.ends_with("ing") && !verb.ends_with('s'));
+    // "*these sheets* need to go in the binder", "*the bay tree* needs a trim": a clause whose
+    // subject is a thing says how things are; a request's verb comes first or after a frame.
+    let thing_subject = toks.first().is_some_and(|t| matches!(t.cls, Cls::Det | Cls::Content))
+        && at > 0
+        && before.iter().any(|t| t.cls == Cls::Content);
+    // "the string *has gone* dead", "the point *has snapped* off": a thing's perfect says what
+    // happened to it.
+    let described = described || before.last().is_some_and(|t| PERFECT.contains(&t.text.as_str()));
     match subject.map(|t| t.text.as_str()) {
+        Some("i" | "we") if done => 1,
         Some("i" | "we") => 2,
-        None if described => 1,
+        None if described || thing_subject => 1,
         _ => 3,
     }
+}
+
+/// Auxiliaries of the perfect ("I've cut", "we had moved").
+const PERFECT: &[&str] = &["have", "has", "had"];
+
+/// Whether a clause asks where a thing is or whether it is here, with no action: "where's the
+/// punch gone", "is the kit on board", "any pellets about". Such a question is the request
+/// when the other clauses only say what the person wants or has done.
+fn presence_question(lex: &Lexicon, toks: &[Tok], r: &Reader) -> bool {
+    r.action.is_none() && !r.objects.is_empty() && asks_presence(lex, toks)
+}
+
+/// Whether the words open a question of where a thing is ("where ...", "is the ...", "are my
+/// ...", "any ...").
+fn asks_presence(lex: &Lexicon, toks: &[Tok]) -> bool {
+    let (Some(first), Some(second)) = (toks.first(), toks.get(1)) else { return false };
+    first.text.starts_with("where")
+        || (matches!(first.text.as_str(), "is" | "are") && second.cls == Cls::Det)
+        || (first.text == "any" && matches!(second.cls, Cls::Content) && lex.is_noun(&lex.lemma(&second.text)))
 }
 
 /// Kinds of stuff (mass nouns) that a query may name as the contents of an action.

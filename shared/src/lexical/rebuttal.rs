@@ -8,7 +8,8 @@
 
 use super::lexicon::{Lexicon, Pos, WordClass};
 use super::matcher::decide;
-use super::tokens::{Piece, words};
+use super::query::resolve_clitics;
+use super::tokens::{Piece, words, words_keeping_clitic};
 use crate::oracle::{Candidate, Choice, Claim, ObjectPhrase, RebuttalParts};
 
 /// Words that deny what follows.
@@ -20,20 +21,61 @@ const PLACE_WORDS: &[&str] = &["there", "here", "visible", "present", "around", 
 
 fn clauses(lex: &Lexicon, text: &str) -> Vec<Vec<String>> {
     let mut out: Vec<Vec<String>> = vec![Vec::new()];
-    for piece in words(text) {
+    // Whether each clause was opened by a conjunction ("... *and* switched on").
+    let mut joined: Vec<bool> = vec![false];
+    // In a clause of the circumstances ("it slid down *when we moved the boxes*").
+    let mut circumstances = false;
+    // "the power's back on", "the cable's been plugged in": a noun's "'s" is often "is" or "has".
+    let pieces = resolve_clitics(lex, words_keeping_clitic(text, &|_| None));
+    for (i, piece) in pieces.iter().enumerate() {
         match piece {
-            Piece::Break | Piece::End => out.push(Vec::new()),
-            Piece::Word(w) if lex.has_class(&w, WordClass::Conj) => out.push(Vec::new()),
+            Piece::Break | Piece::End => {
+                out.push(Vec::new());
+                joined.push(false);
+                circumstances = false;
+            }
+            Piece::Word(w) if lex.has_class(w, WordClass::Conj) => {
+                // A subordinating word and a subject after a clause say when or why the person
+                // knows, not what holds: "when we moved the boxes" names no thing of the claim.
+                let subject_next =
+                    matches!(pieces.get(i + 1), Some(Piece::Word(n)) if CLAUSE_SUBJECTS.contains(&n.as_str()));
+                let after_clause = out.iter().any(|c| !c.is_empty());
+                circumstances = lex.has_class(w, WordClass::Subordinate) && subject_next && after_clause;
+                out.push(Vec::new());
+                joined.push(true);
+            }
             Piece::Word(w) => {
-                if let Some(last) = out.last_mut() {
-                    last.push(w);
+                if !circumstances && let Some(last) = out.last_mut() {
+                    last.push(w.clone());
                 }
             }
+        }
+    }
+    // "the extension's plugged in *and switched on*": a clause that opens with a participle after
+    // "and" says more of the subject before.
+    for k in 1..out.len() {
+        let participle = out[k].first().is_some_and(|w| {
+            lex.base_form(w, Pos::Verb).is_some_and(|b| b != *w && !w.ends_with('s')) && !lex.is_noun(w)
+        });
+        let copula = out[k - 1].iter().position(|w| lex.has_class(w, WordClass::Copula));
+        if joined[k]
+            && participle
+            && let Some(c) = copula
+        {
+            let mut shared = out[k - 1][..=c].to_vec();
+            shared.extend(std::mem::take(&mut out[k]));
+            out[k] = shared;
         }
     }
     out.retain(|c| !c.is_empty());
     out
 }
+
+/// Determiners of a thing the hearer knows.
+const DEFINITE: &[&str] = &["the", "my", "your", "his", "her", "our", "their", "this", "that", "these", "those"];
+
+/// Subjects that open a clause ("when *we* moved the boxes").
+const CLAUSE_SUBJECTS: &[&str] = &["i", "we", "you", "he", "she", "they", "it"];
 
 /// The words of an object phrase, without articles, emphasis and query-frame words.
 fn noun_phrase(lex: &Lexicon, ws: &[String]) -> Option<ObjectPhrase> {
@@ -134,6 +176,18 @@ fn read_clause(lex: &Lexicon, ws: &[String], parts: &mut RebuttalParts) {
     let subject: Vec<String> = ws[..c].iter().filter(|w| content(w)).cloned().collect();
     let rest: Vec<String> = ws[c + 1..].iter().filter(|w| content(w)).cloned().collect();
     let Some(first) = rest.first() else { return };
+    // "the lid's on it", "the cap is off them": a part on or off the thing the explanation was
+    // about is a state of that thing, said by the part's name and the particle.
+    let part = subject.last().filter(|w| lex.has_class(w, WordClass::Part));
+    if let Some(part) = part
+        && rest.len() >= 2
+        && lex.has_class(first, WordClass::Particle)
+        && rest[1..].iter().all(|w| matches!(w.as_str(), "it" | "them"))
+    {
+        let state = format!("{part} {first}");
+        push_claim(lex, parts, Claim { subject: None, state, negated, other: None, robot: false });
+        return;
+    }
     let existential = subject.iter().all(|w| matches!(w.as_str(), "there" | "here" | "it" | "this" | "that"));
     if !subject.is_empty()
         && is_self(lex, &subject)
@@ -160,6 +214,8 @@ fn read_clause(lex: &Lexicon, ws: &[String], parts: &mut RebuttalParts) {
                 lex.has_class(w, WordClass::Det)
                     || lex.has_class(w, WordClass::Degree)
                     || lex.has_class(w, WordClass::Filler)
+                    // "there's no padlock on it *any more*".
+                    || matches!(w.as_str(), "more" | "longer")
             })
             && lex.has_class(&rest[until], WordClass::Particle);
         if about_it && let Some(o) = noun_phrase(lex, &rest[..until]) {
@@ -200,6 +256,23 @@ fn read_clause(lex: &Lexicon, ws: &[String], parts: &mut RebuttalParts) {
     let related =
         |i: usize| noun_phrase(lex, &rest[i + 1..]).map(|o| ObjectPhrase { role: Some(rest[i].clone()), ..o });
     let (state, other) = match prep_at {
+        // "the spare cell's in at the base", "the power's on at the wall": a particle, then where
+        // it is, is the state; the place names no second object.
+        // ("back in the cupboard" stays a relation: "back" is no preposition.)
+        Some(i)
+            if i > 0
+                && rest[..i]
+                    .iter()
+                    .all(|w| lex.has_class(w, WordClass::Particle) && lex.has_class(w, WordClass::Prep)) =>
+        {
+            (rest[..i].join(" "), None)
+        }
+        Some(0)
+            if lex.has_class(&rest[0], WordClass::Particle)
+                && rest.get(1).is_some_and(|w| lex.has_class(w, WordClass::Prep)) =>
+        {
+            (rest[0].clone(), None)
+        }
         Some(0) => (rest[0].clone(), related(0)),
         // "the pump is plugged in": a particle with nothing after it is the verb's.
         Some(i) if i + 1 == rest.len() && lex.has_class(&rest[i], WordClass::Particle) => (rest.join(" "), None),
@@ -229,7 +302,11 @@ fn read_verb_clause(lex: &Lexicon, ws: &[String], negated: bool, parts: &mut Reb
         }
     }
     let Some(first) = content.first() else { return };
-    if lex.has_class(first, WordClass::SelfRef) || matches!(first.as_str(), "i" | "we") {
+    // "Dave's hooked the keg up", "the carer has unlocked it": a one-word subject and a perfect
+    // say what someone did, as "I have ..." does.
+    let perfect = content.get(1).is_some_and(|w| matches!(w.as_str(), "has" | "have" | "had"))
+        && content.get(2).is_some_and(|w| *w != "got" && lex.base_form(w, Pos::Verb).is_some_and(|b| b != **w));
+    if lex.has_class(first, WordClass::SelfRef) || matches!(first.as_str(), "i" | "we") || perfect {
         // The first verb after the pronoun, past auxiliaries ("I have plugged it in"), then its
         // object; a particle right after the verb or at the end belongs to the verb.
         let is_verb = |w: &&String| lex.base_form(w, Pos::Verb).is_some();
@@ -248,6 +325,18 @@ fn read_verb_clause(lex: &Lexicon, ws: &[String], negated: bool, parts: &mut Reb
         // A particle that is also a preposition is the verb's only at the end ("plugged it in",
         // not "put it in the box").
         let last = rest.len().saturating_sub(1);
+        // "I emptied the bucket *down* the sink": a particle after the verb's object, before a
+        // noun, is a preposition of a place.
+        let leads_place = |i: usize| {
+            i > 0
+                && !lex.has_class(&rest[i - 1], WordClass::Particle)
+                && rest.get(i + 1).is_some_and(|n| {
+                    (lex.is_noun(&lex.lemma(n)) || lex.is_any_noun(&lex.lemma(n)))
+                        && !lex.has_class(n, WordClass::Prep)
+                        && !lex.has_class(n, WordClass::Particle)
+                        && !lex.has_class(n, WordClass::Degree)
+                })
+        };
         let at_particle = |i: usize| {
             let w = &rest[i];
             // ... or when a preposition follows it, so it has no phrase of its own ("flipped the
@@ -256,6 +345,7 @@ fn read_verb_clause(lex: &Lexicon, ws: &[String], negated: bool, parts: &mut Reb
                 && (i == last
                     || !lex.has_class(w, WordClass::Prep)
                     || rest.get(i + 1).is_some_and(|next| lex.has_class(next, WordClass::Prep)))
+                && !leads_place(i)
         };
         let lemma = lex.base_form(&verb, Pos::Verb).unwrap_or_else(|| verb.clone());
         let particles: Vec<&String> = (0..rest.len()).filter(|&i| at_particle(i)).map(|i| &rest[i]).collect();
@@ -267,7 +357,12 @@ fn read_verb_clause(lex: &Lexicon, ws: &[String], negated: bool, parts: &mut Reb
             None => verb,
         };
         // "I put it back in the toolbox": the phrase after a preposition is a place.
-        let (rest, place) = match rest.iter().position(|w| lex.has_class(w, WordClass::Prep) && !lex.is_modifier(w)) {
+        let place_at = rest.iter().enumerate().position(|(i, w)| {
+            (lex.has_class(w, WordClass::Prep) && !lex.is_modifier(w))
+                // A particle the verb did not take leads a place ("down the sink").
+                || (lex.has_class(w, WordClass::Particle) && i > 0 && rest.get(i + 1).is_some())
+        });
+        let (rest, place) = match place_at {
             Some(at) => {
                 let place =
                     noun_phrase(lex, &rest[at + 1..]).map(|o| ObjectPhrase { role: Some(rest[at].clone()), ..o });
@@ -277,11 +372,28 @@ fn read_verb_clause(lex: &Lexicon, ws: &[String], negated: bool, parts: &mut Reb
         };
         let pronoun = rest.iter().any(|w| matches!(w.as_str(), "it" | "them" | "that" | "this" | "one"));
         let object = subject_phrase(lex, &rest);
-        if let Some(p) = place {
-            parts.objects.push(p);
+        if let Some(p) = &place {
+            parts.objects.push(p.clone());
         }
         if let Some(o) = &object {
             parts.objects.push(o.clone());
+        }
+        // "I put a fresh ream in the tray": a thing put in or on another is a state of that other,
+        // as "there's paper in the tray" says.
+        // A thing named as known ("I put *the* trowel in the chest") was moved, not supplied.
+        let definite = ws
+            .iter()
+            .skip_while(|w| **w != content[v].as_str())
+            .take_while(|w| !lex.has_class(w, WordClass::Prep))
+            .any(|w| DEFINITE.contains(&w.as_str()));
+        let placing = lex.has_class(&lemma, WordClass::Placing) && !pronoun && !definite;
+        if let (true, Some(o), Some(p)) = (placing, &object, &place)
+            && let Some(role) = &p.role
+        {
+            let state = format!("{} {role}", o.text);
+            let place = ObjectPhrase { text: p.text.clone(), role: None };
+            push_claim(lex, parts, Claim { subject: Some(place), state, negated, other: None, robot: false });
+            return;
         }
         if object.is_some() || pronoun {
             push_claim(lex, parts, Claim { subject: object, state: verb, negated, other: None, robot: false });
@@ -393,6 +505,10 @@ fn forms(lex: &Lexicon, words: Vec<String>) -> Vec<String> {
     words
 }
 
+/// How much a state text that has every word of the person's state gains over one that has only
+/// some of them.
+const COVER_WEIGHT: f32 = 0.1;
+
 /// Chooses the state (candidates `predicate` / `not predicate`, described in words) that a
 /// person's state phrase means.
 pub(crate) fn choose_state(lex: &Lexicon, phrase: &str, candidates: &[Candidate]) -> Choice {
@@ -406,6 +522,9 @@ pub(crate) fn choose_state(lex: &Lexicon, phrase: &str, candidates: &[Candidate]
         .map(|c| {
             let mut best = 0.0f32;
             let mut vetoed = false;
+            // How many of the said words one text has ("the *lid* is *on*": `lid_on`, not
+            // `power_on`), which parts candidates that fit one word equally well.
+            let mut cover = 0.0f32;
             let texts = std::iter::once(c.symbol.trim_start_matches("not ").replace(['_', '-'], " "))
                 .filter(|_| !c.symbol.starts_with("not "))
                 .chain(c.descriptions.iter().cloned());
@@ -414,17 +533,24 @@ pub(crate) fn choose_state(lex: &Lexicon, phrase: &str, candidates: &[Candidate]
                 if described.iter().any(|w| NEGATIONS.contains(&w.as_str())) {
                     continue;
                 }
+                let described = forms(lex, described);
+                let mut exact = 0usize;
                 for s in &said_forms {
-                    for d in &forms(lex, described.clone()) {
+                    let mut fits_one = false;
+                    for d in &described {
                         let fit = word_fit(lex, s, d);
                         if fit < 0.0 {
                             vetoed = true;
                         }
+                        fits_one |= fit >= 0.95;
                         best = best.max(fit);
                     }
+                    exact += usize::from(fits_one);
                 }
+                cover = cover.max(exact as f32 / said_forms.len() as f32);
             }
-            if vetoed && best < 0.95 { 0.0 } else { best }
+            let cover = if said_forms.len() > 1 { COVER_WEIGHT * cover } else { 0.0 };
+            if vetoed && best < 0.95 { 0.0 } else { best + cover }
         })
         .collect();
     decide(&scores)

@@ -98,6 +98,20 @@ pub(crate) fn words(text: &str) -> Vec<Piece> {
 /// [`words`], reading a hyphenated word ("clip-on", "blow-up") as the one word `compound` gives
 /// for it (the lexicon's compound), and as its parts when it gives none.
 pub(crate) fn words_joining(text: &str, compound: &dyn Fn(&str) -> Option<String>) -> Vec<Piece> {
+    words_with(text, compound, false)
+}
+
+/// The clitic `'s` of a noun, kept as a word of its own by [`words_keeping_clitic`]: it is a
+/// possessive ("the dehumidifier's bucket") or "is"/"has" ("the shredder's jammed"), which only the
+/// words after it tell.
+pub(crate) const CLITIC_S: &str = "'s";
+
+/// [`words_joining`], keeping a noun's `'s` as the word [`CLITIC_S`] instead of dropping it.
+pub(crate) fn words_keeping_clitic(text: &str, compound: &dyn Fn(&str) -> Option<String>) -> Vec<Piece> {
+    words_with(text, compound, true)
+}
+
+fn words_with(text: &str, compound: &dyn Fn(&str) -> Option<String>, keep_clitic: bool) -> Vec<Piece> {
     let mut out: Vec<Piece> = Vec::new();
     let mut count = 0usize;
     let mut cur = String::new();
@@ -111,7 +125,7 @@ pub(crate) fn words_joining(text: &str, compound: &dyn Fn(&str) -> Option<String
         } else if !cur.is_empty() && *cur_len <= MAX_WORD_LEN {
             let w = cur.trim_matches(|c| c == '\'' || c == '-' || c == '_');
             let joined = w.contains('-').then(|| compound(w)).flatten();
-            for part in joined.map_or_else(|| expand(w), |j| vec![j]) {
+            for part in joined.map_or_else(|| expand(w, keep_clitic), |j| vec![j]) {
                 out.push(Piece::Word(part));
                 *count += 1;
             }
@@ -153,7 +167,7 @@ pub(crate) fn words_joining(text: &str, compound: &dyn Fn(&str) -> Option<String
 }
 
 /// Contractions and hyphens: `can't` -> `can not`, `light-green` -> `light green`.
-fn expand(w: &str) -> Vec<String> {
+fn expand(w: &str, keep_clitic: bool) -> Vec<String> {
     let fixed: &[(&str, &[&str])] = &[
         ("can't", &["can", "not"]),
         ("cant", &["can", "not"]),
@@ -209,6 +223,11 @@ fn expand(w: &str) -> Vec<String> {
             if let Some(verb) = verb {
                 out.extend(expand_hyphens(&w));
                 out.push(verb.to_string());
+                return out;
+            }
+            if keep_clitic && suffix == "'s" && !w.is_empty() {
+                out.extend(expand_hyphens(&w));
+                out.push(CLITIC_S.to_string());
                 return out;
             }
             break;
