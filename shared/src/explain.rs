@@ -272,6 +272,10 @@ impl<'a> Pipeline<'a> {
         let mut candidates = action_candidates(self.scene, self.options.use_dictionary);
         for (candidate, schema) in candidates.iter_mut().zip(&self.scene.domain.actions) {
             candidate.descriptions.extend(result_descriptions(schema));
+            if self.oracle.reads_word_by_word() && crate::lexical::changes_whole_state(schema, &self.scene.domain.types)
+            {
+                candidate.descriptions.push(crate::lexical::WHOLE_STATE.to_owned());
+            }
         }
         candidates
     }
@@ -448,7 +452,24 @@ impl<'a> Pipeline<'a> {
                 _ => String::new(),
             };
             let mut kept = Vec::new();
-            for (i, o) in objects.into_iter().enumerate() {
+            for (i, mut o) in objects.into_iter().enumerate() {
+                // "Get the screenwash out of *the boot*": a place that names no class, whose head
+                // the predicates or skills of one other thing name, is that thing.
+                if i > 0 && matches!(o.class, Class::Unknown) && o.phrase.role.is_some() {
+                    let head = o.phrase.text.split_whitespace().next_back().unwrap_or("").to_lowercase();
+                    let head =
+                        lexicon.base_form(&head, crate::lexical::Pos::Noun).unwrap_or_else(|| lexicon.lemma(&head));
+                    if let Some(c) = (head.len() >= 3).then(|| self.owner_named_by_symbols(&head)).flatten()
+                        && c != primary_class
+                    {
+                        self.note(
+                            1,
+                            "object_database",
+                            format!("\"{}\" is a part of {c}: my models name it for {c}", o.phrase.text),
+                        );
+                        o.class = Class::Known(c);
+                    }
+                }
                 // "fetch the stool *for the bathroom*": whom or what an action is for is no
                 // object it acts on.
                 let purpose = o.phrase.role.as_deref() == Some("for");
@@ -522,18 +543,55 @@ impl<'a> Pipeline<'a> {
     fn skills_naming(&self, class: &str, word: &str) -> Vec<String> {
         let grounder = &self.scene.grounder;
         let instances = self.instances(class);
+        let kinds = KindsOf::new(word);
         self.scene
             .domain
             .actions
             .iter()
             .filter(|a| {
-                crate::lexical::tokens(&a.name).iter().any(|t| names_word(t, word))
+                crate::lexical::tokens(&a.name).iter().any(|t| names_word(t, word) || kinds.names(t))
                     && grounder
                         .schema(&a.name)
                         .is_some_and(|s| instances.iter().any(|&i| !grounder.parameters_accepting(s, i).is_empty()))
             })
             .map(|a| a.name.clone())
             .collect()
+    }
+
+    /// The one class whose observed instances a predicate or a skill of one parameter takes,
+    /// when the predicate's or skill's name has `word` among its words (as [`names_word`]
+    /// reads them): "the boot" of the car for `(boot_open ?c - car)` and `open_boot`, "the
+    /// subtitles" of the television for `(subtitles_on ?v)`. `None` when no such symbol is
+    /// declared or the things they take are of several classes.
+    fn owner_named_by_symbols(&self, word: &str) -> Option<String> {
+        let domain = &self.scene.domain;
+        let grounder = &self.scene.grounder;
+        let types: Vec<&str> = domain
+            .predicates
+            .iter()
+            .map(|p| (&p.name, &p.parameters))
+            .chain(domain.actions.iter().map(|a| (&a.name, &a.parameters)))
+            .filter(|(name, parameters)| {
+                parameters.len() == 1 && crate::lexical::tokens(name).iter().any(|t| names_word(t, word))
+            })
+            .flat_map(|(_, parameters)| parameters.iter().flat_map(|p| p.types.iter().map(String::as_str)))
+            .collect();
+        if types.is_empty() {
+            return None;
+        }
+        let mut classes: Vec<&str> = self
+            .scene
+            .instances
+            .iter()
+            .filter(|i| grounder.object(&i.id).is_some_and(|o| types.iter().any(|t| grounder.object_has_type(o, t))))
+            .map(|i| i.class.as_str())
+            .collect();
+        classes.sort_unstable();
+        classes.dedup();
+        match classes.as_slice() {
+            [one] => Some((*one).to_owned()),
+            _ => None,
+        }
     }
 
     /// Whether the action phrase or the role of the thing says the part is taken out (`Some(true)`)
@@ -553,6 +611,17 @@ impl<'a> Pipeline<'a> {
         {
             Some(true)
         } else if role.is_some_and(|r| matches!(r, "in" | "into" | "inside" | "onto")) {
+            Some(false)
+        } else if role == Some("on")
+            && (particles.contains(&"back")
+                || words.first().is_some_and(|v| {
+                    lexicon.needs_place(
+                        &lexicon.base_form(v, crate::lexical::Pos::Verb).unwrap_or_else(|| (*v).to_owned()),
+                    )
+                }))
+        {
+            // "Put the lid back *on* the bin": put on, not the lid where it is ("the drawer on
+            // the chest").
             Some(false)
         } else {
             None
@@ -582,15 +651,23 @@ impl<'a> Pipeline<'a> {
         // a relation of its head alone ("bolt" for a roll of bags): no word of its own names it.
         let named_by_relation = |class: &str| {
             candidates.iter().find(|c| c.symbol == class).is_some_and(|c| {
-                let own = crate::lexical::tokens(class).into_iter().chain(
-                    c.descriptions.iter().flat_map(|d| d.split_whitespace().map(str::to_lowercase).collect::<Vec<_>>()),
-                );
+                // A description's words up to its first preposition: what the thing has
+                // ("cold frame *with a glass lid*") is no name of it.
+                let own = crate::lexical::tokens(class).into_iter().chain(c.descriptions.iter().flat_map(|d| {
+                    d.split_whitespace()
+                        .map(str::to_lowercase)
+                        .take_while(|w| !lexicon.is_preposition(w))
+                        .collect::<Vec<_>>()
+                }));
                 !own.map(|w| lexicon.base_form(&w, crate::lexical::Pos::Noun).unwrap_or_else(|| lexicon.lemma(&w)))
                     .any(|w| w == head)
             })
         };
+        // "Stick some paper in the printer": a phrase that fits several classes none of which
+        // is in sight is a content of a later thing whose skill names it (`load_paper`).
+        let unseen_kinds = matches!(first.class, Class::Ambiguous { observed: false, .. });
         let loose = match &first.class {
-            Class::Unknown => None,
+            Class::Unknown | Class::Ambiguous { observed: false, .. } => None,
             Class::Known(c) => Some(c.clone()),
             Class::Ambiguous { .. } => return Ok(()),
         };
@@ -614,12 +691,15 @@ impl<'a> Pipeline<'a> {
                 }
                 // "The glass doors on the bookcase": a part (`part` in the lexicon) that names no
                 // class stands for the thing it is on, whether or not a skill names it.
-                let part = loose.is_none() && o.phrase.role.is_some() && lexicon.is_part(&head);
+                // A part word that names a known class only by a relation ("straps" of a strip
+                // light) is the part too.
+                let part =
+                    loose.as_deref().is_none_or(named_by_relation) && o.phrase.role.is_some() && lexicon.is_part(&head);
                 let wiped = loose.is_none()
                     && cleaning
                     && o.phrase.role.as_deref().is_some_and(|r| SOURCE_ROLES.contains(&r))
                     && self.has_instances(c);
-                (!skills.is_empty() || part || wiped).then_some((k, skills))
+                (!skills.is_empty() || ((part || wiped) && !unseen_kinds)).then_some((k, skills))
             }
             _ => None,
         });
@@ -630,21 +710,39 @@ impl<'a> Pipeline<'a> {
                 owner.phrase.role = None;
                 (owner, skills)
             }
+            None if unseen_kinds => return Ok(()),
             None => {
                 // "the cot side": the noun before the head names the thing.
-                if before.is_empty() || (loose.is_some() && !absent) {
-                    return Ok(());
+                let mut found = None;
+                if !before.is_empty() && (loose.is_none() || absent) {
+                    let phrase = ObjectPhrase { text: before.join(" "), role: first.phrase.role.clone() };
+                    if let Class::Known(c) = self.match_class(&phrase, candidates)? {
+                        let skills = self.skills_naming(&c, &head);
+                        // "the kiln door": a part the lexicon knows stands for the thing before it.
+                        let part = loose.is_none() && lexicon.is_part(&head) && self.has_instances(&c);
+                        if !skills.is_empty() || part {
+                            found = Some((Object { phrase, class: Class::Known(c) }, skills));
+                        }
+                    }
                 }
-                let phrase = ObjectPhrase { text: before.join(" "), role: first.phrase.role.clone() };
-                let Class::Known(c) = self.match_class(&phrase, candidates)? else { return Ok(()) };
-                let skills = self.skills_naming(&c, &head);
-                // "the kiln door": a part the lexicon knows stands for the thing before it.
-                let part = loose.is_none() && lexicon.is_part(&head) && self.has_instances(&c);
-                if skills.is_empty() && !part {
-                    return Ok(());
+                // "Open the boot", "turn the subtitles off": the one thing whose predicates or
+                // skills name the part.
+                // A noun before the head makes a thing of its own ("the *pressure* washer"), not
+                // the part ("the *front* tyres").
+                let kind_of_its_own =
+                    before.iter().any(|w| !lexicon.is_modifier(w) && !lexicon.is_adjective(&lexicon.lemma(w)));
+                if found.is_none()
+                    && loose.is_none()
+                    && !kind_of_its_own
+                    && let Some(c) = self.owner_named_by_symbols(&head)
+                {
+                    let skills = self.skills_naming(&c, &head);
+                    let phrase = ObjectPhrase { text: self.namer.class(&c), role: first.phrase.role.clone() };
+                    found = Some((Object { phrase, class: Class::Known(c) }, skills));
                 }
+                let Some(found) = found else { return Ok(()) };
                 self.part_removed = Self::part_direction(action.as_deref(), None);
-                (Object { phrase, class: Class::Known(c) }, skills)
+                found
             }
         };
         self.part_word = head;
@@ -900,6 +998,12 @@ impl<'a> Pipeline<'a> {
         let particles: Vec<&str> = action_phrase.split_whitespace().skip(1).collect();
         let particle = particles.iter().copied().find(|w| matches!(*w, "on" | "off"));
         let var_of = |t: &Term| matches!(t, Term::Var(_));
+        let directions: Vec<&str> = self
+            .query_words
+            .iter()
+            .map(String::as_str)
+            .filter(|w| matches!(*w, "on" | "off" | "up" | "down" | "in" | "out"))
+            .collect();
         let mut scored: Vec<(usize, usize)> = Vec::new();
         for i in (0..candidates.len()).filter(|&i| takes(i)) {
             let Some(schema) = self.scene.domain.actions.iter().find(|a| a.name == candidates[i].symbol) else {
@@ -938,10 +1042,30 @@ impl<'a> Pipeline<'a> {
             let mut score = said.iter().filter(|w| words.contains(w)).collect::<std::collections::HashSet<_>>().len();
             // "Pop the lid up": a particle that the skill's effects contradict (it makes "lid
             // up" false) does not name it.
+            // "Put the blind down" for `lower_blind`, which makes `(blind_up ?b)` false: the
+            // particle's agreement counts whether or not the skill's verb is near the one said.
             let agrees = particle_agrees(schema, &particles);
-            if agrees != Some(false) && verbs.iter().all(|v| *v == verb || lexicon.verb_similarity(&verb, v) >= 0.5) {
-                score += particles.iter().filter(|p| words.iter().any(|w| w == *p)).count();
-            } else if agrees == Some(true) {
+            let near_verb = verbs.iter().all(|v| *v == verb || lexicon.verb_similarity(&verb, v) >= 0.5);
+            let in_name = if agrees != Some(false) && near_verb {
+                particles.iter().filter(|p| words.iter().any(|w| w == *p)).count()
+            } else {
+                0
+            };
+            // Not when its name says a part the query does not ("put the chair down" is not
+            // `lower_footrest`).
+            let part_unsaid = name.iter().skip(1).any(|w| {
+                let w = lemma(w);
+                !object_words.contains(&w)
+                    && !said.contains(&w)
+                    && lexicon.is_content_word(&w)
+                    && lexicon.is_any_noun(&w)
+            });
+            let agreeing = agrees == Some(true) && !part_unsaid;
+            score += in_name.max(usize::from(agreeing));
+            // "Get the lid *off* the crate", read as opening the crate: with no particle in the
+            // action, a direction word of the query tells apart two skills its other words name
+            // alike (`remove_lid` makes `(lid_off ?c)` true, `replace_lid` false).
+            if score > 0 && particles.is_empty() && particle_agrees(schema, &directions) == Some(true) {
                 score += 1;
             }
             score += if !switch {
@@ -1050,7 +1174,12 @@ impl<'a> Pipeline<'a> {
         let verb = lexicon.base_form(verb, crate::lexical::Pos::Verb).unwrap_or_else(|| (*verb).to_owned());
         // "Kill the light": a verb with no particle, one of whose senses is a way of switching
         // off (or on) and of no other.
+        // Not a verb that is a word of a skill's own name ("cut the tape" for `cut_tape`).
+        let names_skill = || self.scene.domain.actions.iter().any(|a| crate::lexical::tokens(&a.name).contains(&verb));
         if !rest.iter().any(|w| matches!(*w, "on" | "off")) {
+            if names_skill() {
+                return None;
+            }
             let below = |p: &str| lexicon.is_troponym_of(&verb, &format!("switch_{p}"));
             return match (below("on"), below("off")) {
                 (true, false) => Some("turn on"),
@@ -1765,6 +1894,34 @@ fn names_word(symbol_word: &str, word: &str) -> bool {
         .any(|t| t.ends_with(word) && (t.len() == word.len() || t.len() == word.len() + PREFIX))
 }
 
+/// The kinds of a part's word, for a symbol that names the part by a narrower word: "the catch"
+/// is the `latch` of `unlatch_frame` (a latch is a catch in WordNet). Only the word's own
+/// synsets and one step below them.
+struct KindsOf {
+    above: std::collections::HashMap<u32, u8>,
+}
+
+impl KindsOf {
+    fn new(word: &str) -> Self {
+        let lexicon = crate::lexical::Lexicon::embedded();
+        KindsOf { above: lexicon.ancestor_map(word, crate::lexical::Pos::Noun) }
+    }
+
+    /// Whether a word of a symbol (as it is, or after a prefix of [`PREFIX`] letters: `unlatch`)
+    /// is a noun of the same synset as the part's word or one step below it.
+    fn names(&self, symbol_word: &str) -> bool {
+        if self.above.is_empty() || symbol_word.len() < 3 {
+            return false;
+        }
+        let lexicon = crate::lexical::Lexicon::embedded();
+        let bare = symbol_word.get(PREFIX..).filter(|b| b.len() >= 3 && symbol_word.starts_with("un"));
+        [Some(symbol_word), bare].into_iter().flatten().any(|w| {
+            let lemma = lexicon.lemma(w);
+            lexicon.is_any_noun(&lemma) && lexicon.noun_relation(&self.above, &lemma) >= 0.9
+        })
+    }
+}
+
 /// Whether a skill leaves its object as a particle says ("up": it makes a state of "up" true or
 /// one of "down" false: `Some(true)`), the other way (`Some(false)`), or neither.
 fn particle_agrees(schema: &crate::pddl::ActionSchema, particles: &[&str]) -> Option<bool> {
@@ -1804,6 +1961,7 @@ fn particle_agrees(schema: &crate::pddl::ActionSchema, particles: &[&str]) -> Op
 /// name says `word`.
 fn part_effects(schema: &crate::pddl::ActionSchema, word: &str) -> (bool, bool) {
     let (mut adds, mut dels) = (false, false);
+    let kinds = KindsOf::new(word);
     for e in &schema.effects {
         let (atom, add) = match e {
             EffectItem::Add(a) => (a, true),
@@ -1811,7 +1969,7 @@ fn part_effects(schema: &crate::pddl::ActionSchema, word: &str) -> (bool, bool) 
             _ => continue,
         };
         if atom.args.iter().any(|t| matches!(t, Term::Var(_)))
-            && crate::lexical::tokens(&atom.predicate).iter().any(|t| names_word(t, word))
+            && crate::lexical::tokens(&atom.predicate).iter().any(|t| names_word(t, word) || kinds.names(t))
         {
             if add {
                 adds = true;

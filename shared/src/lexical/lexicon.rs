@@ -749,6 +749,11 @@ impl Lexicon {
         self.has_class(word, WordClass::Aspect) || self.has_class(&self.lemma(word), WordClass::Aspect)
     }
 
+    /// Whether `word` is a preposition that introduces a role ("with", "of", "under").
+    pub fn is_preposition(&self, word: &str) -> bool {
+        self.has_class(word, WordClass::Prep)
+    }
+
     /// Whether `word` names a part a person names for the whole ("lid", "door").
     pub fn is_part(&self, word: &str) -> bool {
         self.has_class(word, WordClass::Part) || self.has_class(&self.lemma(word), WordClass::Part)

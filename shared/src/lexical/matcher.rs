@@ -3,9 +3,9 @@
 
 use std::collections::HashMap;
 
-use super::RESULT_PREFIX;
 use super::lexicon::{Lexicon, Modifier, Pos, WordClass, max_typos};
 use super::tokens::{Piece, edit_distance, tokens, words_joining};
+use super::{RESULT_PREFIX, WHOLE_STATE};
 use crate::oracle::{Candidate, Choice, MatchKind};
 
 /// Scores below this are no match.
@@ -118,6 +118,9 @@ struct View {
     /// a state named by such a value (`(lamp_lit_on ?l)` added: `on` true; deleted: `on` false), as
     /// the positive value's word and whether it holds after the skill.
     state_values: Vec<(String, bool)>,
+    /// Action candidates: the skill's one effect is a state of the whole thing, named by its
+    /// type ([`WHOLE_STATE`]).
+    whole_state: bool,
     /// Objects: nouns that make the candidate's own name a subkind (`hair` of "hair brush").
     noun_modifiers: Vec<String>,
 }
@@ -371,7 +374,9 @@ fn view(lex: &Lexicon, kind: MatchKind, c: &Candidate) -> View {
             let result_lemma = lex.lemma(result);
             v.nouns.retain(|n| *n != result_lemma);
         }
-        for d in c.descriptions.iter().filter_map(|d| d.strip_prefix(RESULT_PREFIX)).take(MAX_RESULTS) {
+        v.whole_state = c.descriptions.iter().any(|d| d == WHOLE_STATE);
+        let results = c.descriptions.iter().filter(|d| *d != WHOLE_STATE);
+        for d in results.filter_map(|d| d.strip_prefix(RESULT_PREFIX)).take(MAX_RESULTS) {
             read_result_words(lex, &mut v, d);
         }
         let plain = c.descriptions.iter().filter(|d| !d.starts_with(RESULT_PREFIX));
@@ -783,7 +788,21 @@ fn score_object(lex: &Lexicon, p: &ObjectPhrase, v: &View) -> f32 {
                 score -= 0.3;
             }
         } else {
-            let best = v.words.iter().map(|t| word_score(lex, m, t, Pos::Noun)).fold(0.0, f32::max);
+            let mut best = v.words.iter().map(|t| word_score(lex, m, t, Pos::Noun)).fold(0.0, f32::max);
+            // "the herb seedling" for a basil seedling: a noun before the head that is the
+            // candidate's own such noun or a kind one step above it (basil is a herb).
+            if best < 0.5
+                && i < p.before_head
+                && p.head.is_some()
+                && lex.is_noun(&m.lemma)
+                && !v.noun_modifiers.is_empty()
+            {
+                let above = lex.ancestor_map(&m.lemma, Pos::Noun);
+                let kind = v.noun_modifiers.iter().map(|n| lex.noun_relation(&above, n)).fold(0.0f32, f32::max);
+                if kind >= 0.9 {
+                    best = kind;
+                }
+            }
             // "the toilet brush" is not the hair brush nor the toothbrush: a noun that makes
             // the phrase a subkind, when the candidate is another subkind of the same head.
             // An adjective as well ("spare", "crystal") may only say how the thing is.
@@ -856,7 +875,29 @@ fn action_phrase(
             });
         }
     }
+    // "Undo the lock", "undo the zip": the verb that reverses the noun's own verb (`unlock`,
+    // `unzip`), when the lexicon has it; the noun is then no result of its own.
+    let mut reversed: Vec<usize> = Vec::new();
+    if lemma == "undo" {
+        for (i, n) in rest.iter().filter(|w| !is_prep(w)).enumerate() {
+            let un = format!("un{}", lex.lemma(n));
+            if lex.is_any_verb(&un) {
+                let others: Vec<String> =
+                    nouns.iter().enumerate().filter(|(j, _)| *j != i).map(|(_, x)| x.clone()).collect();
+                readings.push(ActionReading {
+                    head: probe(lex, &un, Pos::Verb, cache),
+                    weight: 1.0,
+                    preps: preps.clone(),
+                    nouns: others,
+                });
+                reversed.push(i);
+            }
+        }
+    }
     for (i, n) in rest.iter().filter(|w| !is_prep(w)).enumerate() {
+        if reversed.contains(&i) {
+            continue;
+        }
         if let Some(result) = result_verb(lex, n) {
             let others: Vec<String> =
                 nouns.iter().enumerate().filter(|(j, _)| *j != i).map(|(_, x)| x.clone()).collect();
@@ -948,15 +989,34 @@ fn score_readings(lex: &Lexicon, all: &[ActionReading], particles: &[String], v:
     // The skill's result said in so many words ("put the phone *on charge*" for a skill that
     // makes `(on_charge ?g)`): as sure as its own name with its particle.
     // Its particles too ("*on* charge"), or the noun alone ("put charge"), a little less.
+    // Not a result with no particle, named by a verb of its own ("*cut* the tape" is not
+    // `tape_up`, which makes `(taped ?c)`): only a light verb or one of putting says it so.
+    let light = |r: &ActionReading| {
+        let verb = r.head.lemma.as_str();
+        lex.has_class(verb, WordClass::Light) || lex.has_class(verb, WordClass::Placing)
+    };
     let result_said = readings
         .first()
         .map(|r| {
             v.results
                 .iter()
-                .filter(|(content, _)| content.iter().all(|c| r.nouns.contains(c)))
+                .filter(|(content, parts)| {
+                    content.iter().all(|c| r.nouns.contains(c)) && (!parts.is_empty() || light(r))
+                })
                 .map(|(_, parts)| {
                     let all = parts.iter().all(|p| said.contains(&same_preposition(p)));
-                    if all { RESULT_SAID_SCORE } else { RESULT_SAID_SCORE - PREP_SAID }
+                    // "Take the cushion *off*" is not `replace_cushion`, which makes `(cushion_on
+                    // ?l)`: the opposite particle said.
+                    let denied = parts.iter().any(|p| {
+                        opposite_particle(lex, same_preposition(p)).is_some_and(|o| said.contains(&o.as_str()))
+                    });
+                    if denied {
+                        0.0
+                    } else if all {
+                        RESULT_SAID_SCORE
+                    } else {
+                        RESULT_SAID_SCORE - PREP_SAID
+                    }
                 })
                 .fold(0.0f32, f32::max)
         })
@@ -1025,12 +1085,33 @@ fn score_readings(lex: &Lexicon, all: &[ActionReading], particles: &[String], v:
     // keep "turn it on" from meaning it.
     let no_switch_particle = v.particles.iter().all(|p| !matches!(same_preposition(p), "on" | "off"));
     let guess = if state_said && no_switch_particle { STATE_GUESS } else { 0.0 };
+    // "Switch the printer on" for `printer_power_on`, whose one effect makes `(printer_on ?r)`
+    // true: the value said is the state the skill leaves, surer than a verb that only a concept
+    // relates (`start_print` for "switch on").
+    let sure = if value_said && v.whole_state { VALUE_SAID_SCORE } else { ACTION_THRESHOLD };
     ActionScore {
-        score: if by_particle { ACTION_THRESHOLD } else { 0.0 },
+        score: if by_particle { sure } else { 0.0 },
         agreement,
         loose: loose(lex, all, v).max(guess),
-        own: if state { ACTION_THRESHOLD } else { 0.0 },
+        own: if state { sure } else { 0.0 },
     }
+}
+
+/// A phrasal verb of switching whose particle is the value a skill's one state of the whole
+/// thing is left in ("switch it *on*" for `(printer_on ?r)` made true) names the skill this
+/// surely: above an action concept's member (0.92).
+const VALUE_SAID_SCORE: f32 = 0.95;
+
+/// The particle that says the other way: "off" of "on" (a two-valued dimension of the lexicon),
+/// "down" of "up", "out" of "in".
+fn opposite_particle(lex: &Lexicon, p: &str) -> Option<String> {
+    if let Some(o) = lex.modifier(p).and_then(|m| lex.opposite_value(m)) {
+        return Some(o.to_string());
+    }
+    [("up", "down"), ("in", "out")]
+        .iter()
+        .find_map(|&(a, b)| if a == p { Some(b) } else { (b == p).then_some(a) })
+        .map(str::to_string)
 }
 
 /// A skill's score for a phrase, and whether the phrase said the particles of the skill's
@@ -1160,8 +1241,31 @@ pub(crate) fn choose(
         {
             scores = candidates.iter().map(|c| score_object(lex, &whole, views.get(lex, kind, c))).collect();
         }
+        // "the drawers", "the glasses": a plural whose base form is a lemma of another sense
+        // (underwear, spectacles) that names no candidate names what its regular singular does.
+        if matches!(decide(&scores), Choice::NoMatch)
+            && let Some(singular) = regular_singular_head(lex, &p, cache)
+        {
+            scores = candidates.iter().map(|c| score_object(lex, &singular, views.get(lex, kind, c))).collect();
+        }
     }
     decide(&scores)
+}
+
+/// The phrase with its head read as the regular singular of a plural that is a lemma of its own
+/// ("drawers" as "drawer"), when that singular is a household noun; the other words as they were.
+fn regular_singular_head(
+    lex: &Lexicon,
+    p: &ObjectPhrase,
+    cache: &mut HashMap<String, Option<String>>,
+) -> Option<ObjectPhrase> {
+    let head = p.head.as_ref()?;
+    if head.lemma != head.text {
+        return None;
+    }
+    let singular = lex.regular_singulars(&head.text).into_iter().find(|s| *s != head.lemma && lex.is_noun(s))?;
+    let modifiers = p.modifiers.iter().map(|m| probe(lex, &m.text, Pos::Adjective, cache)).collect();
+    Some(ObjectPhrase { head: Some(probe(lex, &singular, Pos::Noun, cache)), modifiers, before_head: p.before_head })
 }
 
 /// The phrase of the whole a part belongs to: the noun before a part word (`part` in the

@@ -79,6 +79,42 @@ pub fn result_descriptions(schema: &ActionSchema) -> Vec<String> {
     out
 }
 
+/// A description the pipeline adds, for the embedded matcher only, to a skill whose one effect
+/// is a state of its object named by the object's own type and a value (`(printer_on ?r -
+/// printer)`): the state of the whole thing, which "switch it on" names surely; not a part's
+/// (`(pads_on ?u - tens)`).
+pub const WHOLE_STATE: &str = "result: =whole state";
+
+/// Whether `schema`'s one effect is a state of its one object whose name is the object's type
+/// (or a supertype's, as declared in `types`) followed by one more word: `(printer_on ?r)` of a
+/// `printer`, `(fan_off ?f)` of a `fan`.
+pub fn changes_whole_state(schema: &ActionSchema, types: &std::collections::BTreeMap<String, Vec<String>>) -> bool {
+    let ([EffectItem::Add(atom) | EffectItem::Del(atom)], [parameter]) =
+        (schema.effects.as_slice(), schema.parameters.as_slice())
+    else {
+        return false;
+    };
+    if !matches!(atom.args.as_slice(), [Term::Var(v)] if *v == parameter.name) {
+        return false;
+    }
+    let words: Vec<&str> = atom.predicate.split(['_', '-']).collect();
+    let [thing @ .., _value] = words.as_slice() else { return false };
+    if thing.is_empty() {
+        return false;
+    }
+    let name = thing.join("_");
+    let mut kinds: Vec<&str> = parameter.types.iter().map(String::as_str).collect();
+    let mut i = 0;
+    while i < kinds.len() && i < 16 {
+        if kinds[i] == name {
+            return true;
+        }
+        kinds.extend(types.get(kinds[i]).into_iter().flatten().map(String::as_str));
+        i += 1;
+    }
+    false
+}
+
 /// Typo corrections remembered by an oracle are capped at this many words.
 const MAX_CACHE: usize = 4096;
 
