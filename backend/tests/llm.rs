@@ -501,7 +501,7 @@ fn the_seed_and_the_bounds_go_over_the_wire() {
     assert!(requests[1..4].iter().all(|r| r.body["seed"] == json!(42)));
     assert!(requests[4].body.get("seed").is_none());
     let schema = &requests[0].body["response_format"]["json_schema"]["schema"];
-    assert_eq!(schema["properties"]["skills"]["maxItems"], json!(8));
+    assert_eq!(schema["properties"]["skills"]["maxItems"], json!(4));
     assert_eq!(schema["properties"]["skills"]["uniqueItems"], json!(true));
     assert_eq!(schema["properties"]["objects"]["maxItems"], json!(6));
     assert_eq!(schema["properties"]["objects"]["items"]["properties"]["text"]["maxLength"], json!(60));

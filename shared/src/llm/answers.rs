@@ -31,7 +31,7 @@ pub const MAX_TEXT_CHARS: usize = 60;
 /// The longest preposition (`role`) the schema allows.
 pub const MAX_ROLE_CHARS: usize = 12;
 /// At most this many symbols in one list of an answer (fewer when fewer are offered).
-pub const MAX_CHOICES: usize = 8;
+pub const MAX_CHOICES: usize = 4;
 /// Characters per token assumed when the answer's length bound becomes `max_tokens`: JSON
 /// punctuation, symbols and short words are denser than prose (about four characters a token).
 const CHARS_PER_TOKEN: usize = 2;

@@ -571,7 +571,7 @@ fn every_list_and_string_is_bounded_and_max_tokens_fits() {
     // The longest valid fused answer on the kitchen: 18 classes, 12 skills, 6 objects.
     let fused = &every_question()[5];
     assert_eq!(fused.question(), "explanation_reading");
-    expect!["2926 chars, 1495 max_tokens"].assert_eq(&format!(
+    expect!["2490 chars, 1277 max_tokens"].assert_eq(&format!(
         "{} chars, {} max_tokens",
         max_answer_chars(&fused.response_format.json_schema.schema).unwrap(),
         fused.max_tokens
