@@ -226,6 +226,14 @@ struct Reader {
 }
 
 impl Reader {
+    /// `verb`, at token `at`, is the request's action: the phrase read so far is closed first.
+    fn take_action(&mut self, lex: &Lexicon, verb: &str, at: usize) {
+        self.flush(lex);
+        self.action = Some(verb.to_owned());
+        self.action_verb = verb.to_owned();
+        self.action_at = Some(at);
+    }
+
     fn flush(&mut self, lex: &Lexicon) {
         let all = |class| self.np.iter().all(|w| lex.has_class(w, class));
         // "a bit", "for seven": an amount or a time, not an object.
@@ -436,30 +444,21 @@ fn read_sentence(lex: &Lexicon, toks: &[Tok]) -> Reader {
             && toks[idx - 1].text != "how"
             && next.is_some_and(|n| (n.cls == Cls::Particle || n.particle) && phrasal(lex, &t.text, &n.text, false))
         {
-            r.flush(lex);
-            r.action = Some(t.text.clone());
-            r.action_verb = t.text.clone();
-            r.action_at = Some(idx);
+            r.take_action(lex, &t.text, idx);
             prev = Cls::Content;
             continue;
         }
         if not_working(lex, &r, toks, idx) {
             // "why isn't the pump running", "the tap's not working", "why's the heater not on":
             // to say a thing is not in its working state is to ask for what brings it about.
-            r.flush(lex);
-            r.action = Some(TURN_ON.to_string());
-            r.action_verb = TURN_ON.to_string();
-            r.action_at = Some(idx);
+            r.take_action(lex, TURN_ON, idx);
             prev = Cls::Particle;
             continue;
         }
         if let Some(verb) = negated_verb(lex, &r, toks, idx) {
             // "why won't the printer print", "why isn't the kettle boiling", "why isn't the tray
             // warming up": the verb that the thing is said not to do is the action.
-            r.flush(lex);
-            r.action = Some(verb.clone());
-            r.action_verb = verb;
-            r.action_at = Some(idx);
+            r.take_action(lex, &verb, idx);
             prev = Cls::Content;
             continue;
         }
@@ -566,10 +565,7 @@ fn read_sentence(lex: &Lexicon, toks: &[Tok]) -> Reader {
                     && matches!(prev, Cls::Break | Cls::Frame | Cls::Conj)
                     && next.is_some_and(|n| n.cls == Cls::Det)
                 {
-                    r.flush(lex);
-                    r.action = Some(t.text.clone());
-                    r.action_verb = t.text.clone();
-                    r.action_at = Some(idx);
+                    r.take_action(lex, &t.text, idx);
                     prev = Cls::Content;
                     continue;
                 }
@@ -652,10 +648,7 @@ fn read_sentence(lex: &Lexicon, toks: &[Tok]) -> Reader {
                         verb || !lex.is_modifier(&t.text) || next_starts_np || next_particle
                     });
                 if take_verb {
-                    r.flush(lex);
-                    r.action = Some(t.text.clone());
-                    r.action_verb = t.text.clone();
-                    r.action_at = Some(idx);
+                    r.take_action(lex, &t.text, idx);
                 } else {
                     let modifier_only = lex.is_modifier(&t.text) && !noun;
                     let after_object = r.action.is_some() && (r.np_has_noun || (!r.in_np && !r.objects.is_empty()));
