@@ -24,22 +24,14 @@ fn json(output: &Output) -> serde_json::Value {
 }
 
 /// A fresh folder for one test, removed with everything in it when the test ends.
-struct Scratch(tempfile::TempDir);
-
-impl std::ops::Deref for Scratch {
-    type Target = Path;
-    fn deref(&self) -> &Path {
-        self.0.path()
-    }
-}
-
-fn folder(name: &str) -> Scratch {
-    Scratch(tempfile::Builder::new().prefix(&format!("reconcile-eval-{name}-")).tempdir().unwrap())
+fn folder(name: &str) -> tempfile::TempDir {
+    tempfile::Builder::new().prefix(&format!("reconcile-eval-{name}-")).tempdir().unwrap()
 }
 
 /// Two units over the kitchen: a right ground truth, a deliberately wrong one, and a recovery.
-fn fixture(name: &str) -> Scratch {
-    let dir = folder(name);
+fn fixture(name: &str) -> tempfile::TempDir {
+    let scratch = folder(name);
+    let dir = scratch.path();
     let kitchen = assets().join("scenes/kitchen.json");
     let kitchen = kitchen.to_str().unwrap();
     std::fs::write(
@@ -69,12 +61,13 @@ fn fixture(name: &str) -> Scratch {
         ),
     )
     .unwrap();
-    dir
+    scratch
 }
 
 #[test]
 fn eval_json_has_the_contract_shape() {
-    let dir = fixture("json");
+    let scratch = fixture("json");
+    let dir = scratch.path();
     let report = json(&reconcile(&["eval", "--episodes", dir.to_str().unwrap(), "--runs", "2", "--format", "json"]));
     assert_eq!(report["episodes"], 3);
     assert_eq!(report["runs"], 2);
@@ -97,7 +90,8 @@ fn eval_json_has_the_contract_shape() {
 
 #[test]
 fn eval_out_writes_json_csv_and_the_chart() {
-    let dir = fixture("out");
+    let scratch = fixture("out");
+    let dir = scratch.path();
     let out = dir.join("results");
     let output =
         reconcile(&["eval", "--episodes", dir.to_str().unwrap(), "--runs", "1", "--out", out.to_str().unwrap()]);
@@ -128,7 +122,8 @@ fn eval_out_writes_json_csv_and_the_chart() {
 
 #[test]
 fn eval_no_dictionary_is_reported() {
-    let dir = fixture("nodict");
+    let scratch = fixture("nodict");
+    let dir = scratch.path();
     let report = json(&reconcile(&[
         "eval",
         "--episodes",
@@ -149,7 +144,8 @@ fn eval_refuses_what_it_cannot_run() {
         let stderr = String::from_utf8_lossy(&output.stderr);
         assert!(stderr.contains(reason), "stderr {stderr:?} should contain {reason:?}");
     };
-    let dir = fixture("refusals");
+    let scratch = fixture("refusals");
+    let dir = scratch.path();
     let episodes = dir.to_str().unwrap();
     refused(reconcile(&["eval", "--episodes", episodes, "--baseline", "naive"]), "RECONCILE_LLM_URL");
     refused(reconcile(&["eval", "--episodes", episodes, "--judge", "llm"]), "RECONCILE_LLM_URL");
@@ -157,7 +153,8 @@ fn eval_refuses_what_it_cannot_run() {
     refused(reconcile(&["eval", "--episodes", episodes, "--runs", "0"]), "runs");
     std::fs::copy(dir.join("explain.json"), dir.join("again.json")).unwrap();
     refused(reconcile(&["eval", "--episodes", episodes]), "is used twice");
-    let broken = folder("broken");
+    let scratch = folder("broken");
+    let broken = scratch.path();
     std::fs::write(
         broken.join("e.json"),
         r#"{"format": "reconcile-episodes/1", "unit": "u", "episodes": [

@@ -55,21 +55,13 @@ fn assets() -> PathBuf {
 }
 
 /// A fresh folder for one test, removed with everything in it when the test ends.
-struct Scratch(tempfile::TempDir);
-
-impl std::ops::Deref for Scratch {
-    type Target = Path;
-    fn deref(&self) -> &Path {
-        self.0.path()
-    }
+fn folder(name: &str) -> tempfile::TempDir {
+    tempfile::Builder::new().prefix(&format!("reconcile-eval-llm-{name}-")).tempdir().unwrap()
 }
 
-fn folder(name: &str) -> Scratch {
-    Scratch(tempfile::Builder::new().prefix(&format!("reconcile-eval-llm-{name}-")).tempdir().unwrap())
-}
-
-fn fixture(name: &str) -> Scratch {
-    let dir = folder(name);
+fn fixture(name: &str) -> tempfile::TempDir {
+    let scratch = folder(name);
+    let dir = scratch.path();
     let kitchen = assets().join("scenes/kitchen.json");
     let kitchen = kitchen.to_str().unwrap();
     std::fs::write(
@@ -89,7 +81,7 @@ fn fixture(name: &str) -> Scratch {
         ),
     )
     .unwrap();
-    dir
+    scratch
 }
 
 fn eval(url: &str, episodes: &Path, extra: &[&str]) -> Output {
@@ -113,8 +105,9 @@ fn report(output: &Output) -> Value {
 fn naive_baseline_and_model_judge() {
     let log: Log = Arc::default();
     let (url, _runtime) = serve(log.clone());
-    let dir = fixture("naive");
-    let report = report(&eval(&url, &dir, &["--baseline", "naive", "--judge", "llm"]));
+    let scratch = fixture("naive");
+    let dir = scratch.path();
+    let report = report(&eval(&url, dir, &["--baseline", "naive", "--judge", "llm"]));
 
     assert_eq!(report["system"], "naive scripted-model");
     assert_eq!(report["deterministic"], false);
@@ -161,8 +154,9 @@ fn naive_baseline_and_model_judge() {
 fn model_judge_of_the_pipeline_and_kappa() {
     let log: Log = Arc::default();
     let (url, _runtime) = serve(log.clone());
-    let dir = fixture("judge");
-    let report = report(&eval(&url, &dir, &["--oracle", "lexical", "--judge", "llm"]));
+    let scratch = fixture("judge");
+    let dir = scratch.path();
+    let report = report(&eval(&url, dir, &["--oracle", "lexical", "--judge", "llm"]));
     assert_eq!(report["system"], "reconcile (lexical)");
     assert_eq!(report["deterministic"], true);
     // The structured judge passes all three; the scripted judge fails the pineapple reply
@@ -186,8 +180,9 @@ fn model_judge_of_the_pipeline_and_kappa() {
 fn a_server_that_fails_is_counted_not_fatal() {
     // Nothing listens on this port once the listener is dropped.
     let address = std::net::TcpListener::bind("127.0.0.1:0").unwrap().local_addr().unwrap();
-    let dir = fixture("down");
-    let report = report(&eval(&format!("http://{address}/v1"), &dir, &["--baseline", "naive"]));
+    let scratch = fixture("down");
+    let dir = scratch.path();
+    let report = report(&eval(&format!("http://{address}/v1"), dir, &["--baseline", "naive"]));
     assert_eq!(report["units"]["mixed"]["correct"], 0);
     let why = report["failures"][0]["differences"][0]["actual"].as_str().unwrap();
     assert!(why.contains("the model failed"), "{why}");
@@ -198,8 +193,9 @@ fn a_server_that_fails_is_counted_not_fatal() {
 #[test]
 fn answers_that_fell_back_are_counted_per_unit_and_name_the_run() {
     let address = std::net::TcpListener::bind("127.0.0.1:0").unwrap().local_addr().unwrap();
-    let dir = fixture("fallback");
-    let report = report(&eval(&format!("http://{address}/v1"), &dir, &["--oracle", "llm"]));
+    let scratch = fixture("fallback");
+    let dir = scratch.path();
+    let report = report(&eval(&format!("http://{address}/v1"), dir, &["--oracle", "llm"]));
     assert_eq!(report["units"]["mixed"]["degraded"], 3, "{report}");
     assert_eq!(report["overall"]["degraded"], 3);
     let system = report["system"].as_str().unwrap();
