@@ -69,7 +69,7 @@ fn measure(scene: &Scene, server: &ScriptedServer, strategy: StrategyKind) -> (T
         ..LlmSettings::new(server.base_url())
     };
     // One long-lived oracle, as the server keeps.
-    let mut oracle = llm_oracle(&settings, OracleFor { scene, strategy, use_dictionary: true }).unwrap();
+    let mut oracle = llm_oracle(&settings, OracleFor { scene, strategy, use_dictionary: true, memo: None }).unwrap();
     let mut total = Totals::default();
     let mut by_query: Vec<(String, Totals)> = Vec::new();
     for _ in 0..ROUNDS {
@@ -279,7 +279,7 @@ fn measure_real(
     };
     let mut oracles: Vec<_> = scenes
         .iter()
-        .map(|scene| llm_oracle(&settings, OracleFor { scene, strategy, use_dictionary: true }).unwrap())
+        .map(|scene| llm_oracle(&settings, OracleFor { scene, strategy, use_dictionary: true, memo: None }).unwrap())
         .collect();
     let mut out = Vec::new();
     for (index, query) in queries {

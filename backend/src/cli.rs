@@ -172,7 +172,7 @@ fn print_json<T: serde::Serialize>(value: &T) -> Result<()> {
 
 fn run_explain(args: ExplainArgs) -> Result<()> {
     let scene = read_scene(&args.scene)?;
-    let target = OracleFor { scene: &scene, strategy: args.strategy, use_dictionary: !args.no_dictionary };
+    let target = OracleFor { scene: &scene, strategy: args.strategy, use_dictionary: !args.no_dictionary, memo: None };
     let mut oracle = choose_oracle(args.oracle, target)?;
     let options = ExplainOptions { use_dictionary: !args.no_dictionary, ..ExplainOptions::default() };
     let explanation = explain(&scene, &args.query, oracle.as_mut(), options).map_err(|e| anyhow!("{e}"))?;
@@ -237,7 +237,7 @@ fn read_camera_frame(path: &std::path::Path) -> Result<CameraFrame> {
 
 fn run_recover(args: RecoverArgs) -> Result<()> {
     let scene = read_scene(&args.scene)?;
-    let target = OracleFor { scene: &scene, strategy: args.strategy, use_dictionary: !args.no_dictionary };
+    let target = OracleFor { scene: &scene, strategy: args.strategy, use_dictionary: !args.no_dictionary, memo: None };
     let mut oracle = choose_oracle(args.oracle, target)?;
     let camera = args.camera_frame.as_deref().map(read_camera_frame).transpose()?;
     let options = RecoverOptions {

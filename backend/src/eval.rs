@@ -14,7 +14,7 @@ use reconcile_core::eval::{
     naive_prompt, parse_episode_file, parse_judge, parse_naive, units_csv,
 };
 use reconcile_core::explain::{ExplainOptions, explain};
-use reconcile_core::llm::FallbackCause;
+use reconcile_core::llm::{AnswerMemo, FallbackCause};
 use reconcile_core::recover::{RecoverOptions, recover};
 use reconcile_core::scene::Scene;
 use std::collections::BTreeMap;
@@ -113,14 +113,18 @@ pub fn run(args: EvalArgs) -> Result<()> {
         // One oracle a scene and run, long-lived as in the server.
         let mut oracles: std::collections::HashMap<usize, Box<dyn reconcile_core::oracle::Oracle + Send>> =
             std::collections::HashMap::new();
+        // One memo a run, as one a server: a recovery's query was read for the person's turn
+        // before it. Runs do not share it, so that each run asks the model afresh.
+        let memo = AnswerMemo::shared();
         for loaded in &episodes {
             progress.set_message(loaded.episode.id.clone());
             let scene = &scenes[loaded.scene].1;
             let oracle = match oracles.entry(loaded.scene) {
                 std::collections::hash_map::Entry::Occupied(o) => o.into_mut(),
-                std::collections::hash_map::Entry::Vacant(v) => {
-                    v.insert(choose_oracle(args.oracle, OracleFor { scene, strategy, use_dictionary })?)
-                }
+                std::collections::hash_map::Entry::Vacant(v) => v.insert(choose_oracle(
+                    args.oracle,
+                    OracleFor { scene, strategy, use_dictionary, memo: Some(&memo) },
+                )?),
             };
             let (answer, failure) = match (args.baseline, &llm) {
                 (Some(Baseline::Naive), Some(client)) => naive_answer(client, scene, &loaded.episode),
@@ -241,6 +245,10 @@ fn pipeline_answer(
             Answer::from_pipeline(&explanation, None)
         }
         Some(rebuttal) => {
+            // As in a conversation: the person's question is answered first (its own answer,
+            // with its own deadline), then they rebut. The recovery explains the query again,
+            // from the run's memo when the model answered it the first time.
+            explain(scene, &episode.query, oracle, explain_options).map_err(|e| failed(&e))?;
             let options = RecoverOptions { explain: explain_options, ..RecoverOptions::default() };
             let recovered = recover(scene, &episode.query, rebuttal, oracle, &options).map_err(|e| failed(&e))?;
             Answer::from_pipeline(&recovered.report.explanation, Some(&recovered.report.recovery))

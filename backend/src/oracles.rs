@@ -3,7 +3,7 @@
 
 use clap::ValueEnum;
 use reconcile_core::lexical::LexicalOracle;
-use reconcile_core::llm::{LlmConfig, LlmOracle, SceneCandidates, Strategy};
+use reconcile_core::llm::{LlmConfig, LlmOracle, SceneCandidates, SharedMemo, Strategy};
 use reconcile_core::oracle::{Candidate, Choice, MatchKind, Oracle, OracleError, QueryParts, RebuttalParts};
 use reconcile_core::scene::Scene;
 
@@ -36,12 +36,14 @@ impl From<StrategyKind> for Strategy {
     }
 }
 
-/// What the oracle is built for: the scene whose lists the fused question offers.
+/// What the oracle is built for: the scene whose lists the fused question offers, and the memo
+/// of answers it shares with the other oracles of the server or the evaluation run, if any.
 #[derive(Debug, Clone, Copy)]
 pub struct OracleFor<'a> {
     pub scene: &'a Scene,
     pub strategy: StrategyKind,
     pub use_dictionary: bool,
+    pub memo: Option<&'a SharedMemo>,
 }
 
 /// The oracle to use, from `--oracle` and the environment (docs/CONTRACT.md section 4). A configuration
@@ -82,7 +84,11 @@ pub fn llm_oracle(settings: &LlmSettings, target: OracleFor<'_>) -> Result<LlmOr
     let transport = HttpTransport::new(settings)?;
     let config = LlmConfig { seed: settings.seed, ..LlmConfig::with_model(&settings.model) };
     let candidates = SceneCandidates::from_scene(target.scene, target.use_dictionary);
-    Ok(LlmOracle::new(transport, config, target.strategy.into(), candidates))
+    let oracle = LlmOracle::new(transport, config, target.strategy.into(), candidates);
+    Ok(match target.memo {
+        Some(memo) => oracle.with_memo(memo.clone()),
+        None => oracle,
+    })
 }
 
 /// `--oracle llm` without `RECONCILE_LLM_URL`: every call fails, so the pipeline answers from the

@@ -217,3 +217,78 @@ fn answers_that_fell_back_are_counted_per_unit_and_name_the_run() {
     assert!(rows.contains(&vec!["unit", "deadline", "unreachable", "ungrounded", "invalid"]), "{text}");
     assert!(rows.contains(&vec!["overall", "0", "3", "0", "0"]), "{text}");
 }
+
+/// A fused model for the fixture's three queries and the microwave rebuttal.
+async fn fused_completions(State(log): State<Log>, body: String) -> axum::Json<Value> {
+    let request: Value = serde_json::from_str(&body).unwrap_or(Value::Null);
+    log.lock().unwrap().push((request.clone(), None));
+    let question = request["response_format"]["json_schema"]["name"].as_str().unwrap_or_default();
+    let user = request["messages"][1]["content"].as_str().unwrap_or_default();
+    let person = user.rsplit("<<<").next().unwrap_or_default();
+    let content = match question {
+        "explanation_reading" if person.contains("microwave") => json!({
+            "reasoning": "r", "action": "put", "skills": ["place_in"],
+            "objects": [{"text": "green mug", "role": null, "classes": ["mug_green"]},
+                        {"text": "microwave", "role": "in", "classes": ["microwave"]}]
+        }),
+        "explanation_reading" if person.contains("pour") => json!({
+            "reasoning": "r", "action": "pour", "skills": ["pour_from"],
+            "objects": [{"text": "green mug", "role": "into", "classes": ["mug_green"]}]
+        }),
+        "explanation_reading" => json!({
+            "reasoning": "r", "action": "grasp", "skills": ["grasp"],
+            "objects": [{"text": "pineapple", "role": null, "classes": []}]
+        }),
+        "rebuttal_reading" => json!({
+            "reasoning": "r",
+            "claims": [{"subject": "microwave", "state": "open", "negated": false, "other": null, "robot": false}],
+            "objects": [{"text": "microwave", "role": null}]
+        }),
+        "state_match" => {
+            let offered = request.pointer("/response_format/json_schema/schema/properties/matches/items/enum");
+            let open: Vec<&str> = offered
+                .and_then(Value::as_array)
+                .into_iter()
+                .flatten()
+                .filter_map(Value::as_str)
+                .filter(|s| s.contains("open"))
+                .take(1)
+                .collect();
+            json!({"reasoning": "r", "matches": open})
+        }
+        _ => json!({"reasoning": "r", "matches": []}),
+    };
+    axum::Json(json!({"choices": [{"index": 0, "message": {"role": "assistant", "content": content.to_string()}}]}))
+}
+
+/// A recovery episode is a conversation: the query is answered first, then the rebuttal, and
+/// the recovery reads the query from the run's memo, so the model is asked it once a run.
+#[test]
+fn a_recovery_reads_its_query_from_the_turn_before() {
+    let log: Log = Arc::new(Mutex::new(Vec::new()));
+    let runtime = tokio::runtime::Builder::new_multi_thread().worker_threads(1).enable_all().build().unwrap();
+    let listener = runtime.block_on(tokio::net::TcpListener::bind("127.0.0.1:0")).unwrap();
+    let address = listener.local_addr().unwrap();
+    let app = Router::new().route("/v1/chat/completions", post(fused_completions)).with_state(Arc::clone(&log));
+    runtime.spawn(async move { axum::serve(listener, app).await });
+    let scratch = fixture("memo");
+    let output = Command::new(env!("CARGO_BIN_EXE_reconcile"))
+        .args(["eval", "--episodes", scratch.path().to_str().unwrap(), "--runs", "2", "--format", "json"])
+        .args(["--oracle", "llm"])
+        .env("RECONCILE_LLM_URL", format!("http://{address}/v1"))
+        .env("RECONCILE_LLM_DEADLINE_S", "30")
+        .output()
+        .unwrap();
+    let report = report(&output);
+    assert_eq!(report["overall"]["degraded"], 0, "{report}");
+    assert_eq!(report["units"]["mixed"]["correct"], 6, "{report}");
+    let questions: Vec<String> = log
+        .lock()
+        .unwrap()
+        .iter()
+        .map(|(body, _)| body["response_format"]["json_schema"]["name"].as_str().unwrap_or_default().to_owned())
+        .collect();
+    let count = |name: &str| questions.iter().filter(|q| *q == name).count();
+    // Three queries in each of two runs (runs do not share the memo); one rebuttal a run.
+    assert_eq!((count("explanation_reading"), count("rebuttal_reading")), (6, 2), "{questions:?}");
+}

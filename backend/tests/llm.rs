@@ -47,7 +47,7 @@ fn settings(server: &ScriptedServer, timeout_s: f64) -> LlmSettings {
 }
 
 fn oracle(server: &ScriptedServer, scene: &Scene, strategy: StrategyKind) -> LlmOracle<HttpTransport> {
-    llm_oracle(&settings(server, 5.0), OracleFor { scene, strategy, use_dictionary: true }).unwrap()
+    llm_oracle(&settings(server, 5.0), OracleFor { scene, strategy, use_dictionary: true, memo: None }).unwrap()
 }
 
 fn run(oracle: &mut dyn Oracle, scene: &Scene, query: &str) -> Explanation {
@@ -129,9 +129,11 @@ fn no_key_no_authorization_header() {
     let scene = kitchen();
     let server = ScriptedServer::start(|body, _| kitchen_model(body));
     let settings = LlmSettings { api_key: None, ..settings(&server, 5.0) };
-    let mut llm =
-        llm_oracle(&settings, OracleFor { scene: &scene, strategy: StrategyKind::Fused, use_dictionary: true })
-            .unwrap();
+    let mut llm = llm_oracle(
+        &settings,
+        OracleFor { scene: &scene, strategy: StrategyKind::Fused, use_dictionary: true, memo: None },
+    )
+    .unwrap();
     run(&mut llm, &scene, "Why can you not grasp the apple?");
     assert_eq!(server.requests()[0].authorization, None);
 }
@@ -145,8 +147,11 @@ fn pour_with(
 ) -> (Explanation, usize) {
     let scene = kitchen();
     let server = ScriptedServer::start(script);
-    let mut llm =
-        llm_oracle(&settings(&server, timeout_s), OracleFor { scene: &scene, strategy, use_dictionary: true }).unwrap();
+    let mut llm = llm_oracle(
+        &settings(&server, timeout_s),
+        OracleFor { scene: &scene, strategy, use_dictionary: true, memo: None },
+    )
+    .unwrap();
     let e = run(&mut llm, &scene, "Why can't you pour into the green mug?");
     (e, server.requests().len())
 }
@@ -254,9 +259,11 @@ fn nobody_listening() {
     let port = std::net::TcpListener::bind("127.0.0.1:0").unwrap().local_addr().unwrap().port();
     let settings =
         LlmSettings { timeout: Duration::from_secs(5), ..LlmSettings::new(format!("http://127.0.0.1:{port}/v1")) };
-    let mut llm =
-        llm_oracle(&settings, OracleFor { scene: &scene, strategy: StrategyKind::Fused, use_dictionary: true })
-            .unwrap();
+    let mut llm = llm_oracle(
+        &settings,
+        OracleFor { scene: &scene, strategy: StrategyKind::Fused, use_dictionary: true, memo: None },
+    )
+    .unwrap();
     let e = run(&mut llm, &scene, "Why can't you pour into the green mug?");
     assert_degraded(
         &e,
@@ -439,9 +446,11 @@ fn the_deadline_cuts_the_answer_short_and_cancels_the_call() {
     let server =
         ScriptedServer::start(|body, _| Reply::Delayed(Duration::from_secs(20), Box::new(kitchen_model(body))));
     let settings = LlmSettings { deadline: Duration::from_millis(400), ..settings(&server, 10.0) };
-    let mut llm =
-        llm_oracle(&settings, OracleFor { scene: &scene, strategy: StrategyKind::Fused, use_dictionary: true })
-            .unwrap();
+    let mut llm = llm_oracle(
+        &settings,
+        OracleFor { scene: &scene, strategy: StrategyKind::Fused, use_dictionary: true, memo: None },
+    )
+    .unwrap();
     let e = run(&mut llm, &scene, "Why can't you pour into the green mug?");
     assert_degraded(&e, "the language model could not be reached: the answer's deadline of 0.4 s passed");
     assert_eq!(server.requests().len(), 1, "no retry after the deadline");
@@ -455,9 +464,11 @@ fn the_deadline_bounds_all_the_calls_of_an_answer() {
     let server =
         ScriptedServer::start(|body, _| Reply::Delayed(Duration::from_millis(1000), Box::new(kitchen_model(body))));
     let settings = LlmSettings { deadline: Duration::from_millis(1500), ..settings(&server, 10.0) };
-    let mut llm =
-        llm_oracle(&settings, OracleFor { scene: &scene, strategy: StrategyKind::Stepwise, use_dictionary: true })
-            .unwrap();
+    let mut llm = llm_oracle(
+        &settings,
+        OracleFor { scene: &scene, strategy: StrategyKind::Stepwise, use_dictionary: true, memo: None },
+    )
+    .unwrap();
     let e = run(&mut llm, &scene, "Why can't you pour into the green mug?");
     assert_degraded(&e, "the language model could not be reached: the answer's deadline of 1.5 s passed");
     let questions: Vec<String> = server.requests().iter().map(|r| question(&r.body).to_owned()).collect();
@@ -471,9 +482,11 @@ fn every_answer_has_a_deadline_of_its_own() {
     let server =
         ScriptedServer::start(|body, _| Reply::Delayed(Duration::from_millis(1200), Box::new(kitchen_model(body))));
     let settings = LlmSettings { deadline: Duration::from_secs(2), ..settings(&server, 10.0) };
-    let mut llm =
-        llm_oracle(&settings, OracleFor { scene: &scene, strategy: StrategyKind::Fused, use_dictionary: true })
-            .unwrap();
+    let mut llm = llm_oracle(
+        &settings,
+        OracleFor { scene: &scene, strategy: StrategyKind::Fused, use_dictionary: true, memo: None },
+    )
+    .unwrap();
     for query in ["Why can't you pour into the green mug?", "Why can you not grasp the purple mug?"] {
         let e = run(&mut llm, &scene, query);
         assert_eq!((e.oracle.as_str(), e.degraded), ("llm", false), "{query}: {e:?}");
@@ -486,14 +499,18 @@ fn the_seed_and_the_bounds_go_over_the_wire() {
     let server = ScriptedServer::start(|body, _| kitchen_model(body));
     run(&mut oracle(&server, &scene, StrategyKind::Fused), &scene, "Why can't you pour into the green mug?");
     let seeded = LlmSettings { seed: Some(42), ..settings(&server, 5.0) };
-    let mut llm =
-        llm_oracle(&seeded, OracleFor { scene: &scene, strategy: StrategyKind::Stepwise, use_dictionary: true })
-            .unwrap();
+    let mut llm = llm_oracle(
+        &seeded,
+        OracleFor { scene: &scene, strategy: StrategyKind::Stepwise, use_dictionary: true, memo: None },
+    )
+    .unwrap();
     run(&mut llm, &scene, "Why can't you pour into the green mug?");
     let unseeded = LlmSettings { seed: None, ..settings(&server, 5.0) };
-    let mut llm =
-        llm_oracle(&unseeded, OracleFor { scene: &scene, strategy: StrategyKind::Fused, use_dictionary: true })
-            .unwrap();
+    let mut llm = llm_oracle(
+        &unseeded,
+        OracleFor { scene: &scene, strategy: StrategyKind::Fused, use_dictionary: true, memo: None },
+    )
+    .unwrap();
     run(&mut llm, &scene, "Why can't you pour into the green mug?");
     let requests = server.requests();
     assert_eq!(requests.len(), 1 + 3 + 1);
@@ -679,6 +696,71 @@ fn the_server_answers_through_the_model_and_keeps_to_one_oracle() {
         "{recovered}"
     );
     assert_eq!(recovered["recovery"]["accepted"], true, "{recovered}");
+}
+
+/// The kitchen model for the microwave example, reading the rebuttal right.
+fn microwave_model(body: &Value) -> Reply {
+    match question(body) {
+        "rebuttal_reading" => Reply::json(json!({
+            "reasoning": "The microwave is open.",
+            "claims": [{"subject": "microwave", "state": "open", "negated": false, "other": null, "robot": false}],
+            "objects": [{"text": "microwave", "role": null}]
+        })),
+        // The state the claim names: the offered predicate that says "open".
+        "state_match" => {
+            let offered = body.pointer("/response_format/json_schema/schema/properties/matches/items/enum");
+            let open: Vec<&str> = offered
+                .and_then(Value::as_array)
+                .into_iter()
+                .flatten()
+                .filter_map(Value::as_str)
+                .filter(|s| s.contains("open"))
+                .take(1)
+                .collect();
+            Reply::json(json!({"reasoning": "open is open.", "matches": open}))
+        }
+        _ => misreading_rebuttals(body),
+    }
+}
+
+#[test]
+fn the_server_asks_the_model_a_question_once() {
+    // The person's turn, then their rebuttal: the recovery explains the query again, and the
+    // server's memo gives it the reading the person saw, with no second call for it; the whole
+    // answer is the model's.
+    let model = ScriptedServer::start(|body, _| microwave_model(body));
+    let scratch = tempfile::tempdir().unwrap();
+    let db = scratch.path().join("reconcile.db");
+    let scene = server_support::scene("kitchen.json");
+    let url = model.base_url();
+    let server = server_support::Server::start(
+        &["--scene", scene.to_str().unwrap(), "--db", db.to_str().unwrap()],
+        &[("RECONCILE_LLM_URL", url.as_str()), ("RECONCILE_LLM_DEADLINE_S", "10")],
+    );
+    let query = "Why won't you put the green mug in the microwave?";
+    let explained = explain_over_http(&server, query);
+    assert_eq!((explained["oracle"].as_str(), explained["divergence"].as_str()), (Some("llm"), Some("D_SA")));
+    let recovered: Value = reqwest::blocking::Client::new()
+        .post(server.url("/api/recover"))
+        .json(&json!({"query": query, "rebuttal": "But the microwave is open!"}))
+        .send()
+        .unwrap()
+        .json()
+        .unwrap();
+    let explanation = &recovered["explanation"];
+    assert_eq!(
+        (explanation["oracle"].as_str(), explanation["degraded"].as_bool()),
+        (Some("llm"), Some(false)),
+        "{recovered}"
+    );
+    assert_eq!(recovered["recovery"]["accepted"], true, "{recovered}");
+    let questions: Vec<String> = model.requests().iter().map(|r| question(&r.body).to_owned()).collect();
+    assert_eq!(questions, ["explanation_reading", "rebuttal_reading", "state_match"]);
+    // The model changed (the microwave is open now), and the same question about the new model
+    // is the same question: still answered from the memo.
+    let again = explain_over_http(&server, query);
+    assert_eq!(again["oracle"], "llm");
+    assert_eq!(model.requests().len(), 3, "{:?}", model.requests());
 }
 
 /// Starts `reconcile serve` on the kitchen with a language model at `model` whose answers are due

@@ -98,8 +98,11 @@ fn every_request_is_accepted_and_every_answer_is_valid_or_degraded_with_a_reason
     let mut degraded = Vec::new();
     for strategy in [StrategyKind::Fused, StrategyKind::Stepwise] {
         // A long deadline: this test looks at the model's answers, not at the deadline.
-        let mut oracle =
-            llm_oracle(&settings(&server, 120.0), OracleFor { scene: &scene, strategy, use_dictionary: true }).unwrap();
+        let mut oracle = llm_oracle(
+            &settings(&server, 120.0),
+            OracleFor { scene: &scene, strategy, use_dictionary: true, memo: None },
+        )
+        .unwrap();
         for query in KITCHEN {
             let e = explain(&scene, query, &mut oracle, ExplainOptions::default()).unwrap();
             if let Some(reason) = check_answer(&scene, query, &e) {
@@ -130,7 +133,7 @@ fn the_deadline_holds_and_the_server_goes_on() {
     let deadline = 1.0;
     let mut oracle = llm_oracle(
         &settings(&server, deadline),
-        OracleFor { scene: &scene, strategy: StrategyKind::Stepwise, use_dictionary: true },
+        OracleFor { scene: &scene, strategy: StrategyKind::Stepwise, use_dictionary: true, memo: None },
     )
     .unwrap();
     let mut cut = 0;
@@ -149,7 +152,7 @@ fn the_deadline_holds_and_the_server_goes_on() {
     // The calls given up on did not wedge the server: the next answer is accepted.
     let mut patient = llm_oracle(
         &settings(&server, 120.0),
-        OracleFor { scene: &scene, strategy: StrategyKind::Fused, use_dictionary: true },
+        OracleFor { scene: &scene, strategy: StrategyKind::Fused, use_dictionary: true, memo: None },
     )
     .unwrap();
     let e = explain(&scene, KITCHEN[3], &mut patient, ExplainOptions::default()).unwrap();
@@ -164,9 +167,11 @@ fn a_server_killed_mid_request_is_answered_by_the_embedded_oracle() {
     let settings = settings(&server, 120.0);
     let answer = std::thread::spawn(move || {
         let scene = kitchen();
-        let mut oracle =
-            llm_oracle(&settings, OracleFor { scene: &scene, strategy: StrategyKind::Stepwise, use_dictionary: true })
-                .unwrap();
+        let mut oracle = llm_oracle(
+            &settings,
+            OracleFor { scene: &scene, strategy: StrategyKind::Stepwise, use_dictionary: true, memo: None },
+        )
+        .unwrap();
         explain(&scene, KITCHEN[3], &mut oracle, ExplainOptions::default()).unwrap()
     });
     // Stepwise makes three calls of about a second each: the server dies during one of them.
@@ -183,7 +188,7 @@ fn a_server_killed_mid_request_is_answered_by_the_embedded_oracle() {
 fn a_wrong_api_key_is_refused_and_not_asked_again() {
     let server = LlamaServer::start(&["--api-key", "the-right-key"]);
     let scene = kitchen();
-    let target = OracleFor { scene: &scene, strategy: StrategyKind::Fused, use_dictionary: true };
+    let target = OracleFor { scene: &scene, strategy: StrategyKind::Fused, use_dictionary: true, memo: None };
     let wrong = LlmSettings { api_key: Some("a-wrong-key".into()), ..settings(&server, 120.0) };
     let mut oracle = llm_oracle(&wrong, target).unwrap();
     let e = explain(&scene, KITCHEN[3], &mut oracle, ExplainOptions::default()).unwrap();

@@ -263,7 +263,7 @@ pub fn prepare(options: &ServeOptions) -> Result<AppState> {
     // A language-model configuration that cannot work is refused now, not at the first query.
     choose_oracle(
         options.oracle,
-        OracleFor { scene: &live.snapshot().scene, strategy: options.strategy, use_dictionary: true },
+        OracleFor { scene: &live.snapshot().scene, strategy: options.strategy, use_dictionary: true, memo: None },
     )
     .context("the oracle's configuration")?;
     let workers = Workers::start(options.workers, 1024, options.oracle, options.strategy)

@@ -7,6 +7,7 @@ use reconcile_backend::llm::LlmSettings;
 use reconcile_backend::oracles::{OracleFor, OracleKind, StrategyKind, choose_oracle, late_oracle};
 use reconcile_core::explain::{ExplainOptions, QueryError, explain_answered};
 use reconcile_core::lexical::LexicalOracle;
+use reconcile_core::llm::{AnswerMemo, SharedMemo};
 use reconcile_core::oracle::{CameraFrame, Oracle};
 use reconcile_core::recover::{RecoverOptions, Recovered, recover_answered};
 use reconcile_core::scene::Scene;
@@ -79,8 +80,12 @@ impl Workers {
     ) -> std::io::Result<Workers> {
         let (jobs, receiver) = mpsc::sync_channel::<Job>(queue);
         let receiver = Arc::new(Mutex::new(receiver));
+        // The model's answers, shared by every thread: a recovery reads its query from the memo
+        // when the model answered it for the person's turn (or as a late answer).
+        let memo = AnswerMemo::shared();
         for n in 0..count.max(1) {
             let receiver = Arc::clone(&receiver);
+            let memo = Arc::clone(&memo);
             std::thread::Builder::new().name(format!("reconcile-worker-{n}")).spawn(move || {
                 let mut current: Option<(Arc<Scene>, Box<dyn Oracle + Send>)> = None;
                 let oracle_for = |current: &mut Option<(Arc<Scene>, Box<dyn Oracle + Send>)>, scene: &Arc<Scene>| {
@@ -91,7 +96,7 @@ impl Workers {
                     }
                     // The configuration was checked when the server started; should building
                     // fail now, the embedded oracle answers.
-                    choose_oracle(kind, OracleFor { scene, strategy, use_dictionary: true })
+                    choose_oracle(kind, OracleFor { scene, strategy, use_dictionary: true, memo: Some(&memo) })
                         .unwrap_or_else(|_| Box::new(LexicalOracle::new()))
                 };
                 loop {
@@ -122,19 +127,19 @@ impl Workers {
         }
         let late = match (kind, LlmSettings::from_env()) {
             (Some(OracleKind::Lexical), _) | (_, Ok(None) | Err(_)) => None,
-            _ => Some(Self::start_late(strategy)?),
+            _ => Some(Self::start_late(strategy, memo)?),
         };
         Ok(Workers { jobs, late })
     }
 
     /// The thread of late answers: each explanation is asked of the language model alone (no
     /// fallback: an answer that does not come or does not validate is no answer).
-    fn start_late(strategy: StrategyKind) -> std::io::Result<SyncSender<Job>> {
+    fn start_late(strategy: StrategyKind, memo: SharedMemo) -> std::io::Result<SyncSender<Job>> {
         let (jobs, receiver) = mpsc::sync_channel::<Job>(LATE_QUEUE);
         std::thread::Builder::new().name("reconcile-late".into()).spawn(move || {
             while let Ok(job) = receiver.recv() {
                 let Job::Explain { scene, query, answers, reply } = job else { continue };
-                let target = OracleFor { scene: &scene, strategy, use_dictionary: true };
+                let target = OracleFor { scene: &scene, strategy, use_dictionary: true, memo: Some(&memo) };
                 let Ok(Some(mut oracle)) = late_oracle(Some(OracleKind::Llm), target) else { continue };
                 let _ = reply.send(explain_answered(&scene, &query, &answers, &mut oracle, ExplainOptions::default()));
             }

@@ -7,6 +7,7 @@
 //! - [`protocol`]: the chat-completions request and reply types.
 //! - [`narrow`]: the `fused` strategy's deterministic shortlist.
 //! - [`grounding`]: the check that every phrase the model read is in the person's text.
+//! - [`memo`]: the valid answers already given, so that the same question is not asked twice.
 //!
 //! [`LlmOracle`] implements [`Oracle`] over a [`ChatTransport`], which the shell fulfils (the
 //! backend's `reqwest` client; tests script it). Nothing the model says is trusted: every answer
@@ -20,6 +21,7 @@
 
 pub mod answers;
 pub mod grounding;
+pub mod memo;
 pub mod narrow;
 pub mod prompts;
 pub mod protocol;
@@ -35,6 +37,7 @@ use crate::oracle::{CameraFrame, Candidate, Choice, MatchKind, Oracle, OracleErr
 use crate::scene::Scene;
 
 pub use answers::{Distance, FusedReading, Horizontal, ImageLocation};
+pub use memo::{AnswerMemo, SharedMemo};
 pub use protocol::{ChatRequest, ChatResponse, Usage};
 pub use questions::{DEFAULT_MODEL, DEFAULT_SEED, LlmConfig, TEMPERATURE};
 
@@ -188,12 +191,14 @@ impl<T: ChatTransport + ?Sized> ChatTransport for &mut T {
     }
 }
 
-/// What the oracle has spent: calls made (retries included) and tokens as the server reports them.
+/// What the oracle has spent: calls made (retries included) and tokens as the server reports them,
+/// and the questions answered from the memo instead of a call.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
 pub struct CallStats {
     pub calls: u64,
     pub prompt_tokens: u64,
     pub completion_tokens: u64,
+    pub recalled: u64,
 }
 
 /// The scene's candidate lists, which the fused question offers up front: classes with their
@@ -228,6 +233,7 @@ pub struct LlmOracle<T> {
     reading: Option<FusedReading>,
     lexical: LexicalOracle,
     stats: CallStats,
+    memo: Option<SharedMemo>,
 }
 
 impl<T> fmt::Debug for LlmOracle<T> {
@@ -260,6 +266,7 @@ impl<T: ChatTransport> LlmOracle<T> {
             reading: None,
             lexical: LexicalOracle::new(),
             stats: CallStats::default(),
+            memo: None,
         }
     }
 
@@ -269,6 +276,13 @@ impl<T: ChatTransport> LlmOracle<T> {
 
     pub fn stats(&self) -> CallStats {
         self.stats
+    }
+
+    /// Shares `memo` with this oracle: a question it holds a valid answer to is answered from it,
+    /// with no call (see [`memo`]).
+    pub fn with_memo(mut self, memo: SharedMemo) -> Self {
+        self.memo = Some(memo);
+        self
     }
 
     pub fn transport(&self) -> &T {
@@ -319,6 +333,14 @@ impl<T: ChatTransport> LlmOracle<T> {
     where
         A: for<'de> serde::Deserialize<'de>,
     {
+        let key = self.memo.as_ref().and_then(|_| AnswerMemo::key(request));
+        if let (Some(memo), Some(key)) = (&self.memo, &key) {
+            let recalled = memo.lock().ok().and_then(|mut memo| memo.recall(key));
+            if let Some(value) = recalled.and_then(|content| read_answer(&content, request, check).ok()) {
+                self.stats.recalled += 1;
+                return Ok(value);
+            }
+        }
         self.stats.calls += 1;
         let body = self.transport.complete(request).map_err(Failure::Transport)?;
         let reply: ChatResponse = serde_json::from_str(&body)
@@ -337,10 +359,13 @@ impl<T: ChatTransport> LlmOracle<T> {
             return Err(Failure::Answer(Rejection::fatal("the answer was cut off at its token limit")));
         }
         let content = first.message.content.unwrap_or_default();
-        let value = answers::parse_json(&content).map_err(Failure::Answer)?;
-        answers::conforms(&value, &request.response_format.json_schema.schema).map_err(Failure::Answer)?;
-        let answer: A = answers::read_value(value).map_err(Failure::Answer)?;
-        check(&answer).map_err(Failure::Answer)
+        let value = read_answer(&content, request, check).map_err(Failure::Answer)?;
+        if let (Some(memo), Some(key)) = (&self.memo, key)
+            && let Ok(mut memo) = memo.lock()
+        {
+            memo.keep(key, content);
+        }
+        Ok(value)
     }
 
     fn read_query_stepwise(&mut self, query: &str) -> Result<QueryParts, OracleError> {
@@ -389,6 +414,21 @@ impl<T: ChatTransport> LlmOracle<T> {
         let request = questions::locate_question(&self.config, &phrase, jpeg);
         self.ask(&request, |a: &LocateAnswer| answers::image_location(a))
     }
+}
+
+/// The model's answer (its message's content) read against the request's schema and checked.
+fn read_answer<A, R>(
+    content: &str,
+    request: &ChatRequest,
+    check: &impl Fn(&A) -> Result<R, Rejection>,
+) -> Result<R, Rejection>
+where
+    A: for<'de> serde::Deserialize<'de>,
+{
+    let value = answers::parse_json(content)?;
+    answers::conforms(&value, &request.response_format.json_schema.schema)?;
+    let answer: A = answers::read_value(value)?;
+    check(&answer)
 }
 
 /// One attempt's failure.

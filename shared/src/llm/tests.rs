@@ -363,7 +363,7 @@ fn tokens_are_counted_from_usage() {
         LlmOracle::stepwise(Scripted::new(vec![match_reply(&["mug_green"]), match_reply(&[])]), LlmConfig::default());
     oracle.choose(MatchKind::ObjectClass, "cup", &mugs()).unwrap();
     oracle.choose(MatchKind::ObjectClass, "pineapple", &mugs()).unwrap();
-    assert_eq!(oracle.stats(), CallStats { calls: 2, prompt_tokens: 200, completion_tokens: 40 });
+    assert_eq!(oracle.stats(), CallStats { calls: 2, prompt_tokens: 200, completion_tokens: 40, recalled: 0 });
 }
 
 fn pour_reading() -> Result<String, TransportError> {
@@ -813,4 +813,110 @@ fn a_recovery_that_falls_back_is_the_embedded_oracles_whole() {
     assert_eq!(without_source(explanation), without_source(&embedded.report.explanation));
     assert_eq!(recovered.report.recovery, embedded.report.recovery);
     assert!(recovered.report.recovery.accepted, "{:?}", recovered.report.recovery);
+}
+
+#[test]
+fn the_memo_answers_a_question_asked_before_without_a_call() {
+    let scene = kitchen();
+    let query = "Why won't you put the green mug in the microwave?";
+    let rebuttal = "But the microwave is open!";
+    let reading = answer(json!({
+        "reasoning": "r", "action": "put", "skills": ["place_in"],
+        "objects": [{"text": "green mug", "role": null, "classes": ["mug_green"]},
+                    {"text": "microwave", "role": "in", "classes": ["microwave"]}]
+    }));
+    let claims = answer(json!({
+        "reasoning": "r", "claims": [{"subject": "microwave", "state": "open", "negated": false, "other": null, "robot": false}],
+        "objects": [{"text": "microwave", "role": null}]
+    }));
+    let transport = move || {
+        let (reading, claims) = (reading.clone(), claims.clone());
+        by_question(move |request, _| match request.question() {
+            "explanation_reading" => reading.clone(),
+            "rebuttal_reading" => claims.clone(),
+            // The state the claim names: the offered predicate with "open" in it.
+            "state_match" => {
+                let offered = request.response_format.json_schema.schema.pointer("/properties/matches/items/enum");
+                let open: Vec<&str> = offered
+                    .and_then(Value::as_array)
+                    .into_iter()
+                    .flatten()
+                    .filter_map(Value::as_str)
+                    .filter(|s| s.contains("open"))
+                    .take(1)
+                    .collect();
+                match_reply(&open)
+            }
+            _ => Err(TransportError::Status(400)),
+        })
+    };
+    let candidates = SceneCandidates::from_scene(&scene, true);
+    let options = crate::recover::RecoverOptions::default();
+    // The person's turn, then their rebuttal: the recovery explains the query again.
+    let run = |memo: Option<SharedMemo>| {
+        let mut oracle = LlmOracle::fused(transport(), LlmConfig::default(), candidates.clone());
+        if let Some(memo) = memo {
+            oracle = oracle.with_memo(memo);
+        }
+        let explained = explain(&scene, query, &mut oracle, ExplainOptions::default()).unwrap();
+        let recovered = crate::recover::recover(&scene, query, rebuttal, &mut oracle, &options).unwrap();
+        let questions: Vec<String> = oracle.transport().sent.iter().map(|r| r.question().to_owned()).collect();
+        (explained, recovered, questions, oracle.stats())
+    };
+    let (_, without, asked, stats) = run(None);
+    assert_eq!(asked, ["explanation_reading", "explanation_reading", "rebuttal_reading", "state_match"]);
+    assert_eq!((stats.calls, stats.recalled), (4, 0));
+    let memo = AnswerMemo::shared();
+    let (explained, with, asked, stats) = run(Some(memo.clone()));
+    assert_eq!(asked, ["explanation_reading", "rebuttal_reading", "state_match"], "the query is read once");
+    assert_eq!((stats.calls, stats.recalled), (3, 1));
+    assert_eq!(memo.lock().unwrap().hits(), 1);
+    assert!(!with.report.explanation.degraded && with.report.explanation.oracle == "llm");
+    assert_eq!(with.report.explanation, explained, "the recovery is about the explanation the person saw");
+    assert_eq!(with.report.recovery, without.report.recovery);
+    assert!(with.report.recovery.accepted, "{:?}", with.report.recovery);
+    // Another oracle sharing the memo (the server's next worker) asks none of it again.
+    let (_, _, asked, _) = run(Some(memo.clone()));
+    assert!(asked.is_empty(), "{asked:?}");
+}
+
+#[test]
+fn the_memo_keeps_only_valid_answers_of_text_questions() {
+    let memo = AnswerMemo::shared();
+    // An answer that does not validate is not kept: the same question is asked again.
+    let replies = vec![match_reply(&["unicorn$1"]), match_reply(&["unicorn$1"]), match_reply(&["mug_green"])];
+    let mut oracle = LlmOracle::stepwise(Scripted::new(replies), LlmConfig::default()).with_memo(memo.clone());
+    assert!(oracle.choose(MatchKind::ObjectClass, "cup", &mugs()).is_err());
+    assert!(memo.lock().unwrap().is_empty());
+    assert_eq!(oracle.choose(MatchKind::ObjectClass, "cup", &mugs()), Ok(Choice::One { index: 0, confidence: 0.9 }));
+    assert_eq!(oracle.choose(MatchKind::ObjectClass, "cup", &mugs()), Ok(Choice::One { index: 0, confidence: 0.9 }));
+    assert_eq!((oracle.stats().calls, oracle.stats().recalled), (3, 1));
+    // Other candidates make another question.
+    assert!(oracle.choose(MatchKind::ObjectClass, "cup", &mugs()[..2]).is_err(), "the script ran out: it asked");
+    // A question with an image is never kept.
+    let mut oracle = LlmOracle::stepwise(
+        Scripted::new(vec![
+            answer(json!({"reasoning": "r", "visible": false, "horizontal": null, "distance": null, "bbox": null})),
+            answer(json!({"reasoning": "r", "visible": false, "horizontal": null, "distance": null, "bbox": null})),
+        ]),
+        LlmConfig::default(),
+    )
+    .with_memo(memo.clone());
+    let jpeg = [0xFF, 0xD8, 0xFF, 0xE0];
+    assert_eq!(oracle.locate("lilac mug", &jpeg), Ok(None));
+    assert_eq!(oracle.locate("lilac mug", &jpeg), Ok(None));
+    assert_eq!(oracle.stats().calls, 2);
+}
+
+#[test]
+fn the_memo_forgets_its_oldest_answer_when_full() {
+    let mut memo = AnswerMemo::new(2);
+    memo.keep("a".into(), "1".into());
+    memo.keep("b".into(), "2".into());
+    memo.keep("a".into(), "ignored".into());
+    assert_eq!(memo.recall("a").as_deref(), Some("1"));
+    memo.keep("c".into(), "3".into());
+    assert_eq!((memo.len(), memo.recall("a"), memo.recall("b").as_deref()), (2, None, Some("2")));
+    assert_eq!(memo.recall("c").as_deref(), Some("3"));
+    assert_eq!(memo.hits(), 3);
 }
