@@ -38,7 +38,8 @@ What it checks
   instance (if judged) is an argument, no action of that schema on it is available; FD: every
   meta instance is an argument of an available action of the meta skill, which the domain has;
   D_SO: known class, no instance; D_GO: meta's would-be class not in the database; D_GA: the
-  class has instances and no schema grounded on them contains a meta fragment (the schemas are
+  class has instances and no schema grounded on them names a meta fragment (as a part of its name,
+  or at a part's start or end: see `names_verb`; the schemas are
   written to --listing to be read by hand); clarification: class candidates are >= 2 classes
   with instances, action candidates are exactly the available actions on one instance.
 - Recoveries: state overwrites applied to a copy (added literals false before, deleted true,
@@ -326,6 +327,16 @@ def args_of(action):
 
 # ------------------------------------------------------------------ shape (episode.rs)
 DIVS = {"D_GO", "D_SO", "D_GA", "D_SA", "FD"}
+
+
+def names_verb(schema, fragment):
+    """Whether a schema's name carries the verb `fragment`: as one of its `_`-separated parts, at
+    the start or the end of one ("spool" in `respool_reel`, "wipe" in `wipedown`), or, for a
+    fragment with `_`, anywhere. Not inside a part: "tie" is not in `pass_to_patient`."""
+    fragment, schema = fragment.lower(), schema.lower()
+    if "_" in fragment:
+        return fragment in schema
+    return any(part.startswith(fragment) or part.endswith(fragment) for part in schema.split("_"))
 CASES = {"state_overwrite", "object_localization", "none"}
 OUTCOMES = {"state_overwritten", "verified_movement", "added_directly", "unchanged"}
 OPS = {"add", "del"}
@@ -535,7 +546,7 @@ def check_episode(e, x, where, sc, meta, o, listing):
             check(len(insts) > 0 and all(sc.inst.get(i) == cls for i in insts), where, "D_GA class without instances")
             schemas = sorted({sexp(a)[0] for a in list(sc.avail) + list(sc.blocked) for i in insts if i in args_of(a)})
             for f in m["fragments"]:
-                check(not any(f.lower() in s for s in schemas), where, f"a schema contains `{f}`: {schemas}")
+                check(not any(names_verb(s, f) for s in schemas), where, f"a schema contains `{f}`: {schemas}")
             listing.append(f"{eid}: {', '.join(insts)}: {', '.join(schemas)}")
     elif div is None:
         cands = x.get("candidates", [])
