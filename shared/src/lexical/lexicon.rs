@@ -142,6 +142,9 @@ pub struct Lexicon {
     concept_synsets: HashSet<u32>,
     /// Dimensions whose two values deny each other: (dimension, positive value, negative value).
     contraries: Vec<(u16, u16, u16)>,
+    /// Dimensions whose two values deny each other but are read as said (`opposite` lines):
+    /// full and empty.
+    opposites: Vec<(u16, u16, u16)>,
 }
 
 fn ids(field: Option<&str>) -> Vec<u32> {
@@ -293,6 +296,12 @@ impl Lexicon {
                     let positive = intern(&mut self.values, f[2]);
                     let negative = intern(&mut self.values, f[3]);
                     self.contraries.push((dim, positive, negative));
+                }
+                "opposite" if f.len() >= 4 => {
+                    let dim = intern(&mut self.dimensions, f[1]);
+                    let positive = intern(&mut self.values, f[2]);
+                    let negative = intern(&mut self.values, f[3]);
+                    self.opposites.push((dim, positive, negative));
                 }
                 kind => {
                     let class = match kind {
@@ -715,7 +724,8 @@ impl Lexicon {
     /// For a value of a dimension whose two values deny each other, the other value's name
     /// (`closed` for `open`, `unlocked` for `locked`).
     pub(crate) fn opposite_value(&self, m: Modifier) -> Option<&str> {
-        let (_, positive, negative) = self.contraries.iter().find(|(d, _, _)| *d == m.dimension)?;
+        let (_, positive, negative) =
+            self.contraries.iter().chain(&self.opposites).find(|(d, _, _)| *d == m.dimension)?;
         let other = if m.value == *positive {
             *negative
         } else if m.value == *negative {

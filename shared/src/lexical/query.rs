@@ -383,6 +383,9 @@ pub(crate) fn main_clause_words(lex: &Lexicon, text: &str) -> Vec<String> {
 /// Subjects that open a subordinate clause ("when *I* ask", "before *it* gets dark").
 const CLAUSE_SUBJECTS: &[&str] = &["i", "we", "you", "u", "he", "she", "they", "it"];
 
+/// Verbs of a thing's wanting a gerund ("the shirt wants ironing").
+const WANTING: &[&str] = &["want", "wants", "wanted", "need", "needs", "needed"];
+
 /// Subject pronouns that open a relative clause after a noun.
 const RELATIVE_SUBJECTS: &[&str] = &["i", "we", "you", "u", "he", "she", "they"];
 
@@ -420,8 +423,13 @@ fn read_sentence(lex: &Lexicon, toks: &[Tok]) -> Reader {
         }
         let next = toks.get(idx + 1);
         let just_after_action = r.action_at.is_some_and(|a| a + 1 == idx);
-        let clause_ends =
-            next.is_none_or(|n| matches!(n.cls, Cls::Break | Cls::Conj)) || !starts_np(lex, toks, idx + 1);
+        // "switch the urn off *before it boils*": a subordinating word and a subject open a
+        // clause of their own.
+        let subordinate_next = next.is_some_and(|n| lex.has_class(&n.text, WordClass::Subordinate))
+            && toks.get(idx + 2).is_some_and(|n| CLAUSE_SUBJECTS.contains(&n.text.as_str()) || n.cls == Cls::Det);
+        let clause_ends = next.is_none_or(|n| matches!(n.cls, Cls::Break | Cls::Conj))
+            || !starts_np(lex, toks, idx + 1)
+            || subordinate_next;
         // "wash the lining *before I cut it*", "it won't come on *when I ask*": a clause opened by
         // a subordinating word and a subject says when or why, not what is asked; it gives
         // neither the action nor the object, unless the main clause has no action.
@@ -445,6 +453,21 @@ fn read_sentence(lex: &Lexicon, toks: &[Tok]) -> Reader {
             && next.is_some_and(|n| (n.cls == Cls::Particle || n.particle) && phrasal(lex, &t.text, &n.text, false))
         {
             r.take_action(lex, &t.text, idx);
+            prev = Cls::Content;
+            continue;
+        }
+        // "the ice pack wants wrapping", "these plants need watering": a thing that wants or
+        // needs a gerund asks for the gerund's action on it.
+        if r.action.is_none()
+            && r.np_has_noun
+            && WANTING.contains(&t.text.as_str())
+            && let Some(n) = next
+            && n.text.ends_with("ing")
+            && lex.base_form(&n.text, Pos::Verb).is_some_and(|b| b != n.text)
+        {
+            r.flush(lex);
+            r.take_action(lex, &n.text, idx + 1);
+            skip_to = idx + 2;
             prev = Cls::Content;
             continue;
         }
@@ -480,8 +503,13 @@ fn read_sentence(lex: &Lexicon, toks: &[Tok]) -> Reader {
             }
             // "the *back* door", "the *down* pipe": a particle right after a determiner, before
             // a noun, is a word of the phrase.
+            // "for my *back*": so is one with nothing after it (no verb takes a particle after an
+            // article or a possessive).
             Cls::Particle
-                if r.in_np && r.np_determined && r.np.is_empty() && next.is_some_and(|n| n.cls == Cls::Content) =>
+                if r.in_np
+                    && r.np_determined
+                    && r.np.is_empty()
+                    && next.is_none_or(|n| matches!(n.cls, Cls::Content | Cls::Break | Cls::Conj)) =>
             {
                 r.np.push(t.text.clone());
             }
@@ -518,7 +546,11 @@ fn read_sentence(lex: &Lexicon, toks: &[Tok]) -> Reader {
                 let part = r.np.last().is_some_and(|w| lex.has_class(w, WordClass::Part));
                 if t.text == "of"
                     && !r.np.is_empty()
-                    && (part || r.np.iter().all(|w| lex.has_class(w, WordClass::Partitive) || measure_noun(w)))
+                    && (part
+                        || r.np.iter().all(|w| lex.has_class(w, WordClass::Partitive) || measure_noun(w))
+                        // "a shorter bit of the tape", "a big piece of cake".
+                        || (r.np.last().is_some_and(|w| lex.has_class(w, WordClass::Partitive))
+                            && r.np[..r.np.len() - 1].iter().all(|w| lex.is_modifier(w))))
                 {
                     r.np.clear();
                     r.np_indefinite = false;
@@ -572,8 +604,10 @@ fn read_sentence(lex: &Lexicon, toks: &[Tok]) -> Reader {
                 // "the glass I left by the kettle", "the mug you put behind the bread bin": a
                 // relative clause of a pronoun and a verb says who put the thing where; the
                 // place after it is the thing's.
+                // "where's the roll of film *I left out*": also in a question with no verb of its
+                // own, right after the thing's name.
                 if let Some(end) = relative_clause(lex, toks, idx)
-                    && r.action.is_some()
+                    && (r.action.is_some() || r.in_np)
                     && r.np_has_noun
                 {
                     r.flush(lex);
@@ -650,7 +684,16 @@ fn read_sentence(lex: &Lexicon, toks: &[Tok]) -> Reader {
                 if take_verb {
                     r.take_action(lex, &t.text, idx);
                 } else {
-                    let modifier_only = lex.is_modifier(&t.text) && !noun;
+                    // "the taper *lighter*": a word that is a thing's name, and a modifier only as
+                    // an inflection (no adjective, value or position of its own), after a noun is
+                    // the name's, not a result or a state.
+                    let names_thing = r.in_np
+                        && r.np_has_noun
+                        && lex.is_any_noun(&t.text)
+                        && !lex.is_adjective(&t.text)
+                        && lex.modifier(&t.text).is_none()
+                        && !lex.has_class(&t.text, WordClass::Position);
+                    let modifier_only = lex.is_modifier(&t.text) && !noun && !names_thing;
                     let after_object = r.action.is_some() && (r.np_has_noun || (!r.in_np && !r.objects.is_empty()));
                     if after_object && modifier_only && clause_ends && verb {
                         // "prop the door open", "wipe it dry": the verb's result.
@@ -700,8 +743,28 @@ fn read_sentence(lex: &Lexicon, toks: &[Tok]) -> Reader {
         r.action_at.and_then(|a| toks.get(a + 1)).is_some_and(|t| THING_PRONOUNS.contains(&t.text.as_str()));
     light_verb(lex, &mut r, thing_after);
     cover_removed(lex, &mut r);
+    put_on(lex, &mut r);
     r
 }
+
+/// "put the radio on", "stick the telly off": a verb of putting with a thing (not a part) and
+/// only "on" or "off" after it, at no place, is switching the thing on or off.
+fn put_on(lex: &Lexicon, r: &mut Reader) {
+    let ([only], [particle]) = (r.objects.as_slice(), r.after.as_slice()) else { return };
+    let part =
+        only.text.split_whitespace().last().is_some_and(|w| lex.is_part(w) || lex.has_class(w, WordClass::Cover));
+    if lex.needs_place(&verb_lemma(lex, &r.action_verb))
+        && matches!(particle.as_str(), "on" | "off")
+        && only.role.is_none()
+        && !part
+    {
+        r.action = Some(SWITCH_VERB.to_owned());
+        r.action_verb = SWITCH_VERB.to_owned();
+    }
+}
+
+/// The verb of switching a thing on or off.
+const SWITCH_VERB: &str = "turn";
 
 /// "take the cap off the bottle", "get the lid off the jar": removing a cover from a thing opens
 /// the thing, so the action is opening it.
@@ -751,8 +814,12 @@ fn light_verb(lex: &Lexicon, r: &mut Reader, thing_after: bool) {
     // indefinite phrase that is also a verb is the action.
     let found = found.or_else(|| {
         let (Some(first), Some(second)) = (r.objects.first(), r.objects.get(1)) else { return None };
-        let mut ws = second.text.split_whitespace();
-        let (Some(w), None) = (ws.next(), ws.next()) else { return None };
+        // "give the shaker *a good rattle*": adjectives before the noun say how.
+        let ws: Vec<&str> = second.text.split_whitespace().collect();
+        let (&w, how) = ws.split_last()?;
+        if !how.iter().all(|a| lex.is_adjective(a) || lex.is_modifier(a)) {
+            return None;
+        }
         let thing = first.text.split_whitespace().last().is_some_and(|h| lex.is_noun(&lex.lemma(h)));
         let doubled = first.role.is_none() && second.role.is_none() && r.indefinite.get(1) == Some(&true);
         (thing && doubled && lex.base_form(w, Pos::Verb).is_some()).then_some(1)

@@ -111,7 +111,11 @@ pub(crate) fn read(lex: &Lexicon, text: &str) -> RebuttalParts {
     let mut parts = RebuttalParts::default();
     let mut evidence = RebuttalParts::default();
     for clause in clauses(lex, text) {
-        if let Some(seen) = evidence_at(lex, &clause) {
+        if let Some(place) = place_clause(lex, &clause) {
+            // "..., under the box of paper": a clause of only a place says where the thing
+            // before is; the place's thing is not the one meant.
+            parts.objects.push(place);
+        } else if let Some(seen) = evidence_at(lex, &clause) {
             // What the person perceives: "I can see *it is open*".
             read_clause(lex, &clause[seen + 1..], &mut evidence);
         } else {
@@ -122,6 +126,23 @@ pub(crate) fn read(lex: &Lexicon, text: &str) -> RebuttalParts {
         return evidence;
     }
     parts
+}
+
+/// A clause that is a preposition and its phrase, with no verb ("next to the kettle", "on the
+/// top shelf"): the phrase, with the preposition as its role.
+fn place_clause(lex: &Lexicon, ws: &[String]) -> Option<ObjectPhrase> {
+    // A preposition of two words ("next to", "in front of") is one.
+    let (first, rest) = (1..=3)
+        .rev()
+        .filter(|&n| n < ws.len())
+        .map(|n| (ws[..n].join("_"), &ws[n..]))
+        .find(|(p, _)| lex.has_class(p, WordClass::Prep))?;
+    let verb = |w: &String| lex.has_class(w, WordClass::Copula) || CLAUSE_SUBJECTS.contains(&w.as_str());
+    if rest.iter().any(verb) {
+        return None;
+    }
+    let phrase = noun_phrase(lex, rest)?;
+    Some(ObjectPhrase { role: Some(first), ..phrase })
 }
 
 /// "I can see ...", "we heard ...": a person saying how they know; the place of the verb of
@@ -372,6 +393,30 @@ fn read_verb_clause(lex: &Lexicon, ws: &[String], negated: bool, parts: &mut Reb
         };
         let pronoun = rest.iter().any(|w| matches!(w.as_str(), "it" | "them" | "that" | "this" | "one"));
         let object = subject_phrase(lex, &rest);
+        // "I've taken the cover off the table", "I took the lid off", "we put the cap back on
+        // it": a part the person took off or put on a thing is a state of that thing (the one
+        // explained when no other is named), said by the part's name and the particle.
+        let part = rest.last().filter(|w| lex.has_class(w, WordClass::Part));
+        if object.is_none()
+            && let Some(part) = part
+        {
+            let positional = |p: &str| matches!(p, "on" | "off" | "in" | "out");
+            let at_place = place.as_ref().and_then(|p| p.role.clone()).filter(|r| positional(r));
+            let said =
+                at_place.clone().or_else(|| verb.split_whitespace().skip(1).find(|p| positional(p)).map(str::to_owned));
+            if let Some(particle) = said {
+                let thing = at_place
+                    .and(place.as_ref())
+                    .filter(|p| !matches!(p.text.as_str(), "it" | "them"))
+                    .map(|p| ObjectPhrase { text: p.text.clone(), role: None });
+                if let Some(t) = &thing {
+                    parts.objects.push(t.clone());
+                }
+                let state = format!("{part} {particle}");
+                push_claim(lex, parts, Claim { subject: thing, state, negated, other: None, robot: false });
+                return;
+            }
+        }
         if let Some(p) = &place {
             parts.objects.push(p.clone());
         }
@@ -522,6 +567,7 @@ pub(crate) fn choose_state(lex: &Lexicon, phrase: &str, candidates: &[Candidate]
         .map(|c| {
             let mut best = 0.0f32;
             let mut vetoed = false;
+            let mut denied = false;
             // How many of the said words one text has ("the *lid* is *on*": `lid_on`, not
             // `power_on`), which parts candidates that fit one word equally well.
             let mut cover = 0.0f32;
@@ -537,20 +583,23 @@ pub(crate) fn choose_state(lex: &Lexicon, phrase: &str, candidates: &[Candidate]
                 let mut exact = 0usize;
                 for s in &said_forms {
                     let mut fits_one = false;
+                    let mut contradicted = false;
                     for d in &described {
                         let fit = word_fit(lex, s, d);
-                        if fit < 0.0 {
-                            vetoed = true;
-                        }
+                        contradicted |= fit < 0.0;
                         fits_one |= fit >= 0.95;
                         best = best.max(fit);
                     }
+                    vetoed |= contradicted;
+                    // "the cover off" is not "cover on": a said value whose other value the text
+                    // has denies it, whatever the other words fit.
+                    denied |= contradicted && !fits_one;
                     exact += usize::from(fits_one);
                 }
                 cover = cover.max(exact as f32 / said_forms.len() as f32);
             }
             let cover = if said_forms.len() > 1 { COVER_WEIGHT * cover } else { 0.0 };
-            if vetoed && best < 0.95 { 0.0 } else { best + cover }
+            if denied || (vetoed && best < 0.95) { 0.0 } else { best + cover }
         })
         .collect();
     decide(&scores)

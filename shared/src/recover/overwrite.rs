@@ -11,6 +11,31 @@ use crate::scene::Scene;
 use crate::sexpr::parse_literal;
 use crate::wire::{ChangeOp, Explanation, RecoveryCase, StateChange};
 
+/// Words for the supply of power and what carries or switches it, which name a state of the
+/// world rather than a thing of their own: "the power's on", "the extension lead is on", "the
+/// breaker's back on". A closed class of English.
+const SUPPLY: &[&str] = &[
+    "power",
+    "electricity",
+    "electrics",
+    "mains",
+    "supply",
+    "current",
+    "juice",
+    "extension",
+    "lead",
+    "cable",
+    "cord",
+    "flex",
+    "plug",
+    "socket",
+    "sockets",
+    "switch",
+    "breaker",
+    "fuse",
+    "trip",
+];
+
 /// At most this many claims of one rebuttal are read.
 const MAX_CLAIMS: usize = 8;
 
@@ -211,7 +236,7 @@ fn clipped(short: &str, word: &str) -> bool {
 
 /// Particles of position that say whether a state named by its thing holds: "the child lock is
 /// on", "the batteries are in", "I've taken the padlock off". A closed class of English.
-const HOLDING: &[&str] = &["on", "in", "up"];
+const HOLDING: &[&str] = &["on", "in", "up", "across"];
 const NOT_HOLDING: &[&str] = &["off", "out", "down", "away"];
 
 /// A state named by a noun: the claim's thing names a word of a predicate ("the child lock" of
@@ -223,7 +248,18 @@ const NOT_HOLDING: &[&str] = &["off", "out", "down", "away"];
 fn named_state(context: &Context, phrase: &str, claim: &Claim, literals: &[Atom]) -> Option<(Atom, bool)> {
     let lexicon = crate::lexical::Lexicon::embedded();
     let last = claim.state.split_whitespace().last()?;
+    let value = |w: &str| lexicon.modifier(w).map(|m| lexicon.modifier_name(m));
     let said = |predicate: &str| {
+        // A predicate said by a state word of its own of a dimension no particle says ("open"
+        // of `drawer_open`; "on" and "off" are values of power) is not said by a particle ("the
+        // drawer's out" may be a drawer taken out).
+        let particle_dimension =
+            |d: &str| HOLDING.iter().chain(NOT_HOLDING).any(|p| value(p).is_some_and(|(pd, _)| pd == d));
+        let own: Vec<(&str, &str)> = crate::lexical::tokens(predicate).iter().filter_map(|p| value(p)).collect();
+        let particle = HOLDING.contains(&last) || NOT_HOLDING.contains(&last);
+        if particle && !own.is_empty() && !own.iter().any(|(d, _)| particle_dimension(d)) {
+            return None;
+        }
         if HOLDING.contains(&last) {
             Some(true)
         } else if NOT_HOLDING.contains(&last) {
@@ -232,14 +268,18 @@ fn named_state(context: &Context, phrase: &str, claim: &Claim, literals: &[Atom]
             // The predicate's other word ("set" of `combo_set`), or the thing that is in or at
             // the claim's thing ("there's power to the bar" of `bar_power`).
             let words = crate::lexical::tokens(predicate);
-            claim
-                .state
-                .split_whitespace()
-                .any(|w| {
-                    let lemma = lexicon.lemma(w);
-                    words.iter().any(|p| p == w || *p == lemma)
-                })
-                .then_some(true)
+            let named = claim.state.split_whitespace().any(|w| {
+                let lemma = lexicon.lemma(w);
+                words.iter().any(|p| p == w || *p == lemma)
+            });
+            if named {
+                return Some(true);
+            }
+            // A value of the same dimension as a word of the predicate ("lit" of
+            // `taper_burning`, both "on"), or its other value ("unlit").
+            claim.state.split_whitespace().filter_map(value).find_map(|(dimension, said)| {
+                words.iter().filter_map(|p| value(p)).find(|(d, _)| *d == dimension).map(|(_, v)| v == said)
+            })
         }
     };
     let named: Vec<(&Atom, bool)> = literals
@@ -297,26 +337,37 @@ fn ground_claim(
     // A predicate named by the other value or by a word of the same value ("shut" of
     // `kiln_shut` for "closed").
     let lexicon = crate::lexical::Lexicon::embedded();
-    let value = lexicon.modifier(&contrary.state).map(|m| lexicon.modifier_name(m));
+    let word = contrary.state.split_whitespace().last().unwrap_or_default();
+    let value = lexicon.modifier(word).map(|m| lexicon.modifier_name(m));
     let named_by = |atom: &Atom| {
-        crate::lexical::tokens(&atom.predicate).iter().any(|t| {
-            *t == contrary.state || (value.is_some() && lexicon.modifier(t).map(|m| lexicon.modifier_name(m)) == value)
-        })
+        crate::lexical::tokens(&atom.predicate)
+            .iter()
+            .any(|t| t == word || (value.is_some() && lexicon.modifier(t).map(|m| lexicon.modifier_name(m)) == value))
     };
+    // A claim that grounds as said in nothing, said by the other value of a predicate named by
+    // that value ("the bucket's full" of `bucket_empty`, "the cover's off" of `cover_on`), means
+    // that predicate, whether or not it answers the explanation.
+    let unfound = found.is_err();
     Ok(match ground_said(scene, context, &contrary, oracle, options, namer)? {
-        Ok(literal) if context.unmet.contains(&literal) && named_by(&literal.0) => Ok(literal),
+        Ok(literal) if (unfound || context.unmet.contains(&literal)) && named_by(&literal.0) => Ok(literal),
         _ => found,
     })
 }
 
-/// The claim said by the other value of its state's two ("not on" as "off"), or `None`.
+/// The claim said by the other value of its state's two ("not on" as "off"; "the cover off" as
+/// not "the cover on"), or `None`.
 fn contrary_claim(claim: &Claim) -> Option<Claim> {
     if claim.other.is_some() {
         return None;
     }
     let lexicon = crate::lexical::Lexicon::embedded();
-    let other = lexicon.opposite_value(lexicon.modifier(&claim.state)?)?;
-    Some(Claim { state: other.to_owned(), negated: !claim.negated, ..claim.clone() })
+    let (before, last) = match claim.state.rsplit_once(' ') {
+        Some((before, last)) => (Some(before), last),
+        None => (None, claim.state.as_str()),
+    };
+    let other = lexicon.opposite_value(lexicon.modifier(last)?)?;
+    let state = before.map_or_else(|| other.to_owned(), |b| format!("{b} {other}"));
+    Some(Claim { state, negated: !claim.negated, ..claim.clone() })
 }
 
 /// [`ground_claim`] for the state as said.
@@ -336,12 +387,6 @@ fn ground_said(
                 if claim.other.is_none() {
                     // "The wall socket is on" for an unmet `(mains_on)`: a thing the robot does
                     // not know may carry a state of the world that has no object.
-                    let world: Vec<(Atom, bool)> =
-                        context.unmet.iter().filter(|(a, _)| a.args.is_empty()).cloned().collect();
-                    let general = Claim { subject: None, ..claim.clone() };
-                    if let Some(found) = ground_on(scene, world, Vec::new(), &general, oracle, options, namer)? {
-                        return Ok(Ok(found));
-                    }
                     // "The socket's on" for an unmet `(socket_live)`: the thing names the state.
                     let unmet: Vec<Atom> = context
                         .unmet
@@ -350,6 +395,17 @@ fn ground_said(
                         .filter(|a| a.args.iter().all(|x| context.blocked_args.contains(x)))
                         .collect();
                     if let Some(found) = named_state(context, &phrase.text, claim, &unmet) {
+                        return Ok(Ok(found));
+                    }
+                    let world: Vec<(Atom, bool)> =
+                        context.unmet.iter().filter(|(a, _)| a.args.is_empty()).cloned().collect();
+                    let general = Claim { subject: None, ..claim.clone() };
+                    // A state said by a word of its family only ("on" of `mains_live`) is the
+                    // world's when the thing is the supply itself ("the power's on").
+                    let supply = phrase.text.split_whitespace().any(|w| SUPPLY.contains(&w));
+                    if let Some(found) = ground_on(scene, world, Vec::new(), &general, oracle, options, namer)?
+                        && (supply || names_part(&found.0.predicate, &claim.state))
+                    {
                         return Ok(Ok(found));
                     }
                     // "The spare cell is in" for an unmet `(cell_in ...)` of the blocked action: a
@@ -375,6 +431,32 @@ fn ground_said(
         },
         None => Vec::new(),
     };
+    // "The enlarger's lamp is on" for an unmet `(lamp_lit enlarger$1)` when the words mean
+    // another thing (a lamp): a phrase that names an unmet state of the blocked action's
+    // objects, with a state that only says whether it holds, and whose other words name the
+    // blocked action's object, means that state.
+    if claim.other.is_none()
+        && let Some(phrase) = &claim.subject
+        && !subjects.iter().any(|s| context.blocked_args.contains(s))
+    {
+        let unmet: Vec<Atom> = context
+            .unmet
+            .iter()
+            .map(|(a, _)| a.clone())
+            .filter(|a| !a.args.is_empty() && a.args.iter().all(|x| context.blocked_args.contains(x)))
+            .collect();
+        if let Some(found) = named_state(context, &phrase.text, claim, &unmet) {
+            let owner: Vec<&str> =
+                phrase.text.split_whitespace().filter(|w| !names_state(&found.0.predicate, w)).collect();
+            let owner = ObjectPhrase { text: owner.join(" "), role: None };
+            if !owner.text.is_empty()
+                && let Ok(ids) = instances(scene, &owner, oracle, options)?
+                && ids.iter().any(|id| found.0.args.contains(id))
+            {
+                return Ok(Ok(found));
+            }
+        }
+    }
     // "It's full to the line", "the power's on at the wall": a state said before a phrase that
     // relates it to nothing (no subject, or a thing the robot does not know) is a state of its
     // own; the phrase only says how or where.
