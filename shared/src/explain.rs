@@ -484,7 +484,21 @@ impl<'a> Pipeline<'a> {
                         lexicon.base_form(&head, crate::lexical::Pos::Noun).unwrap_or_else(|| lexicon.lemma(&head));
                     head.len() >= 3 && !self.skills_naming(&primary_class, &head).is_empty()
                 };
-                if i > 0 && matches!(o.class, Class::Unknown) && (purpose || source || no_thing(&o.phrase) || named()) {
+                // "wrap the duvet in *bubble wrap*", "polish it with *polish*": a thing named by
+                // the action's own verb is what the action is done with, a word of the action.
+                let verb_named = || {
+                    let head = o.phrase.text.split_whitespace().next_back().unwrap_or("").to_lowercase();
+                    let verb = out.query_action.as_deref().and_then(|a| a.split_whitespace().next());
+                    o.phrase.role.is_some()
+                        && verb.is_some_and(|v| {
+                            let v = lexicon.base_form(v, crate::lexical::Pos::Verb).unwrap_or_else(|| v.to_string());
+                            v.len() >= 3 && (head == v || lexicon.lemma(&head) == v)
+                        })
+                };
+                if i > 0
+                    && matches!(o.class, Class::Unknown)
+                    && (purpose || source || no_thing(&o.phrase) || named() || verb_named())
+                {
                     self.note(1, "object_database", format!("\"{}\" is no object I know: left out", o.phrase.text));
                     self.left_out.push(o.phrase);
                 } else {
@@ -686,15 +700,18 @@ impl<'a> Pipeline<'a> {
                     && loose.as_deref().is_none_or(|l| l == c || named_by_relation(l) || absent) =>
             {
                 let skills = self.skills_naming(c, &head);
-                if absent && skills.is_empty() {
-                    return None;
-                }
                 // "The glass doors on the bookcase": a part (`part` in the lexicon) that names no
                 // class stands for the thing it is on, whether or not a skill names it.
                 // A part word that names a known class only by a relation ("straps" of a strip
                 // light) is the part too.
                 let part =
                     loose.as_deref().is_none_or(named_by_relation) && o.phrase.role.is_some() && lexicon.is_part(&head);
+                // An absent class gives way only to a skill that names the part, or to a part
+                // word that names that class only by a relation ("the lens on the enlarger" is
+                // no contact printing frame).
+                if absent && skills.is_empty() && !part {
+                    return None;
+                }
                 let wiped = loose.is_none()
                     && cleaning
                     && o.phrase.role.as_deref().is_some_and(|r| SOURCE_ROLES.contains(&r))
@@ -1360,6 +1377,9 @@ impl<'a> Pipeline<'a> {
                     *all = placed;
                 }
             }
+            if let Some(o) = primary {
+                self.stated(&o.phrase.text, all);
+            }
             for (phrase, landmarks, nearby) in places {
                 let (placed, how) = self.placed(all, &landmarks, nearby);
                 if placed.len() < all.len() && !placed.is_empty() {
@@ -1370,6 +1390,65 @@ impl<'a> Pipeline<'a> {
             }
         }
         Ok(Target { class, instances, secondary, has_object: primary.is_some() })
+    }
+
+    /// "The full cruet", "the empty tray", "the open drawer": a state word of the phrase keeps
+    /// the instances the world model has in that state. A one-parameter predicate whose name has a
+    /// word of the same dimension says it (`cruet_full`, `tray_filled` for "full"); an instance of
+    /// which the domain's predicate of the other value holds is not in it, and one of which only
+    /// the predicate of the other value is declared and false is (closed world). Only when the
+    /// state tells some instances from the others.
+    fn stated(&mut self, phrase: &str, all: &mut Vec<ObjectId>) {
+        use crate::lexical::Lexicon;
+        if all.len() < 2 {
+            return;
+        }
+        let lexicon = Lexicon::embedded();
+        let words_of = |predicate: &str| -> Vec<crate::lexical::Modifier> {
+            predicate.split(['_', '-']).filter_map(|w| lexicon.modifier(w)).collect()
+        };
+        // Only the words before the head ("the *full* cruet"): the head and a place after it
+        // ("the light by the bed") name things, not states.
+        let mut before: Vec<String> =
+            phrase.split_whitespace().map(str::to_lowercase).take_while(|w| !lexicon.is_preposition(w)).collect();
+        before.pop();
+        for word in before {
+            let Some(m) = lexicon.modifier(&word) else { continue };
+            if lexicon.is_colour_dimension(m.dimension) {
+                continue;
+            }
+            let declared = |same: bool| {
+                self.scene.domain.predicates.iter().any(|p| {
+                    p.parameters.len() == 1
+                        && words_of(&p.name).iter().any(|w| w.dimension == m.dimension && (w.value == m.value) == same)
+                })
+            };
+            let (said_declared, other_declared) = (declared(true), declared(false));
+            if !said_declared && !other_declared {
+                continue;
+            }
+            let grounder = &self.scene.grounder;
+            let verdict = |i: ObjectId| -> bool {
+                let name = grounder.object_name(i);
+                let mut other = false;
+                for a in self.scene.atoms.iter().filter(|a| a.args.len() == 1 && a.args[0] == name) {
+                    for w in words_of(&a.predicate).iter().filter(|w| w.dimension == m.dimension) {
+                        if w.value == m.value {
+                            return true;
+                        }
+                        other = true;
+                    }
+                }
+                !other && !said_declared && other_declared
+            };
+            let kept: Vec<ObjectId> = all.iter().copied().filter(|&i| verdict(i)).collect();
+            if !kept.is_empty() && kept.len() < all.len() {
+                let names: Vec<&str> = kept.iter().map(|&i| self.scene.grounder.object_name(i)).collect();
+                let finding = format!("\"{word}\" is {} by its state", names.join(", "));
+                self.note(3, "world_model", finding);
+                *all = kept;
+            }
+        }
     }
 
     /// The instances of the classes a landmark phrase names.

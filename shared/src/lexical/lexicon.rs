@@ -1020,6 +1020,19 @@ impl Lexicon {
         best
     }
 
+    /// Whether one of the two commonest noun senses of `a` is a noun sense of `b` ("telly" and
+    /// "television"; not "grip", whose bag sense is a rare one).
+    pub(crate) fn main_sense_is(&self, a: &str, b: &str) -> bool {
+        let (Some(ea), Some(eb)) = (self.entries.get(a), self.entries.get(b)) else {
+            return false;
+        };
+        ea.nouns
+            .iter()
+            .chain(&ea.wide_nouns)
+            .filter(|(_, r)| *r <= MAIN_NOUN_SENSE_RANK)
+            .any(|(s, _)| eb.nouns.iter().chain(&eb.wide_nouns).any(|(x, _)| x == s))
+    }
+
     /// Similarity of two nouns in `0..=1` (1 for the same lemma); see [`Lexicon::noun_relation`].
     pub fn noun_similarity(&self, a: &str, b: &str) -> f32 {
         let (a, b) = (self.lemma(a), self.lemma(b));
@@ -1040,6 +1053,9 @@ impl Lexicon {
 }
 
 /// How many typos a word of `n` letters may have: 1 from 4 letters, 2 from 8.
+/// The rarest sense rank of a noun that [`Lexicon::main_sense_is`] counts.
+const MAIN_NOUN_SENSE_RANK: u8 = 2;
+
 pub(crate) fn max_typos(n: usize) -> usize {
     match n {
         0..=3 => 0,

@@ -630,6 +630,16 @@ fn word_score(lex: &Lexicon, p: &Probe, t: &Term, pos: Pos) -> f32 {
             best = best.max(PART_OF_NAME);
         }
     }
+    // "the book" for a hymn book, which the lexicon closes into `hymnbook`: the last word of
+    // a closed compound that is a kind of that word names it as its head would.
+    if pos == Pos::Noun
+        && best < 0.9
+        && t.raw.len() > p.lemma.len() + 2
+        && t.raw.ends_with(p.lemma.as_str())
+        && closed_compound(lex, &t.raw, &p.lemma)
+    {
+        best = 0.9;
+    }
     // Typos: only when one side is not a known word, so known different lemmas never match.
     if !p.known || !t.known {
         let n = p.text.chars().count().min(t.raw.chars().count());
@@ -712,6 +722,17 @@ fn score_object(lex: &Lexicon, p: &ObjectPhrase, v: &View) -> f32 {
     // How well the head names the candidate's own kind: 0.95 and more for the kind itself, less
     // for a subkind of what was said.
     let mut head_exact = 0.0f32;
+    // Whether the head is said in the candidate's own words (its lemma, or the head of a
+    // compound name: "net" of `fishing_net`), not only related to one of them through WordNet.
+    let head_said = || p.head.as_ref().is_some_and(|h| head_said_in(lex, h, v));
+    // "the board game" for a type `boardgame`, "the wall box" for a `wallbox`: the phrase's
+    // words run together are a head word of the candidate.
+    let run_together = p.before_head > 0
+        && p.head.as_ref().is_some_and(|h| {
+            let closed: String =
+                p.modifiers[..p.before_head].iter().map(|m| m.text.as_str()).chain([h.text.as_str()]).collect();
+            v.heads.iter().any(|t| !t.before_head && !t.content && t.raw == closed)
+        });
     let mut score = match &p.head {
         Some(h) => {
             // A candidate whose own kind is a known, different noun (a thermos, for "mug") is
@@ -726,7 +747,13 @@ fn score_object(lex: &Lexicon, p: &ObjectPhrase, v: &View) -> f32 {
             // "a tin", "the scissors": a bare noun names alike every class whose name, a
             // description or the type it heads, or that is a kind of it one step down
             // (wellington boots for "boots"), wherever the word came from.
-            let bare = p.modifiers.is_empty();
+            // So does a phrase all of whose words before the head are the candidate's own
+            // ("the board game" for a type `boardgame` and for a "scrabble board game").
+            let all_said = p.before_head == p.modifiers.len()
+                && p.modifiers
+                    .iter()
+                    .all(|m| m.modifier.is_none() && v.words.iter().any(|t| t.lemma == m.lemma || t.raw == m.text));
+            let bare = p.modifiers.is_empty() || all_said;
             for t in &v.heads {
                 let s = word_score(lex, h, t, Pos::Noun);
                 let s = if t.before_head && s < 0.85 { 0.0 } else { s };
@@ -761,7 +788,8 @@ fn score_object(lex: &Lexicon, p: &ObjectPhrase, v: &View) -> f32 {
             let said = named < 0.95
                 && h.modifier.is_none()
                 && v.words.iter().any(|t| t.before_head && (t.lemma == h.lemma || t.raw == h.text));
-            named.max(best_content) + if said && named >= THRESHOLD { SAID_IN_NAME } else { 0.0 }
+            let score = named.max(best_content) + if said && named >= THRESHOLD { SAID_IN_NAME } else { 0.0 };
+            if run_together { score.max(1.0) } else { score }
         }
         None => 0.6,
     };
@@ -789,6 +817,9 @@ fn score_object(lex: &Lexicon, p: &ObjectPhrase, v: &View) -> f32 {
             }
         } else {
             let mut best = v.words.iter().map(|t| word_score(lex, m, t, Pos::Noun)).fold(0.0, f32::max);
+            if run_together && i < p.before_head {
+                best = 1.0;
+            }
             // "the herb seedling" for a basil seedling: a noun before the head that is the
             // candidate's own such noun or a kind one step above it (basil is a herb).
             if best < 0.5
@@ -815,11 +846,57 @@ fn score_object(lex: &Lexicon, p: &ObjectPhrase, v: &View) -> f32 {
             if subkind && (head_exact < 0.95 || !v.noun_modifiers.is_empty()) {
                 return 0.0;
             }
+            // "the foam roller" is not a machine, "the Giffin grip" not a bag: a word before the
+            // head that names nothing of the candidate (a name, a material, another thing) makes
+            // the phrase a kind of its own, which a head related to the candidate only through
+            // WordNet (another sense, a hypernym) does not reach. A head said in the candidate's
+            // words keeps it ("my gel cushion" is the pressure cushion).
+            let in_compound = || v.words.iter().any(|t| t.lemma.split('_').any(|x| x == m.lemma || x == m.text));
+            if i < p.before_head && best < 0.5 && names_a_kind(lex, m) && !in_compound() && !head_said() {
+                return 0.0;
+            }
             agreed |= best >= 0.85;
             score += if best >= 0.85 { 0.1 } else { -0.04 };
         }
     }
     if agreed { score } else { 0.0 }
+}
+
+/// Whether the phrase's head is one of the candidate's own head words: the same lemma or text,
+/// the head of a compound name (`fishing_net` for "net"), or a word of its run-together name; an
+/// unknown head (a typo, a brand) counts as said, as word scores already weigh it.
+fn head_said_in(lex: &Lexicon, h: &Probe, v: &View) -> bool {
+    if !h.known || h.corrected.is_some() {
+        return true;
+    }
+    // "the telly" for a television, "the loo" for a toilet: a main sense of the head is the
+    // candidate's own head's (an alias, a plain synonym), not a rare one ("grip" for a bag).
+    if v.heads.iter().any(|t| !t.before_head && !t.content && lex.main_sense_is(&h.lemma, &t.lemma)) {
+        return true;
+    }
+    let said = |t: &Term| {
+        t.lemma == h.lemma
+            || t.raw == h.text
+            || t.lemma.rsplit('_').next() == Some(h.lemma.as_str())
+            || lex.lemma(&t.raw) == h.lemma
+    };
+    // A word before the head of a name counts when it is a kind of that head ("LP" of "vinyl LP
+    // record"), not when it only says what the thing is for ("board" of "board game").
+    v.heads.iter().any(|t| {
+        said(t)
+            && (!t.before_head
+                || v.heads.iter().any(|o| !o.before_head && word_score(lex, h, o, Pos::Noun) >= THRESHOLD))
+    })
+}
+
+/// Whether a word before the head says what kind of thing it is (a noun, a name, an unknown
+/// word), not how it is (an adjective, a colour, a state, a number).
+fn names_a_kind(lex: &Lexicon, m: &Probe) -> bool {
+    m.modifier.is_none()
+        && !lex.is_adjective(&m.text)
+        && !lex.is_adjective(&m.lemma)
+        && !lex.has_class(&m.text, WordClass::Number)
+        && !m.text.chars().any(|c| c.is_ascii_digit())
 }
 
 /// The verb a result word names: `shut` -> shut, `open` -> open, `dry` -> dry; a state word
