@@ -120,6 +120,9 @@ pub(crate) enum WordClass {
     /// Verbs of putting that need a place said with them: "*set* the cup down", but "set the
     /// alarm" is no putting.
     Placing,
+    /// The supply of power and what carries or switches it, which name a state of the world
+    /// rather than a thing of their own: "the *power*'s on", "the extension *lead* is on".
+    Supply,
 }
 
 /// The embedded lexicon (from `assets/lexicon/`).
@@ -326,6 +329,7 @@ impl Lexicon {
                         "perceive" => WordClass::Perceive,
                         "aspect" => WordClass::Aspect,
                         "placing" => WordClass::Placing,
+                        "supply" => WordClass::Supply,
                         _ => continue,
                     };
                     for w in &f[1..] {

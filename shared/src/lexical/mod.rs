@@ -28,6 +28,7 @@ mod tests;
 
 use std::collections::HashMap;
 
+pub(crate) use lexicon::WordClass;
 pub use lexicon::{Lexicon, Modifier, Pos};
 pub use place::{Place, place_of};
 pub use tokens::tokens;

@@ -11,31 +11,6 @@ use crate::scene::Scene;
 use crate::sexpr::parse_literal;
 use crate::wire::{ChangeOp, Explanation, RecoveryCase, StateChange};
 
-/// Words for the supply of power and what carries or switches it, which name a state of the
-/// world rather than a thing of their own: "the power's on", "the extension lead is on", "the
-/// breaker's back on". A closed class of English.
-const SUPPLY: &[&str] = &[
-    "power",
-    "electricity",
-    "electrics",
-    "mains",
-    "supply",
-    "current",
-    "juice",
-    "extension",
-    "lead",
-    "cable",
-    "cord",
-    "flex",
-    "plug",
-    "socket",
-    "sockets",
-    "switch",
-    "breaker",
-    "fuse",
-    "trip",
-];
-
 /// At most this many claims of one rebuttal are read.
 const MAX_CLAIMS: usize = 8;
 
@@ -402,7 +377,9 @@ fn ground_said(
                     let general = Claim { subject: None, ..claim.clone() };
                     // A state said by a word of its family only ("on" of `mains_live`) is the
                     // world's when the thing is the supply itself ("the power's on").
-                    let supply = phrase.text.split_whitespace().any(|w| SUPPLY.contains(&w));
+                    let lexicon = crate::lexical::Lexicon::embedded();
+                    let supply =
+                        phrase.text.split_whitespace().any(|w| lexicon.has_class(w, crate::lexical::WordClass::Supply));
                     if let Some(found) = ground_on(scene, world, Vec::new(), &general, oracle, options, namer)?
                         && (supply || names_part(&found.0.predicate, &claim.state))
                     {
