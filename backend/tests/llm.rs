@@ -660,35 +660,16 @@ fn the_server_answers_through_the_model_and_keeps_to_one_oracle() {
         let microwave = question(body) == "explanation_reading" && person_text(body).contains("microwave");
         if microwave || question(body) == "rebuttal_reading" { misreading_rebuttals(body) } else { kitchen_model(body) }
     });
-    let scratch = tempfile::tempdir().unwrap();
-    let db = scratch.path().join("reconcile.db");
-    let scene = server_support::scene("kitchen.json");
-    let url = model.base_url();
-    let server = server_support::Server::start(
-        &["--scene", scene.to_str().unwrap(), "--db", db.to_str().unwrap()],
-        &[("RECONCILE_LLM_URL", url.as_str()), ("RECONCILE_LLM_DEADLINE_S", "10")],
-    );
-    let client = reqwest::blocking::Client::new();
-    let explained: Value = client
-        .post(server.url("/api/explain"))
-        .json(&json!({"query": "Why can't you pour into the green mug?"}))
-        .send()
-        .unwrap()
-        .json()
-        .unwrap();
+    let (server, _db) = serve_with_deadline(&model, "one-oracle", "10");
+    let explained = explain_over_http(&server, "Why can't you pour into the green mug?");
     assert_eq!(
         (explained["oracle"].as_str(), explained["degraded"].as_bool()),
         (Some("llm"), Some(false)),
         "{explained}"
     );
     assert_eq!(explained["divergence"], "D_SA");
-    let recovered: Value = client
-        .post(server.url("/api/recover"))
-        .json(&json!({"query": "Why won't you put the green mug in the microwave?", "rebuttal": "But the microwave is open!"}))
-        .send()
-        .unwrap()
-        .json()
-        .unwrap();
+    let recovered =
+        recover_over_http(&server, "Why won't you put the green mug in the microwave?", "But the microwave is open!");
     let explanation = &recovered["explanation"];
     assert_eq!(
         (explanation["oracle"].as_str(), explanation["degraded"].as_bool()),
@@ -729,24 +710,11 @@ fn the_server_asks_the_model_a_question_once() {
     // server's memo gives it the reading the person saw, with no second call for it; the whole
     // answer is the model's.
     let model = ScriptedServer::start(|body, _| microwave_model(body));
-    let scratch = tempfile::tempdir().unwrap();
-    let db = scratch.path().join("reconcile.db");
-    let scene = server_support::scene("kitchen.json");
-    let url = model.base_url();
-    let server = server_support::Server::start(
-        &["--scene", scene.to_str().unwrap(), "--db", db.to_str().unwrap()],
-        &[("RECONCILE_LLM_URL", url.as_str()), ("RECONCILE_LLM_DEADLINE_S", "10")],
-    );
+    let (server, _db) = serve_with_deadline(&model, "memo", "10");
     let query = "Why won't you put the green mug in the microwave?";
     let explained = explain_over_http(&server, query);
     assert_eq!((explained["oracle"].as_str(), explained["divergence"].as_str()), (Some("llm"), Some("D_SA")));
-    let recovered: Value = reqwest::blocking::Client::new()
-        .post(server.url("/api/recover"))
-        .json(&json!({"query": query, "rebuttal": "But the microwave is open!"}))
-        .send()
-        .unwrap()
-        .json()
-        .unwrap();
+    let recovered = recover_over_http(&server, query, "But the microwave is open!");
     let explanation = &recovered["explanation"];
     assert_eq!(
         (explanation["oracle"].as_str(), explanation["degraded"].as_bool()),
@@ -764,16 +732,24 @@ fn the_server_asks_the_model_a_question_once() {
 }
 
 /// Starts `reconcile serve` on the kitchen with a language model at `model` whose answers are due
-/// within half a second; returns the server and the folder of its database (removed when the
-/// caller drops it).
-fn serve_with_deadline(model: &ScriptedServer, name: &str) -> (server_support::Server, tempfile::TempDir) {
+/// within `deadline_s` seconds; returns the server and the folder of its database (removed when
+/// the caller drops it).
+fn serve_with_deadline(
+    model: &ScriptedServer,
+    name: &str,
+    deadline_s: &str,
+) -> (server_support::Server, tempfile::TempDir) {
     let scratch = tempfile::Builder::new().prefix(&format!("reconcile-{name}-")).tempdir().unwrap();
     let db = scratch.path().join("reconcile.db");
     let scene = server_support::scene("kitchen.json");
     let url = model.base_url();
     let server = server_support::Server::start(
         &["--scene", scene.to_str().unwrap(), "--db", db.to_str().unwrap()],
-        &[("RECONCILE_LLM_URL", url.as_str()), ("RECONCILE_LLM_DEADLINE_S", "0.5"), ("RECONCILE_LLM_TIMEOUT_S", "10")],
+        &[
+            ("RECONCILE_LLM_URL", url.as_str()),
+            ("RECONCILE_LLM_DEADLINE_S", deadline_s),
+            ("RECONCILE_LLM_TIMEOUT_S", "10"),
+        ],
     );
     (server, scratch)
 }
@@ -802,6 +778,16 @@ fn explain_over_http(server: &server_support::Server, query: &str) -> Value {
         .unwrap()
 }
 
+fn recover_over_http(server: &server_support::Server, query: &str, rebuttal: &str) -> Value {
+    reqwest::blocking::Client::new()
+        .post(server.url("/api/recover"))
+        .json(&json!({ "query": query, "rebuttal": rebuttal }))
+        .send()
+        .unwrap()
+        .json()
+        .unwrap()
+}
+
 #[test]
 fn a_model_that_misses_the_deadline_answers_later_in_a_turn_that_follows() {
     // The first call is answered after the half-second deadline (in a debug build the first call
@@ -815,7 +801,7 @@ fn a_model_that_misses_the_deadline_answers_later_in_a_turn_that_follows() {
         };
         if n == 0 { Reply::Delayed(Duration::from_secs(2), Box::new(reply)) } else { reply }
     });
-    let (server, _db) = serve_with_deadline(&model, "late");
+    let (server, _db) = serve_with_deadline(&model, "late", "0.5");
     let query = "Why can't you pour into the green mug?";
     let quick = explain_over_http(&server, query);
     assert_eq!((quick["oracle"].as_str(), quick["degraded"].as_bool()), (Some("lexical"), Some(true)), "{quick}");
@@ -841,7 +827,7 @@ fn a_late_answer_that_agrees_is_not_sent() {
     let model = ScriptedServer::start(|body, n| {
         if n == 0 { Reply::Delayed(Duration::from_secs(2), Box::new(kitchen_model(body))) } else { kitchen_model(body) }
     });
-    let (server, _db) = serve_with_deadline(&model, "late-same");
+    let (server, _db) = serve_with_deadline(&model, "late-same", "0.5");
     let quick = explain_over_http(&server, "Why can't you pour into the green mug?");
     assert_eq!(quick["degraded"], true, "{quick}");
     assert_eq!(later_turns(&server), Vec::<Value>::new());

@@ -769,16 +769,21 @@ fn the_seed_is_sent_unless_turned_off() {
     assert_eq!(seeds, [Some(7), Some(8)]);
 }
 
+/// The fused reading of "Why won't you put the green mug in the microwave?".
+fn microwave_reading() -> Result<String, TransportError> {
+    answer(json!({
+        "reasoning": "r", "action": "put", "skills": ["place_in"],
+        "objects": [{"text": "green mug", "role": null, "classes": ["mug_green"]},
+                    {"text": "microwave", "role": "in", "classes": ["microwave"]}]
+    }))
+}
+
 #[test]
 fn a_recovery_that_falls_back_is_the_embedded_oracles_whole() {
     let scene = kitchen();
     let query = "Why won't you put the green mug in the microwave?";
     let rebuttal = "But the microwave is open!";
-    let reading = answer(json!({
-        "reasoning": "r", "action": "put", "skills": ["place_in"],
-        "objects": [{"text": "green mug", "role": null, "classes": ["mug_green"]},
-                    {"text": "microwave", "role": "in", "classes": ["microwave"]}]
-    }));
+    let reading = microwave_reading();
     let invented = answer(json!({
         "reasoning": "r", "claims": [{"subject": "fridge", "state": "open", "negated": false, "other": null, "robot": false}],
         "objects": [{"text": "fridge", "role": null}]
@@ -820,11 +825,7 @@ fn the_memo_answers_a_question_asked_before_without_a_call() {
     let scene = kitchen();
     let query = "Why won't you put the green mug in the microwave?";
     let rebuttal = "But the microwave is open!";
-    let reading = answer(json!({
-        "reasoning": "r", "action": "put", "skills": ["place_in"],
-        "objects": [{"text": "green mug", "role": null, "classes": ["mug_green"]},
-                    {"text": "microwave", "role": "in", "classes": ["microwave"]}]
-    }));
+    let reading = microwave_reading();
     let claims = answer(json!({
         "reasoning": "r", "claims": [{"subject": "microwave", "state": "open", "negated": false, "other": null, "robot": false}],
         "objects": [{"text": "microwave", "role": null}]
