@@ -1428,18 +1428,18 @@ impl<'a> Pipeline<'a> {
                 continue;
             }
             let grounder = &self.scene.grounder;
+            // One pass over the world's one-argument atoms: which of the instances hold the said
+            // value, and which another value of its dimension.
+            let names: std::collections::HashSet<&str> = all.iter().map(|&i| grounder.object_name(i)).collect();
+            let (mut said, mut other) = (std::collections::HashSet::new(), std::collections::HashSet::new());
+            for a in self.scene.atoms.iter().filter(|a| a.args.len() == 1 && names.contains(a.args[0].as_str())) {
+                for w in words_of(&a.predicate).iter().filter(|w| w.dimension == m.dimension) {
+                    if w.value == m.value { &mut said } else { &mut other }.insert(a.args[0].as_str());
+                }
+            }
             let verdict = |i: ObjectId| -> bool {
                 let name = grounder.object_name(i);
-                let mut other = false;
-                for a in self.scene.atoms.iter().filter(|a| a.args.len() == 1 && a.args[0] == name) {
-                    for w in words_of(&a.predicate).iter().filter(|w| w.dimension == m.dimension) {
-                        if w.value == m.value {
-                            return true;
-                        }
-                        other = true;
-                    }
-                }
-                !other && !said_declared && other_declared
+                said.contains(name) || (!other.contains(name) && !said_declared && other_declared)
             };
             let kept: Vec<ObjectId> = all.iter().copied().filter(|&i| verdict(i)).collect();
             if !kept.is_empty() && kept.len() < all.len() {
