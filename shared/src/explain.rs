@@ -198,6 +198,10 @@ struct Pipeline<'a> {
     /// That part's head, and whether the query takes it out or puts it in.
     part_word: String,
     part_removed: Option<bool>,
+    /// "Turn the suction off" for `stop_suction`: the skills without parameters that the
+    /// object phrase names, when it names no class (a device the domain models only as a state
+    /// of the room).
+    device_skills: Vec<String>,
 }
 
 /// A skill chosen with less confidence than this is a guess by meaning alone (no word of the
@@ -222,6 +226,7 @@ impl<'a> Pipeline<'a> {
             part_skills: Vec::new(),
             part_word: String::new(),
             part_removed: None,
+            device_skills: Vec::new(),
         }
     }
 
@@ -423,6 +428,11 @@ impl<'a> Pipeline<'a> {
         let class_candidates = self.class_candidates();
         let mut objects = Vec::new();
         for phrase in phrases {
+            if self.oracle.reads_word_by_word() && self.persons_body(&phrase.text) {
+                self.note(1, "object_database", format!("\"{}\" is the person's own: no object of mine", phrase.text));
+                self.left_out.push(phrase);
+                continue;
+            }
             let class = self.match_class(&phrase, &class_candidates)?;
             let class = self.placed_class(&phrase, class)?;
             let finding = match &class {
@@ -439,17 +449,26 @@ impl<'a> Pipeline<'a> {
             self.aspect_owner(&mut objects, &class_candidates)?;
         }
         // Another phrase than the one the question is about that names no object the robot knows
-        // and no household thing ("give the teddy *to Mia*", "move the chair *into the sun*") is
-        // a person, a place or a purpose, not an unknown object: it is left out.
-        // A thing of the household ("into the kitchen cabinet") stays an unknown object.
+        // ("give the teddy *to Mia*", "move the chair *into the sun*", "dust the rolling pin
+        // *with flour*", "seal the scaler up *in its pouch*") is a person, a place, a purpose, a
+        // supply or a part the models do not tell apart: the question is about the object it
+        // knows, and the phrase is left out as words of the action. Only the object the question
+        // is about makes the answer `D_GO`.
         let lexicon = crate::lexical::Lexicon::embedded();
-        let no_thing = |p: &ObjectPhrase| {
-            p.text.split_whitespace().next_back().is_none_or(|w| !lexicon.is_noun(&lexicon.lemma(w)))
-        };
         if self.oracle.reads_word_by_word() && objects.first().is_some_and(|o| !matches!(o.class, Class::Unknown)) {
             let primary_class = match objects.first().map(|o| &o.class) {
                 Some(Class::Known(c)) => c.clone(),
                 _ => String::new(),
+            };
+            // Whether a skill relates the primary object to another thing (a second parameter).
+            let relates_primary = {
+                let grounder = &self.scene.grounder;
+                let instances = self.instances(&primary_class);
+                self.scene.domain.actions.iter().filter(|a| a.parameters.len() >= 2).any(|a| {
+                    grounder
+                        .schema(&a.name)
+                        .is_some_and(|s| instances.iter().any(|&i| !grounder.parameters_accepting(s, i).is_empty()))
+                })
             };
             let mut kept = Vec::new();
             for (i, mut o) in objects.into_iter().enumerate() {
@@ -470,35 +489,28 @@ impl<'a> Pipeline<'a> {
                         o.class = Class::Known(c);
                     }
                 }
-                // "fetch the stool *for the bathroom*": whom or what an action is for is no
-                // object it acts on.
-                let purpose = o.phrase.role.as_deref() == Some("for");
-                // "lift the bailer *off the shelf*": where a known thing is taken from only
-                // says where it is; a place the robot does not know leaves the thing known.
-                let source = o.phrase.role.as_deref().is_some_and(|r| SOURCE_ROLES.contains(&r));
-                // "hang the jacket on *its peg*" for `hang_on_peg`: a thing a skill of the object
-                // names is a word of the action.
-                let named = || {
-                    let head = o.phrase.text.split_whitespace().next_back().unwrap_or("").to_lowercase();
-                    let head =
-                        lexicon.base_form(&head, crate::lexical::Pos::Noun).unwrap_or_else(|| lexicon.lemma(&head));
-                    head.len() >= 3 && !self.skills_naming(&primary_class, &head).is_empty()
+                // "Put the mug *into the kitchen cabinet*", "lift the bailer *onto the shelf*",
+                // "why isn't the peg bag *on the line*?": a household thing the object is moved
+                // into or onto by a verb of moving things or when a skill relates the object to
+                // another thing (or that is put in or on) is an object the action needs; unknown,
+                // it makes the answer `D_GO` (the paper's dictionary ablation). Otherwise ("slice
+                // the lemon *into wedges*") it is a result or a state, words of the action.
+                let destination = || {
+                    let verb = out.query_action.as_deref().and_then(|a| a.split_whitespace().next()).unwrap_or("");
+                    let verb = lexicon.base_form(verb, crate::lexical::Pos::Verb).unwrap_or_else(|| verb.to_owned());
+                    let head = o.phrase.text.split_whitespace().next_back().unwrap_or("");
+                    let role = o.phrase.role.as_deref().unwrap_or("");
+                    let putting = verb.is_empty() || lexicon.needs_place(&verb);
+                    // A verb that moves a thing, said as such (not one WordNet only relates).
+                    let moving = lexicon
+                        .concepts(&verb)
+                        .iter()
+                        .any(|(c, w)| *w >= 1.0 && ["grasp", "place", "insert", "move"].contains(c));
+                    lexicon.is_noun(&lexicon.lemma(head))
+                        && ((["into", "onto"].contains(&role) && (relates_primary || moving))
+                            || (putting && ["in", "inside", "on"].contains(&role)))
                 };
-                // "wrap the duvet in *bubble wrap*", "polish it with *polish*": a thing named by
-                // the action's own verb is what the action is done with, a word of the action.
-                let verb_named = || {
-                    let head = o.phrase.text.split_whitespace().next_back().unwrap_or("").to_lowercase();
-                    let verb = out.query_action.as_deref().and_then(|a| a.split_whitespace().next());
-                    o.phrase.role.is_some()
-                        && verb.is_some_and(|v| {
-                            let v = lexicon.base_form(v, crate::lexical::Pos::Verb).unwrap_or_else(|| v.to_string());
-                            v.len() >= 3 && (head == v || lexicon.lemma(&head) == v)
-                        })
-                };
-                if i > 0
-                    && matches!(o.class, Class::Unknown)
-                    && (purpose || source || no_thing(&o.phrase) || named() || verb_named())
-                {
+                if i > 0 && matches!(o.class, Class::Unknown) && !destination() {
                     self.note(1, "object_database", format!("\"{}\" is no object I know: left out", o.phrase.text));
                     self.left_out.push(o.phrase);
                 } else {
@@ -506,6 +518,25 @@ impl<'a> Pipeline<'a> {
                 }
             }
             objects = kept;
+        }
+        if self.oracle.reads_word_by_word()
+            && let Some(first) = objects.first()
+            && matches!(first.class, Class::Unknown)
+        {
+            let skills = self.device_skills_named(&first.phrase.text);
+            if !skills.is_empty() && self.action_names_one_of(out.query_action.as_deref(), &skills)? {
+                let device = objects.remove(0);
+                self.note(
+                    1,
+                    "object_database",
+                    format!(
+                        "\"{}\" is no object of mine: my models know it only through {}",
+                        device.phrase.text,
+                        skills.join(", ")
+                    ),
+                );
+                self.device_skills = skills;
+            }
         }
         if let Some(unknown) = objects.iter().find(|o| matches!(o.class, Class::Unknown)) {
             let mut answer = out.clone();
@@ -520,6 +551,17 @@ impl<'a> Pipeline<'a> {
             Class::Ambiguous { classes, observed: true } => Some((o.phrase.text.clone(), classes.clone())),
             _ => None,
         }) {
+            // "Mist my hair with the empty bottle": of the classes the phrase fits, the one
+            // thing the action's verb names a skill of is meant.
+            if let Some(class) = self.class_the_verb_takes(out.query_action.as_deref(), &classes)? {
+                self.note(
+                    1,
+                    "object_database",
+                    format!("\"{phrase}\" is {class}: the only one of them the action is a skill of"),
+                );
+                objects[0].class = Class::Known(class);
+                return Ok(ControlFlow::Continue(objects));
+            }
             let names: Vec<String> = classes.iter().map(|c| format!("the {}", self.namer.class(c))).collect();
             let mut answer = out.clone();
             answer.explanation = format!("Which {phrase} do you mean: {}?", join_or(&names));
@@ -554,6 +596,117 @@ impl<'a> Pipeline<'a> {
     /// The skills that take an instance of `class` and whose name has `word` among its words,
     /// alone or after a prefix of two letters (`unpin` for "pin", `raise_cot_side` for
     /// "side").
+    /// Whether the action phrase names one of `skills` surely (not by a guess): "turn the
+    /// suction off" names `stop_suction`, "pass me the suction" none.
+    fn action_names_one_of(&mut self, action: Option<&str>, skills: &[String]) -> Result<bool, OracleError> {
+        let Some(action) = action else { return Ok(false) };
+        let offered: Vec<Candidate> =
+            self.action_candidates().into_iter().filter(|c| skills.contains(&c.symbol)).collect();
+        if offered.is_empty() {
+            return Ok(false);
+        }
+        // The verb alone: the device's word is in every one of its skills.
+        let phrase: String = action.chars().take(MAX_PHRASE_CHARS).collect();
+        Ok(match self.oracle.choose(MatchKind::Action, &phrase, &offered)? {
+            Choice::One { confidence, .. } => confidence >= GUESS_CONFIDENCE,
+            Choice::Several(_) => true,
+            Choice::NoMatch => false,
+        })
+    }
+
+    /// The one class among `classes` that a skill the action phrase names (surely, not by a
+    /// guess) takes as a parameter. Embedded matcher only.
+    fn class_the_verb_takes(
+        &mut self,
+        action: Option<&str>,
+        classes: &[String],
+    ) -> Result<Option<String>, OracleError> {
+        let Some(action) = action.filter(|_| self.oracle.reads_word_by_word()) else { return Ok(None) };
+        let candidates = self.action_candidates();
+        let grounder = &self.scene.grounder;
+        let mut taking = Vec::new();
+        for class in classes {
+            let instances = self.instances(class);
+            let offered: Vec<Candidate> = candidates
+                .iter()
+                .filter(|c| {
+                    grounder
+                        .schema(&c.symbol)
+                        .is_some_and(|s| instances.iter().any(|&i| !grounder.parameters_accepting(s, i).is_empty()))
+                })
+                .cloned()
+                .collect();
+            if offered.is_empty() {
+                continue;
+            }
+            let phrase: String = action.chars().take(MAX_PHRASE_CHARS).collect();
+            match self.oracle.choose(MatchKind::Action, &phrase, &offered)? {
+                Choice::One { confidence, .. } if confidence >= GUESS_CONFIDENCE => taking.push(class.clone()),
+                Choice::Several(_) => taking.push(class.clone()),
+                _ => {}
+            }
+        }
+        Ok(match taking.as_slice() {
+            [one] => Some(one.clone()),
+            _ => None,
+        })
+    }
+
+    /// "Blow dry *my hair*", "spritz *her fringe*": a part of the body said with a possessive
+    /// is the person's, not a thing the robot acts on as an object of its own.
+    fn persons_body(&self, phrase: &str) -> bool {
+        let lexicon = crate::lexical::Lexicon::embedded();
+        let words: Vec<String> = phrase.split_whitespace().map(str::to_lowercase).collect();
+        let (Some(first), Some(head)) = (words.first(), words.last()) else { return false };
+        if !lexicon.has_class(head, crate::lexical::WordClass::Body) {
+            return false;
+        }
+        self.query_words.windows(2).any(|pair| {
+            pair[1] == *first && matches!(pair[0].as_str(), "my" | "her" | "his" | "your" | "their" | "our")
+        })
+    }
+
+    /// The skills without parameters whose name, or a predicate without arguments they
+    /// need or change, has a noun of the phrase among its words ("the suction" for
+    /// `stop_suction` and `(suction_on)`, "the dehumidifier" for `dehumidifier_off`).
+    fn device_skills_named(&self, phrase: &str) -> Vec<String> {
+        let lexicon = crate::lexical::Lexicon::embedded();
+        let forms = |w: &str| {
+            let w = w.to_lowercase();
+            let base = lexicon.base_form(&w, crate::lexical::Pos::Noun).unwrap_or_else(|| lexicon.lemma(&w));
+            [w, base]
+        };
+        // The thing itself, not where it is ("the darts *behind the bar*").
+        let said: Vec<&str> = phrase
+            .split_whitespace()
+            .take_while(|w| !lexicon.is_preposition(w) && !lexicon.has_class(w, crate::lexical::WordClass::Locative))
+            .collect();
+        let Some((head, modifiers)) = said.split_last() else { return Vec::new() };
+        let head = forms(head);
+        // A modifier names the device only before a head that is a device ("the *extractor*
+        // fan"), not before a thing of its own ("the *bar* stool").
+        let device_head =
+            head.iter().any(|h| ["device", "machine", "appliance"].iter().any(|g| lexicon.is_kind_of(h, g)));
+        let mut words: Vec<String> = head.into_iter().filter(|w| w.len() >= 3).collect();
+        if device_head {
+            words.extend(modifiers.iter().filter(|w| w.len() >= 3 && !lexicon.is_modifier(w)).flat_map(|w| forms(w)));
+        }
+        if words.is_empty() {
+            return Vec::new();
+        }
+        let named = |symbol: &str| symbol.split(['_', '-']).any(|part| words.iter().any(|w| w == part));
+        let nullary: Vec<&str> =
+            self.scene.domain.predicates.iter().filter(|p| p.parameters.is_empty()).map(|p| p.name.as_str()).collect();
+        self.scene
+            .domain
+            .actions
+            .iter()
+            .filter(|a| a.parameters.is_empty())
+            .filter(|a| named(&a.name) || predicates_of(a).into_iter().any(|p| nullary.contains(&p) && named(p)))
+            .map(|a| a.name.clone())
+            .collect()
+    }
+
     fn skills_naming(&self, class: &str, word: &str) -> Vec<String> {
         let grounder = &self.scene.grounder;
         let instances = self.instances(class);
@@ -931,6 +1084,28 @@ impl<'a> Pipeline<'a> {
         {
             chosen.push(g);
         }
+        // "Turn the whirlpool *off*": of a device's skills, the ones that leave its state of the
+        // room as the particle says (made true for "on", false for "off").
+        if chosen.len() > 1 && !self.device_skills.is_empty() {
+            let on = action_phrase.split_whitespace().any(|w| w == "on");
+            let off = action_phrase.split_whitespace().any(|w| w == "off");
+            if on != off {
+                let actions = &self.scene.domain.actions;
+                let agrees = |i: &usize| {
+                    actions.iter().find(|a| a.name == action_candidates[*i].symbol).is_some_and(|a| {
+                        a.effects.iter().any(|e| match e {
+                            EffectItem::Add(atom) => atom.args.is_empty() && on,
+                            EffectItem::Del(atom) => atom.args.is_empty() && off,
+                            _ => false,
+                        })
+                    })
+                };
+                let kept: Vec<usize> = chosen.iter().copied().filter(agrees).collect();
+                if !kept.is_empty() {
+                    chosen = kept;
+                }
+            }
+        }
         let said = switched.as_deref().unwrap_or(action_phrase);
         if let Some(own) = self.own_skill(&action_candidates, objects, said, &chosen) {
             chosen = vec![own];
@@ -1306,6 +1481,10 @@ impl<'a> Pipeline<'a> {
             })
         };
         let mut tiers: Vec<Vec<usize>> = Vec::new();
+        // A device the domain knows only as a state of the room: its own skills first.
+        if objects.is_empty() && !self.device_skills.is_empty() {
+            tiers.push(all.iter().copied().filter(|&i| self.device_skills.contains(&candidates[i].symbol)).collect());
+        }
         if !primary.is_empty() {
             if !others.is_empty() {
                 tiers.push(all.iter().copied().filter(|&i| schema_of(i).is_some_and(takes_all)).collect());
@@ -1964,6 +2143,40 @@ const PREFIX: usize = 2;
 
 /// Whether a word of a symbol is `word` or `word` after a prefix of [`PREFIX`] letters, as it
 /// is or by its noun or verb base form (`unpin`, `pinned` for "pin").
+/// The predicates an action schema's precondition and effects name.
+fn predicates_of(schema: &crate::pddl::ActionSchema) -> Vec<&str> {
+    use crate::pddl::{Condition, EffectItem};
+    fn condition<'c>(c: &'c Condition, out: &mut Vec<&'c str>) {
+        match c {
+            Condition::Atom { predicate, .. } => out.push(predicate),
+            Condition::Not(inner) => condition(inner, out),
+            Condition::And(parts) | Condition::Or(parts) => parts.iter().for_each(|p| condition(p, out)),
+            Condition::Imply(a, b) => {
+                condition(a, out);
+                condition(b, out);
+            }
+            Condition::Exists { body, .. } | Condition::Forall { body, .. } => condition(body, out),
+            Condition::True | Condition::Equal(..) => {}
+        }
+    }
+    fn effects<'e>(items: &'e [EffectItem], out: &mut Vec<&'e str>) {
+        for item in items {
+            match item {
+                EffectItem::Add(a) | EffectItem::Del(a) => out.push(&a.predicate),
+                EffectItem::When { condition: c, effects: e } => {
+                    condition(c, out);
+                    effects(e, out);
+                }
+                EffectItem::Forall { effects: e, .. } => effects(e, out),
+            }
+        }
+    }
+    let mut out = Vec::new();
+    condition(&schema.precondition, &mut out);
+    effects(&schema.effects, &mut out);
+    out
+}
+
 fn names_word(symbol_word: &str, word: &str) -> bool {
     let lexicon = crate::lexical::Lexicon::embedded();
     let verb = lexicon.base_form(symbol_word, crate::lexical::Pos::Verb);

@@ -120,8 +120,11 @@ fn a_state_word_keeps_the_instances_in_that_state() {
 fn a_thing_named_by_the_actions_own_verb_is_what_it_is_done_with() {
     // No skill paints: not trained, and the paint is no unknown object.
     assert_eq!(explained("Paint the ludo box with paint."), common::triple("D_GA", "ludo_box", "-"));
-    // A household thing the verb does not name stays an unknown object.
-    assert_eq!(explained("Paint the ludo box with the sponge.").0, "D_GO");
+    // A household thing the verb does not name, said beside the object the question is about,
+    // is left out as well (round 13): still not trained.
+    assert_eq!(explained("Paint the ludo box with the sponge."), common::triple("D_GA", "ludo_box", "-"));
+    // But the object the question is about, unknown, is `D_GO`.
+    assert_eq!(explained("Paint the sponge with paint.").0, "D_GO");
 }
 
 #[test]

@@ -123,6 +123,9 @@ pub(crate) enum WordClass {
     /// The supply of power and what carries or switches it, which name a state of the world
     /// rather than a thing of their own: "the *power*'s on", "the extension *lead* is on".
     Supply,
+    /// Parts of a person's body, which said with a possessive are the person's: "blow dry *my
+    /// hair*".
+    Body,
 }
 
 /// The embedded lexicon (from `assets/lexicon/`).
@@ -330,6 +333,7 @@ impl Lexicon {
                         "aspect" => WordClass::Aspect,
                         "placing" => WordClass::Placing,
                         "supply" => WordClass::Supply,
+                        "body" => WordClass::Body,
                         _ => continue,
                     };
                     for w in &f[1..] {
@@ -876,6 +880,13 @@ impl Lexicon {
             Some((_, w)) if !tie => Some(w.clone()),
             _ => None,
         }
+    }
+
+    /// Whether a noun sense of `lemma` is a kind of a noun sense of `general` (or one of them).
+    pub fn is_kind_of(&self, lemma: &str, general: &str) -> bool {
+        let generals: Vec<u32> =
+            self.ancestor_map(general, Pos::Noun).into_iter().filter(|(_, h)| *h == 0).map(|(s, _)| s).collect();
+        self.ancestor_map(lemma, Pos::Noun).keys().any(|s| generals.contains(s))
     }
 
     /// The ancestor map of a lemma's senses of `pos`: synset -> hops (min over senses).
