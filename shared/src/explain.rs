@@ -1106,12 +1106,46 @@ impl<'a> Pipeline<'a> {
                 }
             }
         }
+        // "Why won't the printer print?" between `start_print` and `cancel_print`: a skill
+        // whose name undoes or ends what the others do, when the person says no such word, is
+        // not what they ask for.
+        if chosen.len() > 1 && self.oracle.reads_word_by_word() {
+            let lexicon = crate::lexical::Lexicon::embedded();
+            let reversal = |w: &str| lexicon.has_class(w, crate::lexical::WordClass::Reversal);
+            let said_reversal = self
+                .query_words
+                .iter()
+                .any(|w| reversal(w) || lexicon.base_form(w, crate::lexical::Pos::Verb).is_some_and(|b| reversal(&b)));
+            if !said_reversal {
+                let kept: Vec<usize> = chosen
+                    .iter()
+                    .copied()
+                    .filter(|&i| !crate::lexical::tokens(&action_candidates[i].symbol).iter().any(|w| reversal(w)))
+                    .collect();
+                if !kept.is_empty() && kept.len() < chosen.len() {
+                    chosen = kept;
+                }
+            }
+        }
         let said = switched.as_deref().unwrap_or(action_phrase);
         if let Some(own) = self.own_skill(&action_candidates, objects, said, &chosen) {
             chosen = vec![own];
         }
         if !self.part_skills.is_empty() {
             chosen = self.part_skill(&action_candidates, action_phrase, chosen)?;
+        }
+        if let [only] = chosen.as_slice()
+            && let Some(inverse) = self.undoing_skill(&action_candidates, objects, *only)
+        {
+            self.note(
+                2,
+                "action_graph",
+                format!(
+                    "\"{action_phrase}\" takes off or undoes: {} rather than {}",
+                    action_candidates[inverse].symbol, action_candidates[*only].symbol
+                ),
+            );
+            chosen = vec![inverse];
         }
         // "Set the alarm clock for seven": a verb of putting said with no place and no particle
         // names no skill that puts the thing somewhere (one of two parameters or more).
@@ -1138,6 +1172,76 @@ impl<'a> Pipeline<'a> {
             out.action = Some(only.clone());
         }
         Ok(schemas)
+    }
+
+    /// "Take the padlock *off*", "*unscrew* the cap", "*undo* the latch": when the query says it
+    /// takes a thing off or undoes it and the one skill chosen makes a state of the object true
+    /// that another skill of the object makes false, that other skill. Embedded matcher only.
+    fn undoing_skill(&self, candidates: &[Candidate], objects: &[Object], chosen: usize) -> Option<usize> {
+        if !self.oracle.reads_word_by_word() {
+            return None;
+        }
+        let lexicon = crate::lexical::Lexicon::embedded();
+        let undoing = self.query_words.iter().any(|w| {
+            w == "off"
+                || w == "remove"
+                || (w.starts_with("un") && w.len() > 4 && lexicon.is_any_verb(&lexicon.lemma(w)) && {
+                    let rest = &w[2..];
+                    lexicon.is_any_verb(rest) || lexicon.is_any_verb(&lexicon.lemma(rest))
+                })
+        });
+        if !undoing {
+            return None;
+        }
+        let Some(Object { class: Class::Known(class), .. }) = objects.first() else { return None };
+        let primary = self.instances(class);
+        let grounder = &self.scene.grounder;
+        let actions = &self.scene.domain.actions;
+        let schema_of = |i: usize| actions.iter().find(|a| a.name == candidates[i].symbol);
+        let takes = |i: usize| {
+            grounder
+                .schema(&candidates[i].symbol)
+                .is_some_and(|s| primary.iter().any(|&p| !grounder.parameters_accepting(s, p).is_empty()))
+        };
+        // The one-argument states a skill makes true (`true`) or false of its objects.
+        let states = |a: &crate::pddl::ActionSchema| -> Vec<(String, bool)> {
+            a.effects
+                .iter()
+                .filter_map(|e| match e {
+                    EffectItem::Add(t) if t.args.len() == 1 => Some((t.predicate.clone(), true)),
+                    EffectItem::Del(t) if t.args.len() == 1 => Some((t.predicate.clone(), false)),
+                    _ => None,
+                })
+                .collect()
+        };
+        let this = schema_of(chosen)?;
+        // A name that says undoing: `remove_padlock`, `uncap`, `unlatch_store`.
+        let undoing_name = |name: &str| {
+            crate::lexical::tokens(name).iter().any(|w| {
+                w == "remove"
+                    || w == "off"
+                    || (w.starts_with("un") && w.len() > 4 && {
+                        let rest = &w[2..];
+                        lexicon.is_any_verb(rest) || lexicon.is_any_noun(rest)
+                    })
+            })
+        };
+        if undoing_name(&this.name) {
+            return None;
+        }
+        let made: Vec<(String, bool)> = states(this);
+        let inverses: Vec<usize> = (0..candidates.len())
+            .filter(|&i| i != chosen && takes(i))
+            .filter(|&i| {
+                schema_of(i).is_some_and(|a| {
+                    undoing_name(&a.name) && states(a).iter().any(|(p, m)| made.iter().any(|(q, n)| p == q && m != n))
+                })
+            })
+            .collect();
+        match inverses.as_slice() {
+            [one] => Some(*one),
+            _ => None,
+        }
     }
 
     /// "Switch the kiln off" for `kiln_down`, "lift the lid off the crate" for
@@ -1183,6 +1287,13 @@ impl<'a> Pipeline<'a> {
             .iter()
             .map(|w| lemma(w))
             .filter(|w| w.len() > 2 && lexicon.is_content_word(w) && !object_words.contains(w))
+            .collect();
+        // "Give the comb a wash": a light verb whose object named the action says no skill
+        // (`give_to_client`).
+        let verb_said = action_phrase.split_whitespace().next().map(&lemma).unwrap_or_default();
+        let said: Vec<String> = said
+            .into_iter()
+            .filter(|w| *w == verb_said || !lexicon.has_class(w, crate::lexical::WordClass::Light))
             .collect();
         // The particles of the phrasal verb said ("pop it *up*"), which name a skill whose own
         // verb, if any, is near the verb said.

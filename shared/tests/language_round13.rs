@@ -10,6 +10,12 @@
 //! - a part of the body said with a possessive ("my toenails") is the person's, not an object:
 //!   the tool said with it is what the question is about;
 //! - a phrase that fits several classes alike means the one a skill the verb names takes;
+//! - a light verb whose object names the action ("give the towel a *wash*") names no skill by
+//!   its own word (`give_to_patient`);
+//! - of several skills a query names alike, one whose name undoes or ends what the others do
+//!   (`stop_warming`) is left out unless the person says such a word;
+//! - a query that takes a thing off or undoes it ("take the padlock *off*") means the skill of
+//!   the object whose name says undoing (`remove_padlock`), not the one that puts it on;
 //! - another phrase than the object's that names nothing known is left out as words of the
 //!   action, except a household thing the object is moved into or onto when a skill relates the
 //!   object to another thing (the paper's dictionary ablation keeps that one `D_GO`).
@@ -28,6 +34,8 @@ const DOMAIN: &str = r#"(define (domain chiropody_room)
     (bottle_full ?b - bottle)
     (cabinet_open ?c - cabinet)
     (stored_in ?i - item ?c - cabinet)
+    (padlocked ?c - cabinet)
+    (warming ?i - item)
     (whirlpool_running))
   (:action pick_up
     :parameters (?i - item)
@@ -49,6 +57,26 @@ const DOMAIN: &str = r#"(define (domain chiropody_room)
     :parameters (?i - item ?c - cabinet)
     :precondition (and (holding ?i) (cabinet_open ?c))
     :effect (and (stored_in ?i ?c) (hand_free) (not (holding ?i))))
+  (:action give_to_patient
+    :parameters (?i - item)
+    :precondition (holding ?i)
+    :effect (and (not (holding ?i)) (hand_free)))
+  (:action fit_padlock
+    :parameters (?c - cabinet)
+    :precondition (not (padlocked ?c))
+    :effect (padlocked ?c))
+  (:action remove_padlock
+    :parameters (?c - cabinet)
+    :precondition (padlocked ?c)
+    :effect (not (padlocked ?c)))
+  (:action warm_item
+    :parameters (?i - item)
+    :precondition (hand_free)
+    :effect (warming ?i))
+  (:action stop_warming
+    :parameters (?i - item)
+    :precondition (warming ?i)
+    :effect (not (warming ?i)))
   (:action start_whirlpool
     :parameters ()
     :precondition (not (whirlpool_running))
@@ -77,7 +105,8 @@ const SCENE_JSON: &str = r#"{
       {"id": "towel$4", "class": "towel"},
       {"id": "supply_cabinet$5", "class": "supply_cabinet"}
     ],
-    "state": ["(hand_free)", "(bottle_full antiseptic_spray$1)", "(bottle_full lotion_bottle$2)"]
+    "state": ["(hand_free)", "(bottle_full antiseptic_spray$1)", "(bottle_full lotion_bottle$2)",
+      "(padlocked supply_cabinet$5)"]
   }
 }"#;
 
@@ -137,11 +166,37 @@ fn of_the_classes_a_phrase_fits_the_verb_picks_the_one_it_is_a_skill_of() {
 
 #[test]
 fn another_phrase_that_names_nothing_known_is_left_out() {
-    // No skill wipes: not trained, and the flannel is no unknown object.
-    assert_eq!(explained(&scene(), "Wipe the lotion bottle with a flannel."), triple("D_GA", "lotion_bottle", "-"));
+    // No skill wipes: not trained, and the sponge is no unknown object.
+    assert_eq!(explained(&scene(), "Wipe the lotion bottle with a sponge."), triple("D_GA", "lotion_bottle", "-"));
     // A household thing the towel would be put into, when a skill puts items into things: an
     // object the robot does not know.
     assert_eq!(explained(&scene(), "Put the towel into the laundry basket.").0, "D_GO");
     // The object the question is about, unknown, is always `D_GO`.
     assert_eq!(explained(&scene(), "Wipe the sponge with the towel.").0, "D_GO");
+}
+
+#[test]
+fn a_light_verb_names_no_skill_by_its_own_word() {
+    assert_eq!(explained(&scene(), "Give the towel a wash, would you?"), triple("D_GA", "towel", "-"));
+    // Said as the action itself, "give" names the skill.
+    assert_eq!(explained(&scene(), "Give the towel to the patient.").2, "give_to_patient");
+}
+
+#[test]
+fn a_skill_that_undoes_is_not_asked_for_unless_said() {
+    assert_eq!(explained(&scene(), "Why isn't the towel warming?").2, "warm_item");
+    assert_eq!(explained(&scene(), "Stop warming the towel.").2, "stop_warming");
+}
+
+#[test]
+fn taking_a_thing_off_means_the_skill_that_undoes_it() {
+    assert_eq!(
+        explained(&scene(), "Take the padlock off the supply cabinet."),
+        triple("FD", "supply_cabinet", "remove_padlock")
+    );
+    // Putting it on: the skill that fits it (blocked: it is on already).
+    assert_eq!(
+        explained(&scene(), "Put the padlock on the supply cabinet."),
+        triple("D_SA", "supply_cabinet", "fit_padlock")
+    );
 }

@@ -126,6 +126,9 @@ pub(crate) enum WordClass {
     /// Parts of a person's body, which said with a possessive are the person's: "blow dry *my
     /// hair*".
     Body,
+    /// Verbs that undo or end what another skill does: a skill named by one is not asked for
+    /// unless one is said ("why won't it print?" is no `cancel_print`).
+    Reversal,
 }
 
 /// The embedded lexicon (from `assets/lexicon/`).
@@ -334,6 +337,7 @@ impl Lexicon {
                         "placing" => WordClass::Placing,
                         "supply" => WordClass::Supply,
                         "body" => WordClass::Body,
+                        "reversal" => WordClass::Reversal,
                         _ => continue,
                     };
                     for w in &f[1..] {
