@@ -636,7 +636,11 @@ impl FusedReading {
     pub fn answer(&self, kind: crate::oracle::MatchKind, phrase: &str, candidates: &[Candidate]) -> Option<Choice> {
         use crate::oracle::MatchKind;
         let symbols = match kind {
-            MatchKind::ObjectClass => &self.classes.iter().find(|(text, _)| text == phrase)?.1,
+            // "The microwave" of a rebuttal is the "microwave" the query's reading matched.
+            MatchKind::ObjectClass => {
+                let said = bare_phrase(phrase);
+                &self.classes.iter().find(|(text, _)| bare_phrase(text) == said)?.1
+            }
             // The pipeline may add the objects' prepositions ("take" -> "take out of"); the fused
             // answer read the whole query, so it covers them.
             MatchKind::Action
@@ -651,6 +655,16 @@ impl FusedReading {
         let offered: Vec<&str> = candidates.iter().map(|c| c.symbol.as_str()).collect();
         symbols.iter().map(|s| offered.iter().position(|o| o == s)).collect::<Option<Vec<usize>>>().map(choice)
     }
+}
+
+/// A phrase as compared with another: lower case, single spaces, no leading article or
+/// possessive.
+fn bare_phrase(phrase: &str) -> String {
+    let words: Vec<String> = phrase.split_whitespace().map(str::to_lowercase).collect();
+    let skip = usize::from(
+        words.first().is_some_and(|w| matches!(w.as_str(), "the" | "a" | "an" | "my" | "your" | "this" | "that")),
+    );
+    words[skip..].join(" ")
 }
 
 /// A localisation answer, checked: a visible object needs a place, a box must lie in the image.

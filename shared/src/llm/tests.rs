@@ -882,6 +882,34 @@ fn the_memo_answers_a_question_asked_before_without_a_call() {
 }
 
 #[test]
+fn a_rebuttal_that_names_the_querys_object_with_an_article_is_answered_from_the_reading() {
+    let scene = kitchen();
+    let reading = microwave_reading();
+    let transport = by_question(move |request, _| match request.question() {
+        "explanation_reading" => reading.clone(),
+        _ => Err(TransportError::Status(400)),
+    });
+    let candidates = SceneCandidates::from_scene(&scene, true);
+    let classes = candidates.classes.clone();
+    let mut oracle = LlmOracle::fused(transport, LlmConfig::default(), candidates);
+    explain(&scene, "Why won't you put the green mug in the microwave?", &mut oracle, ExplainOptions::default())
+        .unwrap();
+    let microwave = classes.iter().position(|c| c.symbol == "microwave").unwrap();
+    // "But *the microwave* is open!": the reading matched "microwave"; no question is asked.
+    for said in ["the microwave", "The  Microwave", "microwave"] {
+        assert_eq!(
+            oracle.choose(MatchKind::ObjectClass, said, &classes),
+            Ok(Choice::One { index: microwave, confidence: 0.9 }),
+            "{said}"
+        );
+    }
+    // Another phrase is asked about (and the script refuses it).
+    assert!(oracle.choose(MatchKind::ObjectClass, "the fridge", &classes).is_err());
+    let asked: Vec<&str> = oracle.transport().sent.iter().map(|r| r.question()).collect();
+    assert_eq!(asked.iter().filter(|q| **q == "object_class_match").count(), 1, "{asked:?}");
+}
+
+#[test]
 fn the_memo_keeps_only_valid_answers_of_text_questions() {
     let memo = AnswerMemo::shared();
     // An answer that does not validate is not kept: the same question is asked again.
