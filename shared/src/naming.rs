@@ -159,6 +159,11 @@ impl<'a> Namer<'a> {
         if let Some(phrase) = phrasal_action(verb, rest, &names) {
             return phrase;
         }
+        if names.is_empty()
+            && let Some(phrase) = device_action(&words)
+        {
+            return phrase;
+        }
         let mut phrase = vec![verb.clone()];
         let mut names = names.into_iter();
         if let Some(first) = names.next() {
@@ -208,7 +213,9 @@ impl<'a> Namer<'a> {
         let not = if truth { "" } else { "not " };
         match names.as_slice() {
             [] => {
-                if truth {
+                if let Some(clause) = device_state(&atom.predicate, truth) {
+                    clause
+                } else if truth {
                     format!("{words} holds")
                 } else {
                     format!("{words} does not hold")
@@ -246,6 +253,58 @@ fn phrasal_action(verb: &str, rest: &[String], names: &[String]) -> Option<Strin
         phrase.push_str(other);
     }
     Some(phrase)
+}
+
+/// A skill without parameters, the room's own device: `fan_off` -> "switch the fan off",
+/// `start_suction` -> "start the suction". `None` when the name is not of either shape.
+fn device_action(words: &[String]) -> Option<String> {
+    let lexicon = Lexicon::embedded();
+    let (last, before) = words.split_last()?;
+    // Words that are no verb and no particle: the device's name, known to the lexicon or not.
+    let nouns =
+        |ws: &[String]| !ws.is_empty() && ws.iter().all(|w| !lexicon.is_verb(w) && !PARTICLES.contains(&w.as_str()));
+    // Not a phrasal verb of its own (`switch_off`), and the words before the particle no verb
+    // said with an object (`fan_off`, not `turn_fan_off`).
+    let thing = !before.is_empty()
+        && !before.iter().any(|w| PARTICLES.contains(&w.as_str()))
+        && (before.len() == 1 || !lexicon.is_verb(&before[0]));
+    if matches!(last.as_str(), "on" | "off") && thing && !lexicon.is_verb(&words.join("_")) {
+        return Some(format!("switch the {} {last}", before.join(" ")));
+    }
+    let (verb, rest) = words.split_first()?;
+    (lexicon.is_verb(verb) && nouns(rest) && !rest.iter().any(|w| PARTICLES.contains(&w.as_str())))
+        .then(|| format!("{verb} the {}", rest.join(" ")))
+}
+
+/// A predicate without arguments that names a device and its state: `(suction_on)` -> "the
+/// suction is on", `(fan_running)` false -> "the fan is not running".
+fn device_state(predicate: &str, truth: bool) -> Option<String> {
+    let lexicon = Lexicon::embedded();
+    let words = lexical::tokens(predicate);
+    let (state, device) = words.split_last()?;
+    let stative = matches!(state.as_str(), "on" | "off" | "up" | "down" | "open" | "shut")
+        || state.ends_with("ing")
+        || lexicon.is_adjective(state)
+        || lexicon.is_modifier(state);
+    let thing = !device.is_empty()
+        && !device.iter().any(|w| PARTICLES.contains(&w.as_str()))
+        && (device.len() == 1 || !lexicon.is_verb(&device[0]));
+    if !thing || !stative {
+        return None;
+    }
+    let head = device.last()?;
+    let plural = head.len() > 3
+        && head.ends_with('s')
+        && !head.ends_with("ss")
+        && (lexicon.base_form(head, crate::lexical::Pos::Noun).is_some_and(|base| base != *head)
+            || lexicon.is_known_word(&head[..head.len() - 1]));
+    let be = match (plural, truth) {
+        (false, true) => "is",
+        (false, false) => "is not",
+        (true, true) => "are",
+        (true, false) => "are not",
+    };
+    Some(format!("the {} {be} {state}", device.join(" ")))
 }
 
 /// Verb particles a phrasal skill's name may end in.

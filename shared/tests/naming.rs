@@ -77,3 +77,30 @@ fn phrasal_skills_put_the_particle_after_the_object() {
     }
     assert_eq!(namer.verb("pick_up"), "pick up");
 }
+
+#[test]
+fn a_device_of_the_room_is_said_with_its_article() {
+    let domain = "(define (domain room) (:requirements :strips)
+      (:predicates (suction_on) (fan_running) (hands_empty) (raining))
+      (:action start_suction :parameters () :precondition (not (suction_on)) :effect (suction_on))
+      (:action fan_off :parameters () :precondition (fan_running) :effect (not (fan_running)))
+      (:action pick_up :parameters () :effect (hands_empty)))";
+    let scene = serde_json::json!({
+        "format": "reconcile-scene/1",
+        "domain": domain,
+        "object_database": [],
+        "world_model": {"instances": [], "state": []}
+    });
+    let scene = load_scene("room.json", &scene.to_string(), &mut |_| Err("inline".into())).unwrap();
+    let namer = Namer::new(&scene, true);
+    assert_eq!(namer.action("start_suction", &[]), "start the suction");
+    assert_eq!(namer.action("fan_off", &[]), "switch the fan off");
+    // A phrasal verb without objects stays as it is.
+    assert_eq!(namer.action("pick_up", &[]), "pick up");
+    let atom = |p: &str| reconcile_core::pddl::Atom::new(p, Vec::<String>::new());
+    assert_eq!(namer.literal(&atom("suction_on"), false), "the suction is not on");
+    assert_eq!(namer.literal(&atom("fan_running"), true), "the fan is running");
+    assert_eq!(namer.literal(&atom("hands_empty"), true), "the hands are empty");
+    // One word: no device to name.
+    assert_eq!(namer.literal(&atom("raining"), false), "raining does not hold");
+}
