@@ -16,6 +16,8 @@
 //!   (`stop_warming`) is left out unless the person says such a word;
 //! - a query that takes a thing off or undoes it ("take the padlock *off*") means the skill of
 //!   the object whose name says undoing (`remove_padlock`), not the one that puts it on;
+//! - rebuttals: "it's on" about the thing the explanation was about is its state, not a state of
+//!   the room whose name has "on"; "on" or "off" of a thing with one unmet state is that state;
 //! - another phrase than the object's that names nothing known is left out as words of the
 //!   action, except a household thing the object is moved into or onto when a skill relates the
 //!   object to another thing (the paper's dictionary ablation keeps that one `D_GO`).
@@ -36,6 +38,8 @@ const DOMAIN: &str = r#"(define (domain chiropody_room)
     (stored_in ?i - item ?c - cabinet)
     (padlocked ?c - cabinet)
     (warming ?i - item)
+    (powered ?i - item)
+    (light_on)
     (whirlpool_running))
   (:action pick_up
     :parameters (?i - item)
@@ -77,6 +81,14 @@ const DOMAIN: &str = r#"(define (domain chiropody_room)
     :parameters (?i - item)
     :precondition (warming ?i)
     :effect (not (warming ?i)))
+  (:action power_off
+    :parameters (?i - item)
+    :precondition (powered ?i)
+    :effect (not (powered ?i)))
+  (:action lights_on
+    :parameters ()
+    :precondition (not (light_on))
+    :effect (light_on))
   (:action start_whirlpool
     :parameters ()
     :precondition (not (whirlpool_running))
@@ -95,7 +107,8 @@ const SCENE_JSON: &str = r#"{
     {"class": "lotion_bottle", "type": "bottle", "description": "lotion bottle"},
     {"class": "nail_clippers", "type": "clippers", "description": "toenail clippers"},
     {"class": "towel", "type": "item", "description": "hand towel"},
-    {"class": "supply_cabinet", "type": "cabinet", "description": "supply cabinet"}
+    {"class": "supply_cabinet", "type": "cabinet", "description": "supply cabinet"},
+    {"class": "towel_warmer", "type": "item", "description": "heated towel rail"}
   ],
   "world_model": {
     "instances": [
@@ -103,7 +116,8 @@ const SCENE_JSON: &str = r#"{
       {"id": "lotion_bottle$2", "class": "lotion_bottle"},
       {"id": "nail_clippers$3", "class": "nail_clippers"},
       {"id": "towel$4", "class": "towel"},
-      {"id": "supply_cabinet$5", "class": "supply_cabinet"}
+      {"id": "supply_cabinet$5", "class": "supply_cabinet"},
+      {"id": "towel_warmer$6", "class": "towel_warmer"}
     ],
     "state": ["(hand_free)", "(bottle_full antiseptic_spray$1)", "(bottle_full lotion_bottle$2)",
       "(padlocked supply_cabinet$5)"]
@@ -199,4 +213,16 @@ fn taking_a_thing_off_means_the_skill_that_undoes_it() {
         explained(&scene(), "Put the padlock on the supply cabinet."),
         triple("D_SA", "supply_cabinet", "fit_padlock")
     );
+}
+
+#[test]
+fn it_is_on_means_the_state_the_explanation_was_about() {
+    // Not `(light_on)`, a state of the room whose name says "on".
+    let r = recovered(&scene(), "Switch the towel warmer off.", "It's on! The little light is red.");
+    assert_eq!(changes(&r), ["+(powered towel_warmer$6)"]);
+    // "On" of the one unmet state, whose name does not say it.
+    let r = recovered(&scene(), "Turn the whirlpool off, please.", "It's on, I can hear it.");
+    assert_eq!(changes(&r), ["+(whirlpool_running)"]);
+    let r = recovered(&scene(), "Switch the whirlpool on.", "It isn't on, it's silent.");
+    assert_eq!(changes(&r), Vec::<String>::new(), "nothing to change: the robot already believes it is off");
 }

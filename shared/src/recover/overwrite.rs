@@ -464,7 +464,15 @@ fn ground_said(
             }
         };
         match (arity, claim.subject.is_some(), claim.other.is_some()) {
-            (0, false, false) => push(Vec::new()),
+            // "It's on!" about the glue gun the explanation was about: a state of the room only
+            // when the explanation named that state, or named none of the room's and was about
+            // no object.
+            (0, false, false)
+                if context.unmet.iter().any(|(a, _)| a.predicate == predicate.name)
+                    || (context.blocked_args.is_empty() && !context.unmet.iter().any(|(a, _)| a.args.is_empty())) =>
+            {
+                push(Vec::new())
+            }
             (1, true, false) => subjects.iter().for_each(|s| push(vec![s.clone()])),
             // "your hand is empty" is about the robot, not about the objects.
             (1, false, false) if !claim.robot => context.blocked_args.iter().for_each(|s| push(vec![s.clone()])),
@@ -525,6 +533,18 @@ fn ground_said(
         && let Some(found) = named_state(context, &phrase.text, claim, &literals)
     {
         return Ok(Ok(found));
+    }
+    // "It's on, you can hear it whirring" for an unmet `(fan_spinning)`: "on" or "off" said of
+    // the thing the explanation was about, which has one unmet state, is that state.
+    if chosen.is_empty()
+        && claim.subject.is_none()
+        && claim.other.is_none()
+        && !claim.robot
+        && let [(atom, _)] = context.unmet.as_slice()
+        && matches!(claim.state.trim(), "on" | "off")
+    {
+        let on = claim.state.trim() == "on";
+        return Ok(Ok((atom.clone(), on != claim.negated)));
     }
     if chosen.is_empty() {
         return Ok(Err(format!("I know no state \"{}\" for {about}", claim.state)));
