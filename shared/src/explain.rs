@@ -285,6 +285,27 @@ impl<'a> Pipeline<'a> {
         candidates
     }
 
+    /// Whether the skill named `symbol` takes one of `instances` as a parameter.
+    fn takes_any(&self, symbol: &str, instances: &[ObjectId]) -> bool {
+        let grounder = &self.scene.grounder;
+        grounder
+            .schema(symbol)
+            .is_some_and(|s| instances.iter().any(|&i| !grounder.parameters_accepting(s, i).is_empty()))
+    }
+
+    /// Whether `phrase` names one of `offered` skills surely (not by a guess).
+    fn surely_named(&mut self, phrase: &str, offered: &[Candidate]) -> Result<bool, OracleError> {
+        if offered.is_empty() {
+            return Ok(false);
+        }
+        let phrase: String = phrase.chars().take(MAX_PHRASE_CHARS).collect();
+        Ok(match self.oracle.choose(MatchKind::Action, &phrase, offered)? {
+            Choice::One { confidence, .. } => confidence >= GUESS_CONFIDENCE,
+            Choice::Several(_) => true,
+            Choice::NoMatch => false,
+        })
+    }
+
     fn has_instances(&self, class: &str) -> bool {
         self.scene.instances_of(class).next().is_some()
     }
@@ -460,16 +481,7 @@ impl<'a> Pipeline<'a> {
                 Some(Class::Known(c)) => c.clone(),
                 _ => String::new(),
             };
-            // Whether a skill relates the primary object to another thing (a second parameter).
-            let relates_primary = {
-                let grounder = &self.scene.grounder;
-                let instances = self.instances(&primary_class);
-                self.scene.domain.actions.iter().filter(|a| a.parameters.len() >= 2).any(|a| {
-                    grounder
-                        .schema(&a.name)
-                        .is_some_and(|s| instances.iter().any(|&i| !grounder.parameters_accepting(s, i).is_empty()))
-                })
-            };
+            let primary_instances = self.instances(&primary_class);
             let mut kept = Vec::new();
             for (i, mut o) in objects.into_iter().enumerate() {
                 // "Get the screenwash out of *the boot*": a place that names no class, whose head
@@ -495,6 +507,15 @@ impl<'a> Pipeline<'a> {
                 // another thing (or that is put in or on) is an object the action needs; unknown,
                 // it makes the answer `D_GO` (the paper's dictionary ablation). Otherwise ("slice
                 // the lemon *into wedges*") it is a result or a state, words of the action.
+                // Whether a skill relates the primary object to another thing (a second
+                // parameter); asked only of a phrase moved into or onto.
+                let relates_primary = |p: &Self| {
+                    p.scene
+                        .domain
+                        .actions
+                        .iter()
+                        .any(|a| a.parameters.len() >= 2 && p.takes_any(&a.name, &primary_instances))
+                };
                 let destination = || {
                     let verb = out.query_action.as_deref().and_then(|a| a.split_whitespace().next()).unwrap_or("");
                     let verb = lexicon.base_form(verb, crate::lexical::Pos::Verb).unwrap_or_else(|| verb.to_owned());
@@ -507,7 +528,7 @@ impl<'a> Pipeline<'a> {
                         .iter()
                         .any(|(c, w)| *w >= 1.0 && ["grasp", "place", "insert", "move"].contains(c));
                     lexicon.is_noun(&lexicon.lemma(head))
-                        && ((["into", "onto"].contains(&role) && (relates_primary || moving))
+                        && ((["into", "onto"].contains(&role) && (moving || relates_primary(self)))
                             || (putting && ["in", "inside", "on"].contains(&role)))
                 };
                 if i > 0 && matches!(o.class, Class::Unknown) && !destination() {
@@ -593,25 +614,14 @@ impl<'a> Pipeline<'a> {
         Ok(())
     }
 
-    /// The skills that take an instance of `class` and whose name has `word` among its words,
-    /// alone or after a prefix of two letters (`unpin` for "pin", `raise_cot_side` for
-    /// "side").
     /// Whether the action phrase names one of `skills` surely (not by a guess): "turn the
     /// suction off" names `stop_suction`, "pass me the suction" none.
     fn action_names_one_of(&mut self, action: Option<&str>, skills: &[String]) -> Result<bool, OracleError> {
         let Some(action) = action else { return Ok(false) };
+        // The verb alone: the device's word is in every one of its skills.
         let offered: Vec<Candidate> =
             self.action_candidates().into_iter().filter(|c| skills.contains(&c.symbol)).collect();
-        if offered.is_empty() {
-            return Ok(false);
-        }
-        // The verb alone: the device's word is in every one of its skills.
-        let phrase: String = action.chars().take(MAX_PHRASE_CHARS).collect();
-        Ok(match self.oracle.choose(MatchKind::Action, &phrase, &offered)? {
-            Choice::One { confidence, .. } => confidence >= GUESS_CONFIDENCE,
-            Choice::Several(_) => true,
-            Choice::NoMatch => false,
-        })
+        self.surely_named(action, &offered)
     }
 
     /// The one class among `classes` that a skill the action phrase names (surely, not by a
@@ -623,27 +633,13 @@ impl<'a> Pipeline<'a> {
     ) -> Result<Option<String>, OracleError> {
         let Some(action) = action.filter(|_| self.oracle.reads_word_by_word()) else { return Ok(None) };
         let candidates = self.action_candidates();
-        let grounder = &self.scene.grounder;
         let mut taking = Vec::new();
         for class in classes {
             let instances = self.instances(class);
-            let offered: Vec<Candidate> = candidates
-                .iter()
-                .filter(|c| {
-                    grounder
-                        .schema(&c.symbol)
-                        .is_some_and(|s| instances.iter().any(|&i| !grounder.parameters_accepting(s, i).is_empty()))
-                })
-                .cloned()
-                .collect();
-            if offered.is_empty() {
-                continue;
-            }
-            let phrase: String = action.chars().take(MAX_PHRASE_CHARS).collect();
-            match self.oracle.choose(MatchKind::Action, &phrase, &offered)? {
-                Choice::One { confidence, .. } if confidence >= GUESS_CONFIDENCE => taking.push(class.clone()),
-                Choice::Several(_) => taking.push(class.clone()),
-                _ => {}
+            let offered: Vec<Candidate> =
+                candidates.iter().filter(|c| self.takes_any(&c.symbol, &instances)).cloned().collect();
+            if self.surely_named(action, &offered)? {
+                taking.push(class.clone());
             }
         }
         Ok(match taking.as_slice() {
@@ -707,8 +703,10 @@ impl<'a> Pipeline<'a> {
             .collect()
     }
 
+    /// The skills that take an instance of `class` and whose name has `word` among its words,
+    /// alone or after a prefix of two letters (`unpin` for "pin", `raise_cot_side` for
+    /// "side").
     fn skills_naming(&self, class: &str, word: &str) -> Vec<String> {
-        let grounder = &self.scene.grounder;
         let instances = self.instances(class);
         let kinds = KindsOf::new(word);
         self.scene
@@ -717,9 +715,7 @@ impl<'a> Pipeline<'a> {
             .iter()
             .filter(|a| {
                 crate::lexical::tokens(&a.name).iter().any(|t| names_word(t, word) || kinds.names(t))
-                    && grounder
-                        .schema(&a.name)
-                        .is_some_and(|s| instances.iter().any(|&i| !grounder.parameters_accepting(s, i).is_empty()))
+                    && self.takes_any(&a.name, &instances)
             })
             .map(|a| a.name.clone())
             .collect()
@@ -1195,14 +1191,9 @@ impl<'a> Pipeline<'a> {
         }
         let Some(Object { class: Class::Known(class), .. }) = objects.first() else { return None };
         let primary = self.instances(class);
-        let grounder = &self.scene.grounder;
         let actions = &self.scene.domain.actions;
         let schema_of = |i: usize| actions.iter().find(|a| a.name == candidates[i].symbol);
-        let takes = |i: usize| {
-            grounder
-                .schema(&candidates[i].symbol)
-                .is_some_and(|s| primary.iter().any(|&p| !grounder.parameters_accepting(s, p).is_empty()))
-        };
+        let takes = |i: usize| self.takes_any(&candidates[i].symbol, &primary);
         // The one-argument states a skill makes true (`true`) or false of its objects.
         let states = |a: &crate::pddl::ActionSchema| -> Vec<(String, bool)> {
             a.effects
@@ -1262,12 +1253,7 @@ impl<'a> Pipeline<'a> {
         let first = objects.first()?;
         let Class::Known(class) = &first.class else { return None };
         let primary = self.instances(class);
-        let grounder = &self.scene.grounder;
-        let takes = |i: usize| {
-            grounder
-                .schema(&candidates[i].symbol)
-                .is_some_and(|s| primary.iter().any(|&p| !grounder.parameters_accepting(s, p).is_empty()))
-        };
+        let takes = |i: usize| self.takes_any(&candidates[i].symbol, &primary);
         if primary.is_empty() || chosen.iter().any(|&i| takes(i)) {
             return None;
         }
@@ -1288,16 +1274,15 @@ impl<'a> Pipeline<'a> {
             .map(|w| lemma(w))
             .filter(|w| w.len() > 2 && lexicon.is_content_word(w) && !object_words.contains(w))
             .collect();
+        let verb = action_phrase.split_whitespace().next().map(&lemma).unwrap_or_default();
         // "Give the comb a wash": a light verb whose object named the action says no skill
         // (`give_to_client`).
-        let verb_said = action_phrase.split_whitespace().next().map(&lemma).unwrap_or_default();
         let said: Vec<String> = said
             .into_iter()
-            .filter(|w| *w == verb_said || !lexicon.has_class(w, crate::lexical::WordClass::Light))
+            .filter(|w| *w == verb || !lexicon.has_class(w, crate::lexical::WordClass::Light))
             .collect();
         // The particles of the phrasal verb said ("pop it *up*"), which name a skill whose own
         // verb, if any, is near the verb said.
-        let verb = action_phrase.split_whitespace().next().map(&lemma).unwrap_or_default();
         let particles: Vec<&str> = action_phrase.split_whitespace().skip(1).collect();
         let particle = particles.iter().copied().find(|w| matches!(*w, "on" | "off"));
         let var_of = |t: &Term| matches!(t, Term::Var(_));

@@ -263,17 +263,21 @@ fn device_action(words: &[String]) -> Option<String> {
     // Words that are no verb and no particle: the device's name, known to the lexicon or not.
     let nouns =
         |ws: &[String]| !ws.is_empty() && ws.iter().all(|w| !lexicon.is_verb(w) && !PARTICLES.contains(&w.as_str()));
-    // Not a phrasal verb of its own (`switch_off`), and the words before the particle no verb
-    // said with an object (`fan_off`, not `turn_fan_off`).
-    let thing = !before.is_empty()
-        && !before.iter().any(|w| PARTICLES.contains(&w.as_str()))
-        && (before.len() == 1 || !lexicon.is_verb(&before[0]));
-    if matches!(last.as_str(), "on" | "off") && thing && !lexicon.is_verb(&words.join("_")) {
+    // Not a phrasal verb of its own (`switch_off`).
+    if matches!(last.as_str(), "on" | "off") && names_a_thing(before) && !lexicon.is_verb(&words.join("_")) {
         return Some(format!("switch the {} {last}", before.join(" ")));
     }
     let (verb, rest) = words.split_first()?;
     (lexicon.is_verb(verb) && nouns(rest) && !rest.iter().any(|w| PARTICLES.contains(&w.as_str())))
         .then(|| format!("{verb} the {}", rest.join(" ")))
+}
+
+/// Whether the words of a symbol before its last name a thing: no particle, and no verb said
+/// with an object (`fan` of `fan_off`, not `turn fan` of `turn_fan_off`).
+fn names_a_thing(words: &[String]) -> bool {
+    !words.is_empty()
+        && !words.iter().any(|w| PARTICLES.contains(&w.as_str()))
+        && (words.len() == 1 || !Lexicon::embedded().is_verb(&words[0]))
 }
 
 /// A predicate without arguments that names a device and its state: `(suction_on)` -> "the
@@ -286,10 +290,7 @@ fn device_state(predicate: &str, truth: bool) -> Option<String> {
         || state.ends_with("ing")
         || lexicon.is_adjective(state)
         || lexicon.is_modifier(state);
-    let thing = !device.is_empty()
-        && !device.iter().any(|w| PARTICLES.contains(&w.as_str()))
-        && (device.len() == 1 || !lexicon.is_verb(&device[0]));
-    if !thing || !stative {
+    if !names_a_thing(device) || !stative {
         return None;
     }
     let head = device.last()?;

@@ -657,13 +657,12 @@ impl FusedReading {
     }
 }
 
-/// A phrase as compared with another: lower case, single spaces, no leading article or
-/// possessive.
+/// A phrase as compared with another: lower case, single spaces, without the determiners and
+/// possessives the embedded lexicon lists.
 fn bare_phrase(phrase: &str) -> String {
+    let lexicon = crate::lexical::Lexicon::embedded();
     let words: Vec<String> = phrase.split_whitespace().map(str::to_lowercase).collect();
-    let skip = usize::from(
-        words.first().is_some_and(|w| matches!(w.as_str(), "the" | "a" | "an" | "my" | "your" | "this" | "that")),
-    );
+    let skip = words.iter().take_while(|w| lexicon.has_class(w, crate::lexical::WordClass::Det)).count();
     words[skip..].join(" ")
 }
 
